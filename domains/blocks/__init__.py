@@ -1,0 +1,122 @@
+"""Block stacking (seed appendix A) for any number of blocks, generated as grounded STRIPS.
+
+Atoms: ``(gripper_at oX)``, ``(gripper_at_target)``, ``(at_target oX)``, ``(on oA oB)``.
+Targets and thresholds follow the authors' implementation: ``gripper_at oX`` = block + 2 cm z,
+``on oA oB`` = B + 5 cm z, ``at_target oX`` = the goal's x, y at table-top height,
+``gripper_at_target`` = the gripper goal; eps = 0.025 m everywhere.
+
+Two deletes go beyond the paper's listing: placing a block on another or at the target deletes
+the block's other location atoms (a block is in one place). Without them a plan state may hold
+``(at_target o1)`` and ``(on o1 o2)`` together, which no subgoal can ground.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from sb3_plan.domain import PlanningDomain
+from sb3_plan.planning import StripsAction, StripsDomain
+from sb3_plan.predicates import Predicate
+from sb3_plan.slots import Slot
+
+THRESHOLD = 0.025
+GRIP_OFFSET = np.array([0.0, 0.0, 0.02])
+BLOCK_HEIGHT = np.array([0.0, 0.0, 0.05])
+FETCH_TABLE_Z = 0.42469975
+"""z of a 5 cm block's centre resting on the Fetch table (gymnasium-robotics ``height_offset``)."""
+
+
+def block_names(n_blocks: int) -> list[str]:
+    return [f"o{i}" for i in range(1, n_blocks + 1)]
+
+
+def strips_domain(n_blocks: int) -> StripsDomain:
+    """The appendix domain with its ``forall`` effects unrolled over ``n_blocks`` blocks."""
+    objs = block_names(n_blocks)
+    actions = []
+    for o in objs:
+        others = [x for x in objs if x != o]
+        actions.append(
+            StripsAction(
+                f"move_gripper_to_{o}",
+                add=(f"(gripper_at {o})",),
+                delete=tuple(f"(gripper_at {x})" for x in others)
+                + tuple(f"(on {x} {o})" for x in others)
+                + ("(gripper_at_target)",),
+            )
+        )
+        actions.append(
+            StripsAction(
+                f"move_{o}_to_target",
+                pre=(f"(gripper_at {o})",),
+                add=(f"(at_target {o})",),
+                delete=tuple(f"(on {o} {x})" for x in others),
+            )
+        )
+        for under in others:
+            actions.append(
+                StripsAction(
+                    f"move_{o}_on_{under}",
+                    pre=(f"(gripper_at {o})",),
+                    add=(f"(on {o} {under})",),
+                    delete=(f"(on {under} {o})", f"(at_target {o})")
+                    + tuple(f"(on {o} {x})" for x in others if x != under),
+                )
+            )
+    actions.append(
+        StripsAction(
+            "move_gripper_to_target",
+            add=("(gripper_at_target)",),
+            delete=tuple(f"(gripper_at {o})" for o in objs),
+        )
+    )
+    return StripsDomain(f"blocks{n_blocks}", actions)
+
+
+def domain(n_blocks: int = 1, gripper_in_goal: bool = False, table_z: float | None = None) -> PlanningDomain:
+    """The block-stacking domain bound to a Fetch env's observation.
+
+    Args:
+        n_blocks: number of blocks, named ``o1 .. on``.
+        gripper_in_goal: False for gymnasium-robotics FetchPickAndPlace (gripper read from
+            ``observation[0:3]``, no gripper goal, blocks in ``achieved_goal``); True for the
+            ``sb3_plan/FetchStack*`` envs (goal = gripper xyz, then each block's xyz).
+        table_z: height of ``at_target``'s target. None keeps the goal's own z, right for one block
+            (FetchPickAndPlace puts half its targets in the air); with two or more blocks it
+            defaults to the Fetch table, so only the tower's base block is ``at_target``.
+    """
+    if n_blocks < 1:
+        raise ValueError(f"n_blocks must be >= 1, got {n_blocks}")
+    if table_z is None and n_blocks > 1:
+        table_z = FETCH_TABLE_Z
+    objs = block_names(n_blocks)
+    first_block = 3 if gripper_in_goal else 0
+    slots = [
+        Slot("gripper", ("achieved_goal", 0) if gripper_in_goal else ("observation", 0),
+             ("desired_goal", 0) if gripper_in_goal else None, THRESHOLD)
+    ]
+    for i, o in enumerate(objs):
+        start = first_block + 3 * i
+        slots.append(Slot(o, ("achieved_goal", start), ("desired_goal", start), THRESHOLD))
+
+    predicates = [Predicate("(gripper_at_target)", "gripper", lambda s, g: g["gripper"])]
+    for o in objs:
+        predicates.append(Predicate(f"(gripper_at {o})", "gripper", lambda s, g, o=o: s[o] + GRIP_OFFSET))
+        predicates.append(Predicate(f"(at_target {o})", o, _at_target(o, table_z)))
+        for under in objs:
+            if under != o:
+                predicates.append(
+                    Predicate(f"(on {o} {under})", o, lambda s, g, under=under: s[under] + BLOCK_HEIGHT)
+                )
+    return PlanningDomain.from_strips(strips_domain(n_blocks), slots, predicates)
+
+
+def _at_target(o: str, table_z: float | None):
+    if table_z is None:
+        return lambda s, g: g[o]
+
+    def target(s, g):
+        xy = g[o][..., :2]
+        return np.concatenate([xy, np.full(xy.shape[:-1] + (1,), table_z)], axis=-1)
+
+    return target

@@ -1,0 +1,63 @@
+"""A planning domain: PDDL plus the table that binds its atoms to slots, targets and thresholds."""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from sb3_plan.planning import PDDLError, PyperplanPlanner, StripsDomain
+from sb3_plan.planning.pyperplan_planner import SearchName
+from sb3_plan.predicates import AnyPredicate, validate_predicates
+from sb3_plan.slots import Slot, SlotLayout
+
+
+@dataclass
+class PlanningDomain:
+    """Everything the wrapper needs to plan over an env; checked when built.
+
+    Build one with :meth:`from_strips` (a generated domain) or :meth:`from_pddl_file`.
+    """
+
+    name: str
+    slots: Sequence[Slot]
+    predicates: Sequence[AnyPredicate]
+    pddl: str
+    source: str = "<generated domain>"
+    complements: Mapping[str, str] = field(default_factory=dict)
+
+    def __post_init__(self) -> None:
+        self.layout = SlotLayout(self.slots)
+        self.predicates = list(self.predicates)
+        validate_predicates(self.layout, self.predicates)
+        self.by_atom = {p.atom: p for p in self.predicates}
+        # Parse once now so a broken domain fails at construction, naming its source.
+        self.make_planner()
+
+    @classmethod
+    def from_strips(
+        cls, strips: StripsDomain, slots: Sequence[Slot], predicates: Sequence[AnyPredicate]
+    ) -> PlanningDomain:
+        compiled = strips.compile()
+        return cls(strips.name, slots, predicates, compiled.pddl, f"<generated domain {strips.name}>", compiled.complements)
+
+    @classmethod
+    def from_pddl_file(
+        cls, path: str | Path, slots: Sequence[Slot], predicates: Sequence[AnyPredicate]
+    ) -> PlanningDomain:
+        path = Path(path)
+        try:
+            text = path.read_text(encoding="utf-8")
+        except OSError as err:
+            raise PDDLError(f"cannot read PDDL domain file {path}: {err}") from err
+        return cls(path.stem, slots, predicates, text, str(path))
+
+    def make_planner(
+        self, search: SearchName = "bfs", max_nodes: int = 100_000, time_limit: float | None = None
+    ) -> PyperplanPlanner:
+        """A fresh (uncached) planner over this domain; every bound atom is checked to exist."""
+        planner = PyperplanPlanner(
+            self.pddl, self.source, self.complements, search=search, max_nodes=max_nodes, time_limit=time_limit
+        )
+        planner.check_atoms(p.atom for p in self.predicates)
+        return planner

@@ -1,0 +1,47 @@
+"""Grounding f_subg (Algorithm 1): a set of atoms to a continuous subgoal vector."""
+
+from __future__ import annotations
+
+from collections.abc import Iterable, Mapping
+
+import numpy as np
+
+from sb3_plan.predicates import AnyPredicate, Predicate
+from sb3_plan.slots import SlotLayout
+
+
+class GroundingError(RuntimeError):
+    """Algorithm 1 did not reach a fixed point: the named predicates keep moving their slots."""
+
+
+def ground_subgoal(
+    layout: SlotLayout,
+    predicates: Mapping[str, AnyPredicate],
+    atoms: Iterable[str],
+    achieved: np.ndarray,
+    final_goal: np.ndarray,
+) -> np.ndarray:
+    """Start from ``achieved`` and apply the target of every groundable atom until nothing changes.
+
+    Slots that no atom sets keep their current value. Region atoms are skipped (no target).
+    An acyclic chain of n predicates settles within n + 1 passes; a cycle or two atoms that want
+    one slot in different places never settles, and raises :class:`GroundingError`.
+    """
+    active = [predicates[a] for a in sorted(atoms) if isinstance(predicates.get(a), Predicate)]
+    goal = np.asarray(final_goal, dtype=np.float64)[None]
+    subgoal = np.array(achieved, dtype=np.float64)[None]
+    for _ in range(len(active) + 1):
+        moved = []
+        for p in active:
+            idx = layout.index(p.slot)
+            value = p.target_of(layout, subgoal, goal)
+            if not np.array_equal(subgoal[:, idx], value):
+                moved.append(p.atom)
+                subgoal[:, idx] = value
+        if not moved:
+            return subgoal[0]
+    raise GroundingError(
+        f"grounding did not converge after {len(active) + 1} passes over {len(active)} atoms; "
+        f"still moving: {moved}. Two of them set the same slot to different places or their "
+        f"targets depend on each other in a cycle: fix the domain so that no plan state holds both"
+    )

@@ -1,0 +1,130 @@
+"""The pyperplan back end: parse and ground once, then search per (S, G)."""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Mapping
+from typing import Literal
+
+from pyperplan import grounding
+from pyperplan.heuristics.relaxation import hFFHeuristic
+from pyperplan.pddl.errors import ParseError
+from pyperplan.pddl.parser import Parser
+from pyperplan.pddl.tree_visitor import SemanticError
+from pyperplan.search import breadth_first_search, greedy_best_first_search
+from pyperplan.task import Task
+
+from sb3_plan.planning.base import PDDLError, Plan, SearchLimitReached, State
+
+SearchName = Literal["bfs", "gbfs_ff"]
+
+
+class _LimitedTask(Task):
+    """A pyperplan Task that stops the search after ``max_nodes`` expansions or ``time_limit`` s."""
+
+    def __init__(self, base: Task, state: State, goal: State, max_nodes: int, time_limit: float | None):
+        super().__init__(base.name, base.facts, frozenset(state), frozenset(goal), base.operators)
+        self.max_nodes = max_nodes
+        self.deadline = None if time_limit is None else time.perf_counter() + time_limit
+        self.expanded = 0
+
+    def get_successor_states(self, state):
+        self.expanded += 1
+        if self.expanded > self.max_nodes:
+            raise SearchLimitReached(f"search expanded more than {self.max_nodes} nodes")
+        if self.deadline is not None and time.perf_counter() > self.deadline:
+            raise SearchLimitReached("search ran past its time limit")
+        return super().get_successor_states(state)
+
+
+def _ground_without_statics(problem) -> Task:
+    """pyperplan's grounding, minus its static-fact pruning.
+
+    pyperplan drops operators whose static preconditions are false in the problem's initial
+    state. We ground once for every future initial state, so every operator must survive.
+    """
+    objects = dict(problem.objects)
+    objects.update(problem.domain.constants)
+    type_map = grounding._create_type_map(objects)
+    operators = grounding._ground_actions(problem.domain.actions.values(), type_map, [], set())
+    return Task(problem.name, frozenset(grounding._collect_facts(operators)), frozenset(), frozenset(), operators)
+
+
+class PyperplanPlanner:
+    """Plans over a STRIPS PDDL domain with pyperplan.
+
+    Args:
+        domain_pddl: the domain's PDDL text.
+        source: where the text came from, named in error messages.
+        complements: atom -> complement atom, from :class:`~sb3_plan.planning.StripsDomain`; the
+            complements of the false atoms are added to each start state.
+        search: ``"bfs"`` (breadth first, optimal plans) or ``"gbfs_ff"`` (greedy best first
+            with h_FF: faster on large domains, plans not always shortest).
+        max_nodes: expansions before :class:`SearchLimitReached`.
+        time_limit: seconds before :class:`SearchLimitReached`; None for no limit.
+    """
+
+    def __init__(
+        self,
+        domain_pddl: str,
+        source: str = "<generated domain>",
+        complements: Mapping[str, str] | None = None,
+        search: SearchName = "bfs",
+        max_nodes: int = 100_000,
+        time_limit: float | None = None,
+    ):
+        if search not in ("bfs", "gbfs_ff"):
+            raise ValueError(f"search must be 'bfs' or 'gbfs_ff', got {search!r}")
+        self.source = source
+        self.search = search
+        self.max_nodes = max_nodes
+        self.time_limit = time_limit
+        self.complements = dict(complements or {})
+        self.task = self._parse_and_ground(domain_pddl, source)
+        self.facts: frozenset[str] = self.task.facts
+        self.nodes_expanded = 0
+
+    @staticmethod
+    def _parse_and_ground(domain_pddl: str, source: str) -> Task:
+        parser = Parser(None)
+        parser.domInput = domain_pddl
+        try:
+            domain = parser.parse_domain(read_from_file=False)
+            parser.probInput = f"(define (problem sb3plan) (:domain {domain.name}) (:init) (:goal (and)))"
+            problem = parser.parse_problem(domain, read_from_file=False)
+        except (ParseError, SemanticError, ValueError, KeyError, AttributeError, StopIteration) as err:
+            raise PDDLError(
+                f"{source}: not a STRIPS PDDL domain pyperplan can read: {type(err).__name__}: {err}. "
+                f"pyperplan takes :strips only (no negative preconditions, forall or conditional effects)"
+            ) from err
+        return _ground_without_statics(problem)
+
+    def check_atoms(self, atoms) -> None:
+        """Raise :class:`PDDLError` naming every atom the domain does not declare."""
+        unknown = sorted(set(atoms) - self.facts)
+        if unknown:
+            raise PDDLError(
+                f"{self.source}: the predicate table binds atoms that no action of the domain uses: {unknown}; "
+                f"declared atoms: {sorted(self.facts)}"
+            )
+
+    def plan(self, state: State, goal: State) -> Plan | None:
+        start = frozenset(state) | {c for a, c in self.complements.items() if a not in state}
+        task = _LimitedTask(self.task, start, goal, self.max_nodes, self.time_limit)
+        try:
+            if self.search == "bfs":
+                operators = breadth_first_search(task)
+            else:
+                operators = greedy_best_first_search(task, hFFHeuristic(task))
+        finally:
+            self.nodes_expanded += task.expanded
+        if operators is None:
+            return None
+        hidden = set(self.complements.values())
+        states = [start]
+        for op in operators:
+            states.append(op.apply(states[-1]))
+        return Plan(
+            actions=tuple(op.name.strip("()") for op in operators),
+            states=tuple(frozenset(s - hidden) for s in states),
+        )

@@ -1,0 +1,93 @@
+"""Predicates: the link between a PDDL atom and the continuous goal vector (Eq. 1, 2).
+
+A :class:`Predicate` is true when its slot in the achieved vector lies within ``threshold`` of its
+target, and the target is a function of the (sub)goal vector and the final goal. A
+:class:`RegionPredicate` (``in_room``) only has a truth test: it can be planned with but never
+grounded. Every function takes ``(B, k)`` batches through :class:`~sb3_plan.slots.SlotView`.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass
+
+import numpy as np
+
+from sb3_plan.slots import SLOT_DIM, SlotLayout, SlotView
+
+TargetFn = Callable[[SlotView, SlotView], np.ndarray]
+"""``target(subgoal, final_goal) -> (B, 3)``: where the predicate wants its slot to be."""
+
+RegionFn = Callable[[SlotView, SlotView], np.ndarray]
+"""``holds(achieved, final_goal) -> (B,) bool``."""
+
+
+@dataclass(frozen=True)
+class Predicate:
+    """A groundable atom: ``atom`` holds when ``|x[slot] - target(x, g)| < threshold``.
+
+    ``threshold`` defaults to the slot's reward threshold.
+    """
+
+    atom: str
+    slot: str
+    target: TargetFn
+    threshold: float | None = None
+
+    def resolved_threshold(self, layout: SlotLayout) -> float:
+        if self.threshold is not None:
+            return float(self.threshold)
+        return float(layout.thresholds[list(layout.names).index(self.slot)])
+
+    def target_of(self, layout: SlotLayout, subgoal: np.ndarray, final_goal: np.ndarray) -> np.ndarray:
+        return np.asarray(self.target(SlotView(layout, subgoal), SlotView(layout, final_goal)), dtype=np.float64)
+
+    def truth(self, layout: SlotLayout, achieved: np.ndarray, final_goal: np.ndarray) -> np.ndarray:
+        target = self.target_of(layout, achieved, final_goal)
+        distance = np.linalg.norm(achieved[..., layout.index(self.slot)] - target, axis=-1)
+        return distance < self.resolved_threshold(layout)
+
+
+@dataclass(frozen=True)
+class RegionPredicate:
+    """An atom with a truth test and no target (a region, a static fact about the goal)."""
+
+    atom: str
+    holds: RegionFn
+
+    def truth(self, layout: SlotLayout, achieved: np.ndarray, final_goal: np.ndarray) -> np.ndarray:
+        return np.asarray(self.holds(SlotView(layout, achieved), SlotView(layout, final_goal)), dtype=bool)
+
+
+AnyPredicate = Predicate | RegionPredicate
+
+
+def validate_predicates(layout: SlotLayout, predicates: list[AnyPredicate]) -> None:
+    """Check names, slots and target shapes on a probe batch, so mistakes fail at construction."""
+    atoms = [p.atom for p in predicates]
+    repeated = sorted({a for a in atoms if atoms.count(a) > 1})
+    if repeated:
+        raise ValueError(f"each atom may be bound to one predicate; repeated: {repeated}")
+    probe = np.random.default_rng(0).uniform(-1.0, 1.0, size=(2, layout.dim))
+    for p in predicates:
+        if isinstance(p, Predicate):
+            if p.slot not in layout.names:
+                raise ValueError(
+                    f"predicate {p.atom!r} is on unknown slot {p.slot!r}; known slots: {list(layout.names)}"
+                )
+            try:
+                target = p.target_of(layout, probe, probe)
+            except KeyError as err:
+                raise ValueError(f"predicate {p.atom!r}: its target reads an unknown slot: {err}") from err
+            if target.shape != (2, SLOT_DIM):
+                raise ValueError(
+                    f"predicate {p.atom!r}: target must return shape (B, {SLOT_DIM}) for a (B, k) batch; "
+                    f"got {target.shape} for B=2"
+                )
+        else:
+            try:
+                truth = p.truth(layout, probe, probe)
+            except KeyError as err:
+                raise ValueError(f"region predicate {p.atom!r} reads an unknown slot: {err}") from err
+            if truth.shape != (2,):
+                raise ValueError(f"region predicate {p.atom!r} must return shape (B,), got {truth.shape}")

@@ -1,0 +1,142 @@
+"""Named 3-d slots: the goal vector the planner reasons about.
+
+A slot is one xyz chunk of the wrapper's goal vector (the gripper, a block, the rake tip, a torso).
+Each slot says where its current value is read from in the env's observation dict and, when the
+env's own goal constrains it, where its final-goal value is read from.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
+
+import numpy as np
+from gymnasium import spaces
+
+SLOT_DIM = 3
+OBS_KEYS = ("observation", "achieved_goal", "desired_goal")
+
+
+@dataclass(frozen=True)
+class Slot:
+    """One named xyz chunk of the goal vector.
+
+    Args:
+        name: unique name, used by predicates (``"gripper"``, ``"o1"``).
+        read_from: ``(key, start)``: the slot's current value is ``obs[key][start:start + 3]``.
+        goal_from: ``(key, start)`` of the slot's final-goal value, normally in
+            ``desired_goal``; ``None`` when the env's goal leaves the slot free (the gripper in
+            FetchPickAndPlace). A free slot is never part of the goal atoms G.
+        threshold: reach tolerance of the sparse reward for this slot (Euclidean, metres).
+    """
+
+    name: str
+    read_from: tuple[str, int]
+    goal_from: tuple[str, int] | None
+    threshold: float
+
+    def __post_init__(self) -> None:
+        for what, where in (("read_from", self.read_from), ("goal_from", self.goal_from)):
+            if where is None:
+                continue
+            key, start = where
+            if key not in OBS_KEYS:
+                raise ValueError(
+                    f"slot {self.name!r}: {what} key {key!r} is not one of {OBS_KEYS}; "
+                    f"name the observation entry the slot is read from"
+                )
+            if not isinstance(start, (int, np.integer)) or start < 0:
+                raise ValueError(f"slot {self.name!r}: {what} start must be an int >= 0, got {start!r}")
+        if not self.threshold > 0:
+            raise ValueError(f"slot {self.name!r}: threshold must be > 0, got {self.threshold!r}")
+
+
+class SlotLayout:
+    """The ordered slots of a domain and the vector operations on them.
+
+    Goal vectors have shape ``(..., 3 * n_slots)``; slot ``i`` occupies ``[3i, 3i + 3)``.
+    """
+
+    def __init__(self, slots: Sequence[Slot]):
+        names = [s.name for s in slots]
+        if not slots:
+            raise ValueError("a slot layout needs at least one slot")
+        duplicates = sorted({n for n in names if names.count(n) > 1})
+        if duplicates:
+            raise ValueError(f"slot names must be unique; repeated: {duplicates}")
+        self.slots = tuple(slots)
+        self.names = tuple(names)
+        self._index = {n: i for i, n in enumerate(names)}
+        self.thresholds = np.array([s.threshold for s in slots], dtype=np.float64)
+        self.constrained = np.array([s.goal_from is not None for s in slots])
+
+    @property
+    def dim(self) -> int:
+        return SLOT_DIM * len(self.slots)
+
+    def index(self, name: str) -> slice:
+        """The slice of slot ``name`` in a goal vector."""
+        if name not in self._index:
+            raise KeyError(f"unknown slot {name!r}; the layout has slots {list(self.names)}")
+        i = self._index[name]
+        return slice(SLOT_DIM * i, SLOT_DIM * i + SLOT_DIM)
+
+    def validate_against(self, observation_space: spaces.Dict) -> None:
+        """Raise if a slot reads past the end of (or from a missing key of) the env's space."""
+        for slot in self.slots:
+            for what, where in (("read_from", slot.read_from), ("goal_from", slot.goal_from)):
+                if where is None:
+                    continue
+                key, start = where
+                if key not in observation_space.spaces:
+                    raise ValueError(f"slot {slot.name!r}: the env's observation has no key {key!r}")
+                size = int(np.prod(observation_space[key].shape))
+                if start + SLOT_DIM > size:
+                    raise ValueError(
+                        f"slot {slot.name!r}: {what}={where} needs {key}[{start}:{start + SLOT_DIM}] "
+                        f"but {key} has only {size} values; fix the slot's start index"
+                    )
+
+    def read(self, obs: Mapping[str, np.ndarray]) -> np.ndarray:
+        """The achieved slot vector of one env observation."""
+        return np.concatenate(
+            [np.asarray(obs[k], dtype=np.float64).ravel()[s : s + SLOT_DIM] for k, s in (sl.read_from for sl in self.slots)]
+        )
+
+    def final_goal(self, obs: Mapping[str, np.ndarray], achieved: np.ndarray) -> np.ndarray:
+        """The final-goal slot vector; free slots take their achieved value (they need not move)."""
+        parts = []
+        for i, slot in enumerate(self.slots):
+            if slot.goal_from is None:
+                parts.append(achieved[SLOT_DIM * i : SLOT_DIM * i + SLOT_DIM])
+            else:
+                key, start = slot.goal_from
+                parts.append(np.asarray(obs[key], dtype=np.float64).ravel()[start : start + SLOT_DIM])
+        return np.concatenate(parts)
+
+    def slot_distances(self, a: np.ndarray, b: np.ndarray) -> np.ndarray:
+        """Euclidean distance per slot, shape ``(..., n_slots)``."""
+        a, b = np.asarray(a, dtype=np.float64), np.asarray(b, dtype=np.float64)
+        diff = (a - b).reshape(*a.shape[:-1], len(self.slots), SLOT_DIM)
+        return np.linalg.norm(diff, axis=-1)
+
+    def reached(self, achieved: np.ndarray, desired: np.ndarray) -> np.ndarray:
+        """True where every slot is within its threshold (the paper's max-of-chunks test)."""
+        return np.all(self.slot_distances(achieved, desired) < self.thresholds, axis=-1)
+
+
+class SlotView:
+    """Read slots of a ``(B, k)`` batch by name: ``view["o1"]`` is ``(B, 3)``.
+
+    Predicate targets receive two views, of the subgoal being built and of the final goal.
+    """
+
+    def __init__(self, layout: SlotLayout, vectors: np.ndarray):
+        self.layout = layout
+        self.vectors = vectors
+
+    def __getitem__(self, name: str) -> np.ndarray:
+        return self.vectors[..., self.layout.index(name)]
+
+    def __len__(self) -> int:
+        return self.vectors.shape[0]

@@ -1,0 +1,5 @@
+"""Gymnasium wrappers of sb3-plan."""
+
+from sb3_plan.wrappers.planner_subgoal import PlannerSubgoalWrapper
+
+__all__ = ["PlannerSubgoalWrapper"]

@@ -1,0 +1,239 @@
+"""PlannerSubgoalWrapper: a goal env whose desired goal is the planner's next subgoal."""
+
+from __future__ import annotations
+
+import time
+import warnings
+from typing import Any, Literal
+
+import gymnasium as gym
+import numpy as np
+from gymnasium import spaces
+
+from sb3_plan.abstraction import abstract_state, goal_atoms
+from sb3_plan.domain import PlanningDomain
+from sb3_plan.grounding import ground_subgoal
+from sb3_plan.planning import CachedPlanner, NoPlanError, Plan, SearchLimitReached
+from sb3_plan.planning.pyperplan_planner import SearchName
+from sb3_plan.slots import OBS_KEYS
+
+
+class PlannerSubgoalWrapper(gym.Wrapper):
+    """Turn a goal-conditioned env into a subgoal-conditioned one: abstract, plan, ground, swap the goal.
+
+    Example::
+
+        >>> import gymnasium as gym, gymnasium_robotics
+        >>> from sb3_plan.domains import blocks
+        >>> from sb3_plan.wrappers import PlannerSubgoalWrapper
+        >>> gym.register_envs(gymnasium_robotics)
+        >>> env = PlannerSubgoalWrapper(gym.make("FetchPickAndPlace-v4"), blocks.domain(n_blocks=1))
+        >>> obs, info = env.reset(seed=0)
+        >>> obs["desired_goal"].shape, info["plan_length"]
+        ((6,), 2)
+
+    Observation: ``observation`` is the env's own; ``achieved_goal`` is the slot vector (k = 3 per
+    slot); ``desired_goal`` is the grounded subgoal. The reward is the sparse reward of
+    :meth:`compute_reward` on the returned ``achieved_goal`` / ``desired_goal`` (0 when every slot
+    is within its threshold, else -1), so HER relabelling and SB3's ``check_env`` agree with it.
+
+    When the subgoal is recomputed: at ``reset``, and after every ``step`` whose abstract state S
+    (or goal atoms G) differs from those of the last grounding. Then the (cached) planner is asked
+    for a plan from S to G and the state after the plan's first action is grounded from the current
+    achieved goal (Algorithm 1). Between two such changes the subgoal stays fixed. With no plan
+    (unsolvable, search limit) or an empty one (G already holds) the subgoal is the final goal;
+    ``info`` counts these cases.
+
+    The switch step: the transition on which the subgoal changes carries the old subgoal in
+    ``obs`` and the new one in ``next_obs``, with the reward of the new one. SB3 stores it as is
+    (the default). :class:`sb3_plan.her.SingleSubgoalHerReplayBuffer` instead stores it against
+    the old subgoal, for measuring the difference.
+
+    Args:
+        env: a goal env with a Dict observation holding ``observation``, ``achieved_goal`` and
+            ``desired_goal``.
+        domain: a :class:`~sb3_plan.PlanningDomain`, or the name of one in
+            :mod:`sb3_plan.domains` (built with ``domain_kwargs``), so a YAML file can name it.
+        search, max_nodes, time_limit: the planner's search (see
+            :class:`~sb3_plan.planning.PyperplanPlanner`).
+        on_no_plan: ``"final_goal"`` (fall back to the final goal and count it; warns once) or
+            ``"raise"`` (:class:`~sb3_plan.NoPlanError`).
+    """
+
+    def __init__(
+        self,
+        env: gym.Env,
+        domain: PlanningDomain | str,
+        domain_kwargs: dict[str, Any] | None = None,
+        search: SearchName = "bfs",
+        max_nodes: int = 100_000,
+        time_limit: float | None = None,
+        on_no_plan: Literal["final_goal", "raise"] = "final_goal",
+    ):
+        super().__init__(env)
+        _check_goal_env(env)
+        if isinstance(domain, str):
+            from sb3_plan.domains import make
+
+            domain = make(domain, **(domain_kwargs or {}))
+        elif domain_kwargs:
+            raise ValueError("domain_kwargs are only used when domain is given by name")
+        if on_no_plan not in ("final_goal", "raise"):
+            raise ValueError(f"on_no_plan must be 'final_goal' or 'raise', got {on_no_plan!r}")
+        self.domain = domain
+        self.layout = domain.layout
+        self.layout.validate_against(env.observation_space)
+        self.planner = CachedPlanner(domain.make_planner(search, max_nodes, time_limit))
+        self.on_no_plan = on_no_plan
+        goal_box = spaces.Box(-np.inf, np.inf, shape=(self.layout.dim,), dtype=np.float64)
+        self.observation_space = spaces.Dict(
+            {"observation": env.observation_space["observation"], "achieved_goal": goal_box, "desired_goal": goal_box}
+        )
+        self.no_plan_count = 0
+        self.search_limit_count = 0
+        self._warned_no_plan = False
+        self._env_goal: bytes = b""
+        self._reset_episode_stats()
+
+    # The pipeline ------------------------------------------------------------------------------
+
+    def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None):
+        obs, info = self.env.reset(seed=seed, options=options)
+        self._reset_episode_stats()
+        achieved = self._read(obs)
+        self._replan(obs, achieved, self._abstract(obs, achieved))
+        return self._observation(obs, achieved), self._info(info, achieved, switched=False)
+
+    def step(self, action):
+        obs, _, terminated, truncated, info = self.env.step(action)
+        self._planner_time = 0.0
+        achieved = self._read(obs)
+        if self._pursuing_plan and not self._subgoal_counted and self.layout.reached(achieved, self._subgoal):
+            self.subgoals_reached += 1
+            self._subgoal_counted = True
+        state = self._abstract(obs, achieved)
+        switched = False
+        if state != self._state or self._goal_changed(obs):
+            previous = self._subgoal
+            self._replan(obs, achieved, state)
+            switched = not np.array_equal(previous, self._subgoal)
+        new_obs = self._observation(obs, achieved)
+        reward = float(self.compute_reward(achieved, self._subgoal, info))
+        return new_obs, reward, terminated, truncated, self._info(info, achieved, switched)
+
+    def _abstract(self, obs: dict, achieved: np.ndarray) -> frozenset[str]:
+        self._final_goal = self.layout.final_goal(obs, achieved)
+        return abstract_state(self.layout, self.domain.predicates, achieved, self._final_goal)
+
+    def _replan(self, obs: dict, achieved: np.ndarray, state: frozenset[str]) -> None:
+        if self._goal_changed(obs):
+            self._env_goal = np.asarray(obs["desired_goal"]).tobytes()
+            self._goal = goal_atoms(self.layout, self.domain.predicates, self._final_goal)
+        self._state = state
+        plan = self._plan(state, self._goal)
+        self._plan_found = plan is not None
+        self.plan_length = len(plan) if plan is not None else -1
+        self._pursuing_plan = plan is not None and len(plan) > 0
+        if self._pursuing_plan:
+            self._subgoal = ground_subgoal(
+                self.layout, self.domain.by_atom, plan.next_state, achieved, self._final_goal
+            )
+        else:
+            self._subgoal = self._final_goal.copy()
+            self.final_goal_subgoals += 1
+        self._subgoal_counted = False
+
+    def _plan(self, state: frozenset[str], goal: frozenset[str]) -> Plan | None:
+        start = time.perf_counter()
+        try:
+            plan = self.planner.plan(state, goal)
+        except SearchLimitReached:
+            self.search_limit_count += 1
+            self.episode_no_plan += 1
+            return None
+        finally:
+            self._planner_time += time.perf_counter() - start
+        if plan is None:
+            self.no_plan_count += 1
+            self.episode_no_plan += 1
+            message = f"no plan from S={sorted(state)} to G={sorted(goal)}"
+            if self.on_no_plan == "raise":
+                raise NoPlanError(message + "; check the domain's actions or the predicate thresholds")
+            if not self._warned_no_plan:
+                warnings.warn(message + "; the subgoal falls back to the final goal (counted in info)", stacklevel=3)
+                self._warned_no_plan = True
+        return plan
+
+    # Goal env interface ------------------------------------------------------------------------
+
+    def compute_reward(self, achieved_goal: np.ndarray, desired_goal: np.ndarray, info: Any = None) -> np.ndarray:
+        """Sparse reward, vectorised: 0 where every slot is within its threshold, else -1."""
+        return -(~self.layout.reached(achieved_goal, desired_goal)).astype(np.float32)
+
+    @property
+    def subgoal(self) -> np.ndarray:
+        return self._subgoal.copy()
+
+    @property
+    def final_goal(self) -> np.ndarray:
+        return self._final_goal.copy()
+
+    @property
+    def abstract_state(self) -> frozenset[str]:
+        return self._state
+
+    @property
+    def goal_atoms(self) -> frozenset[str]:
+        return self._goal
+
+    # Helpers -----------------------------------------------------------------------------------
+
+    def _read(self, obs: dict) -> np.ndarray:
+        for key in OBS_KEYS:
+            if not np.all(np.isfinite(obs[key])):
+                bad = np.flatnonzero(~np.isfinite(np.asarray(obs[key]).ravel())).tolist()
+                raise ValueError(
+                    f"the env returned a non-finite observation: {key}[{bad}] is NaN or inf. The planner "
+                    f"cannot abstract it; check the env's physics (a blown-up simulation) or a noise wrapper"
+                )
+        return self.layout.read(obs)
+
+    def _goal_changed(self, obs: dict) -> bool:
+        return np.asarray(obs["desired_goal"]).tobytes() != self._env_goal
+
+    def _observation(self, obs: dict, achieved: np.ndarray) -> dict[str, np.ndarray]:
+        return {"observation": obs["observation"], "achieved_goal": achieved, "desired_goal": self._subgoal.copy()}
+
+    def _reset_episode_stats(self) -> None:
+        self.subgoals_reached = 0
+        self.episode_no_plan = 0
+        self.final_goal_subgoals = 0
+        self.plan_length = -1
+        self._planner_time = 0.0
+        self._env_goal = b""
+
+    def _info(self, info: dict, achieved: np.ndarray, switched: bool) -> dict:
+        info = dict(info)
+        if "is_success" not in info:  # the env's own success judges the final goal; else the slots do
+            info["is_success"] = float(self.layout.reached(achieved, self._final_goal))
+        info.update(
+            plan_length=self.plan_length,
+            plan_found=self._plan_found,
+            subgoal_is_final_goal=not self._pursuing_plan,
+            subgoals_reached=self.subgoals_reached,
+            subgoal_switched=switched,
+            episode_no_plan=self.episode_no_plan,
+            planner_time=self._planner_time,
+            planner_cache_hits=self.planner.hits,
+            planner_cache_misses=self.planner.misses,
+        )
+        return info
+
+
+def _check_goal_env(env: gym.Env) -> None:
+    space = env.observation_space
+    if not isinstance(space, spaces.Dict) or not all(k in space.spaces for k in OBS_KEYS):
+        raise TypeError(
+            f"PlannerSubgoalWrapper needs a goal env whose observation space is a Dict with keys {OBS_KEYS}; "
+            f"got {space}. Wrap a gymnasium-robotics style goal env, or expose your env's goal that way"
+        )
