@@ -17,3 +17,17 @@ def make(name: str, **kwargs) -> PlanningDomain:
     if name not in DOMAINS:
         raise KeyError(f"unknown domain {name!r}; known domains: {sorted(DOMAINS)}")
     return importlib.import_module(DOMAINS[name]).domain(**kwargs)
+
+
+ENV_DOMAINS: dict[str, tuple[str, dict]] = {
+    "FetchPickAndPlace-v4": ("blocks", {"n_blocks": 1}),
+}
+"""The domain each known env pairs with: ``env_id -> (domain name, kwargs)``."""
+
+
+def for_env(env_id: str) -> PlanningDomain:
+    """The domain registered for ``env_id`` (see :data:`ENV_DOMAINS`)."""
+    if env_id not in ENV_DOMAINS:
+        raise KeyError(f"no domain is registered for env {env_id!r}; known: {sorted(ENV_DOMAINS)}. Pass a domain")
+    name, kwargs = ENV_DOMAINS[env_id]
+    return make(name, **kwargs)

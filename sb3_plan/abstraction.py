@@ -10,34 +10,61 @@ from sb3_plan.predicates import AnyPredicate, Predicate
 from sb3_plan.slots import SlotLayout
 
 
-def truth_table(
-    layout: SlotLayout, predicates: Sequence[AnyPredicate], achieved: np.ndarray, final_goal: np.ndarray
-) -> np.ndarray:
-    """Truth of every predicate for a batch: ``(B, k), (B, k) -> (B, n_predicates)`` bools."""
-    achieved = np.atleast_2d(np.asarray(achieved, dtype=np.float64))
-    final_goal = np.atleast_2d(np.asarray(final_goal, dtype=np.float64))
-    return np.stack([p.truth(layout, achieved, final_goal) for p in predicates], axis=-1)
+class Abstraction:
+    """f_S and f_G over one domain's predicates.
 
-
-def abstract_state(
-    layout: SlotLayout, predicates: Sequence[AnyPredicate], achieved: np.ndarray, final_goal: np.ndarray
-) -> frozenset[str]:
-    """f_S: the atoms that hold in one achieved slot vector."""
-    row = truth_table(layout, predicates, achieved, final_goal)[0]
-    return frozenset(p.atom for p, true in zip(predicates, row) if true)
-
-
-def goal_atoms(layout: SlotLayout, predicates: Sequence[AnyPredicate], final_goal: np.ndarray) -> frozenset[str]:
-    """f_G: the atoms that hold when the final goal is read as the achieved state.
-
-    Predicates on a slot the env's goal leaves free are left out: their truth would be an
-    accident of where that slot happens to be.
+    A slot is in one place: where several atoms on the same slot hold at once (two blocks side
+    by side, the gripper between them, perceptual noise), only the atom whose target is nearest,
+    relative to its threshold, is kept. Without this a state could hold ``(gripper_at o2)`` and
+    ``(gripper_at o3)`` together, and no subgoal can ground both.
     """
-    eligible = [p for p in predicates if not (isinstance(p, Predicate) and not layout.constrained[_slot_i(layout, p)])]
-    if not eligible:
-        return frozenset()
-    return abstract_state(layout, eligible, final_goal, final_goal)
 
+    def __init__(self, layout: SlotLayout, predicates: Sequence[AnyPredicate]):
+        self.layout = layout
+        self.predicates = list(predicates)
+        self.atoms = [p.atom for p in self.predicates]
+        self._groundable = [i for i, p in enumerate(self.predicates) if isinstance(p, Predicate)]
+        self._regions = [i for i, p in enumerate(self.predicates) if not isinstance(p, Predicate)]
+        by_slot: dict[str, list[int]] = {}
+        for i in self._groundable:
+            by_slot.setdefault(self.predicates[i].slot, []).append(i)
+        self._slot_groups = [group for group in by_slot.values() if len(group) > 1]
+        free = {s.name for s in layout.slots if s.goal_from is None}
+        self._goal_eligible = [
+            i for i, p in enumerate(self.predicates) if not (isinstance(p, Predicate) and p.slot in free)
+        ]
 
-def _slot_i(layout: SlotLayout, predicate: Predicate) -> int:
-    return layout.names.index(predicate.slot)
+    def ratios(self, achieved: np.ndarray, final_goal: np.ndarray) -> np.ndarray:
+        """Distance / threshold of every groundable predicate, ``(B, n)``; region predicates get 0 or inf."""
+        achieved = np.atleast_2d(np.asarray(achieved, dtype=np.float64))
+        final_goal = np.atleast_2d(np.asarray(final_goal, dtype=np.float64))
+        out = np.empty((achieved.shape[0], len(self.predicates)))
+        for i in self._groundable:
+            out[:, i] = self.predicates[i].ratio(self.layout, achieved, final_goal)
+        for i in self._regions:
+            out[:, i] = np.where(self.predicates[i].truth(self.layout, achieved, final_goal), 0.0, np.inf)
+        return out
+
+    def truth(self, achieved: np.ndarray, final_goal: np.ndarray) -> np.ndarray:
+        """Truth of every atom for a batch, ``(B, n)`` bools, one atom per slot at most."""
+        ratios = self.ratios(achieved, final_goal)
+        truth = ratios < 1.0
+        for group in self._slot_groups:
+            keep = np.zeros((len(truth), len(group)), dtype=bool)
+            keep[np.arange(len(truth)), np.argmin(ratios[:, group], axis=1)] = True
+            truth[:, group] &= keep
+        return truth
+
+    def state(self, achieved: np.ndarray, final_goal: np.ndarray) -> frozenset[str]:
+        """f_S: the atoms that hold in one achieved slot vector."""
+        row = self.truth(achieved, final_goal)[0]
+        return frozenset(a for a, true in zip(self.atoms, row) if true)
+
+    def goal(self, final_goal: np.ndarray) -> frozenset[str]:
+        """f_G: the atoms that hold when the final goal is read as the achieved state.
+
+        Predicates on a slot the env's goal leaves free are left out: their truth would be an
+        accident of where that slot happens to be.
+        """
+        row = self.truth(final_goal, final_goal)[0]
+        return frozenset(self.atoms[i] for i in self._goal_eligible if row[i])

@@ -6,6 +6,7 @@ from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from sb3_plan.abstraction import Abstraction
 from sb3_plan.planning import PDDLError, PyperplanPlanner, StripsDomain
 from sb3_plan.planning.pyperplan_planner import SearchName
 from sb3_plan.predicates import AnyPredicate, validate_predicates
@@ -31,6 +32,7 @@ class PlanningDomain:
         self.predicates = list(self.predicates)
         validate_predicates(self.layout, self.predicates)
         self.by_atom = {p.atom: p for p in self.predicates}
+        self.abstraction = Abstraction(self.layout, self.predicates)
         # Parse once now so a broken domain fails at construction, naming its source.
         self.make_planner()
 

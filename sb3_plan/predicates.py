@@ -42,10 +42,13 @@ class Predicate:
     def target_of(self, layout: SlotLayout, subgoal: np.ndarray, final_goal: np.ndarray) -> np.ndarray:
         return np.asarray(self.target(SlotView(layout, subgoal), SlotView(layout, final_goal)), dtype=np.float64)
 
+    def ratio(self, layout: SlotLayout, achieved: np.ndarray, final_goal: np.ndarray) -> np.ndarray:
+        """Distance of the slot from its target over the threshold: the atom holds where < 1."""
+        diff = achieved[..., layout.index(self.slot)] - self.target_of(layout, achieved, final_goal)
+        return np.sqrt((diff * diff).sum(axis=-1)) / self.resolved_threshold(layout)
+
     def truth(self, layout: SlotLayout, achieved: np.ndarray, final_goal: np.ndarray) -> np.ndarray:
-        target = self.target_of(layout, achieved, final_goal)
-        distance = np.linalg.norm(achieved[..., layout.index(self.slot)] - target, axis=-1)
-        return distance < self.resolved_threshold(layout)
+        return self.ratio(layout, achieved, final_goal) < 1.0
 
 
 @dataclass(frozen=True)

@@ -26,7 +26,8 @@ class Slot:
         read_from: ``(key, start)``: the slot's current value is ``obs[key][start:start + 3]``.
         goal_from: ``(key, start)`` of the slot's final-goal value, normally in
             ``desired_goal``; ``None`` when the env's goal leaves the slot free (the gripper in
-            FetchPickAndPlace). A free slot is never part of the goal atoms G.
+            FetchPickAndPlace). Predicates on a free slot are never goal atoms, and no predicate
+            should read a free slot's final goal (it is only the slot's current value).
         threshold: reach tolerance of the sparse reward for this slot (Euclidean, metres).
     """
 
@@ -118,7 +119,7 @@ class SlotLayout:
         """Euclidean distance per slot, shape ``(..., n_slots)``."""
         a, b = np.asarray(a, dtype=np.float64), np.asarray(b, dtype=np.float64)
         diff = (a - b).reshape(*a.shape[:-1], len(self.slots), SLOT_DIM)
-        return np.linalg.norm(diff, axis=-1)
+        return np.sqrt((diff * diff).sum(axis=-1))
 
     def reached(self, achieved: np.ndarray, desired: np.ndarray) -> np.ndarray:
         """True where every slot is within its threshold (the paper's max-of-chunks test)."""

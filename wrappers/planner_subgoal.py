@@ -10,7 +10,6 @@ import gymnasium as gym
 import numpy as np
 from gymnasium import spaces
 
-from sb3_plan.abstraction import abstract_state, goal_atoms
 from sb3_plan.domain import PlanningDomain
 from sb3_plan.grounding import ground_subgoal
 from sb3_plan.planning import CachedPlanner, NoPlanError, Plan, SearchLimitReached
@@ -108,7 +107,8 @@ class PlannerSubgoalWrapper(gym.Wrapper):
         obs, _, terminated, truncated, info = self.env.step(action)
         self._planner_time = 0.0
         achieved = self._read(obs)
-        if self._pursuing_plan and not self._subgoal_counted and self.layout.reached(achieved, self._subgoal):
+        reached = bool(self.layout.reached(achieved, self._subgoal))
+        if reached and self._pursuing_plan and not self._subgoal_counted:
             self.subgoals_reached += 1
             self._subgoal_counted = True
         state = self._abstract(obs, achieved)
@@ -117,23 +117,26 @@ class PlannerSubgoalWrapper(gym.Wrapper):
             previous = self._subgoal
             self._replan(obs, achieved, state)
             switched = not np.array_equal(previous, self._subgoal)
+            if switched:
+                reached = bool(self.layout.reached(achieved, self._subgoal))
         new_obs = self._observation(obs, achieved)
-        reward = float(self.compute_reward(achieved, self._subgoal, info))
+        reward = 0.0 if reached else -1.0  # == compute_reward(achieved, desired_goal)
         return new_obs, reward, terminated, truncated, self._info(info, achieved, switched)
 
     def _abstract(self, obs: dict, achieved: np.ndarray) -> frozenset[str]:
         self._final_goal = self.layout.final_goal(obs, achieved)
-        return abstract_state(self.layout, self.domain.predicates, achieved, self._final_goal)
+        return self.domain.abstraction.state(achieved, self._final_goal)
 
     def _replan(self, obs: dict, achieved: np.ndarray, state: frozenset[str]) -> None:
         if self._goal_changed(obs):
             self._env_goal = np.asarray(obs["desired_goal"]).tobytes()
-            self._goal = goal_atoms(self.layout, self.domain.predicates, self._final_goal)
+            self._goal = self.domain.abstraction.goal(self._final_goal)
         self._state = state
         plan = self._plan(state, self._goal)
         self._plan_found = plan is not None
         self.plan_length = len(plan) if plan is not None else -1
         self._pursuing_plan = plan is not None and len(plan) > 0
+        self.next_action = plan.actions[0] if self._pursuing_plan else None
         if self._pursuing_plan:
             self._subgoal = ground_subgoal(
                 self.layout, self.domain.by_atom, plan.next_state, achieved, self._final_goal
@@ -190,7 +193,7 @@ class PlannerSubgoalWrapper(gym.Wrapper):
 
     def _read(self, obs: dict) -> np.ndarray:
         for key in OBS_KEYS:
-            if not np.all(np.isfinite(obs[key])):
+            if not np.isfinite(obs[key]).all():
                 bad = np.flatnonzero(~np.isfinite(np.asarray(obs[key]).ravel())).tolist()
                 raise ValueError(
                     f"the env returned a non-finite observation: {key}[{bad}] is NaN or inf. The planner "
@@ -209,6 +212,7 @@ class PlannerSubgoalWrapper(gym.Wrapper):
         self.episode_no_plan = 0
         self.final_goal_subgoals = 0
         self.plan_length = -1
+        self.next_action: str | None = None
         self._planner_time = 0.0
         self._env_goal = b""
 

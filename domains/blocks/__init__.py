@@ -5,9 +5,11 @@ Targets and thresholds follow the authors' implementation: ``gripper_at oX`` = b
 ``on oA oB`` = B + 5 cm z, ``at_target oX`` = the goal's x, y at table-top height,
 ``gripper_at_target`` = the gripper goal; eps = 0.025 m everywhere.
 
-Two deletes go beyond the paper's listing: placing a block on another or at the target deletes
-the block's other location atoms (a block is in one place). Without them a plan state may hold
-``(at_target o1)`` and ``(on o1 o2)`` together, which no subgoal can ground.
+Two changes go beyond the paper's listing, both so that every plan state can be grounded:
+placing a block on another or at the target deletes the block's other location atoms (a block
+is in one place; else a state may hold ``(at_target o1)`` and ``(on o1 o2)``), and a block may
+only go to the target, or onto another block, while no other block is there (negative
+preconditions, compiled to STRIPS; else two blocks are grounded into one spot).
 """
 
 from __future__ import annotations
@@ -49,6 +51,7 @@ def strips_domain(n_blocks: int) -> StripsDomain:
             StripsAction(
                 f"move_{o}_to_target",
                 pre=(f"(gripper_at {o})",),
+                neg_pre=tuple(f"(at_target {x})" for x in others),
                 add=(f"(at_target {o})",),
                 delete=tuple(f"(on {o} {x})" for x in others),
             )
@@ -58,6 +61,7 @@ def strips_domain(n_blocks: int) -> StripsDomain:
                 StripsAction(
                     f"move_{o}_on_{under}",
                     pre=(f"(gripper_at {o})",),
+                    neg_pre=tuple(f"(on {x} {under})" for x in others if x != under),
                     add=(f"(on {o} {under})",),
                     delete=(f"(on {under} {o})", f"(at_target {o})")
                     + tuple(f"(on {o} {x})" for x in others if x != under),
@@ -99,7 +103,8 @@ def domain(n_blocks: int = 1, gripper_in_goal: bool = False, table_z: float | No
         start = first_block + 3 * i
         slots.append(Slot(o, ("achieved_goal", start), ("desired_goal", start), THRESHOLD))
 
-    predicates = [Predicate("(gripper_at_target)", "gripper", lambda s, g: g["gripper"])]
+    # Without a gripper goal, (gripper_at_target) stays unbound: always false, never in G.
+    predicates = [Predicate("(gripper_at_target)", "gripper", lambda s, g: g["gripper"])] if gripper_in_goal else []
     for o in objs:
         predicates.append(Predicate(f"(gripper_at {o})", "gripper", lambda s, g, o=o: s[o] + GRIP_OFFSET))
         predicates.append(Predicate(f"(at_target {o})", o, _at_target(o, table_z)))

@@ -95,7 +95,8 @@ class PyperplanPlanner:
         except (ParseError, SemanticError, ValueError, KeyError, AttributeError, StopIteration) as err:
             raise PDDLError(
                 f"{source}: not a STRIPS PDDL domain pyperplan can read: {type(err).__name__}: {err}. "
-                f"pyperplan takes :strips only (no negative preconditions, forall or conditional effects)"
+                f"pyperplan takes :strips only (no negative preconditions, forall or conditional effects); "
+                f"generate such a domain with sb3_plan.planning.StripsDomain, which compiles them away"
             ) from err
         return _ground_without_statics(problem)
 

@@ -1,0 +1,103 @@
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from sb3_plan import GroundingError, Predicate, Slot, SlotLayout
+from sb3_plan.domains import blocks
+from sb3_plan.grounding import ground_subgoal
+
+DOMAINS = {(n, g): blocks.domain(n_blocks=n, gripper_in_goal=g) for n in (1, 2, 3) for g in (False, True)}
+PLANNERS = {key: d.make_planner() for key, d in DOMAINS.items()}
+
+
+@st.composite
+def scenes(draw):
+    """A blocks scene: random block positions, some stacked, the gripper maybe at a block; a tower goal."""
+    n = draw(st.integers(1, 3))
+    gripper_in_goal = draw(st.booleans())
+    rng = np.random.default_rng(draw(st.integers(0, 2**32 - 1)))
+    table = blocks.FETCH_TABLE_Z
+    pos = np.empty((n, 3))
+    clear = []  # blocks with nothing on top; blocks never overlap, as in the env (>= 0.1 m apart)
+    for i in range(n):
+        if clear and rng.random() < 0.4:
+            under = clear.pop(rng.integers(0, len(clear)))
+            pos[i] = pos[under] + blocks.BLOCK_HEIGHT
+        else:
+            while True:
+                pos[i] = [rng.uniform(1.1, 1.5), rng.uniform(0.5, 0.9), table]
+                if all(np.linalg.norm(pos[i, :2] - pos[j, :2]) >= 0.1 for j in range(i) if pos[j, 2] == table):
+                    break
+        clear.append(i)
+    gripper = rng.uniform([1.1, 0.5, 0.45], [1.5, 0.9, 0.7])
+    if rng.random() < 0.5:
+        gripper = pos[rng.integers(0, n)] + blocks.GRIP_OFFSET
+    order = rng.permutation(n)
+    base = np.array([rng.uniform(1.1, 1.5), rng.uniform(0.5, 0.9), table])
+    goal_pos = np.empty_like(pos)
+    for level, block in enumerate(order):
+        goal_pos[block] = base + level * blocks.BLOCK_HEIGHT
+    gripper_goal = base + np.array([0.15, 0.0, 0.2])
+    achieved = np.concatenate([gripper, pos.ravel()])
+    final = np.concatenate([gripper_goal if gripper_in_goal else gripper, goal_pos.ravel()])
+    return (n, gripper_in_goal), achieved, final
+
+
+@settings(max_examples=150, deadline=None)
+@given(scenes())
+def test_grounded_subgoal_makes_every_atom_of_the_plan_state_true(scene):
+    key, achieved, final = scene
+    domain, planner = DOMAINS[key], PLANNERS[key]
+    state = domain.abstraction.state(achieved, final)
+    goal = domain.abstraction.goal(final)
+    plan = planner.plan(state, goal)
+    assert plan is not None
+    for sub_state in plan.states[1:]:
+        subgoal = ground_subgoal(domain.layout, domain.by_atom, sub_state, achieved, final)
+        holds = domain.abstraction.state(subgoal, final)
+        bound = {a for a in sub_state if a in domain.by_atom}
+        assert bound <= holds, f"atoms {sorted(bound - holds)} of {sorted(sub_state)} do not hold in their subgoal"
+
+
+@settings(max_examples=50, deadline=None)
+@given(scenes())
+def test_slots_no_atom_sets_keep_their_current_value(scene):
+    key, achieved, final = scene
+    domain = DOMAINS[key]
+    subgoal = ground_subgoal(domain.layout, domain.by_atom, {"(gripper_at o1)"}, achieved, final)
+    np.testing.assert_array_equal(subgoal[3:], achieved[3:])
+    np.testing.assert_allclose(subgoal[:3], achieved[3:6] + blocks.GRIP_OFFSET)
+
+
+def test_dependent_targets_settle_in_any_order():
+    domain = DOMAINS[(2, True)]
+    achieved = np.array([1.0, 0.5, 0.6, 1.2, 0.7, 0.42, 1.3, 0.6, 0.42])
+    final = np.array([1.4, 0.9, 0.6, 1.3, 0.8, 0.42, 1.3, 0.8, 0.47])
+    atoms = {"(at_target o1)", "(on o2 o1)", "(gripper_at o2)"}
+    subgoal = ground_subgoal(domain.layout, domain.by_atom, atoms, achieved, final)
+    np.testing.assert_allclose(subgoal[3:6], [1.3, 0.8, blocks.FETCH_TABLE_Z])
+    np.testing.assert_allclose(subgoal[6:9], subgoal[3:6] + blocks.BLOCK_HEIGHT)
+    np.testing.assert_allclose(subgoal[0:3], subgoal[6:9] + blocks.GRIP_OFFSET)
+
+
+def test_conflicting_targets_raise_naming_the_predicates():
+    layout = SlotLayout([Slot("a", ("achieved_goal", 0), ("desired_goal", 0), 0.1)])
+    preds = {
+        "(left)": Predicate("(left)", "a", lambda s, g: np.zeros_like(s["a"]) - 1),
+        "(right)": Predicate("(right)", "a", lambda s, g: np.zeros_like(s["a"]) + 1),
+    }
+    with pytest.raises(GroundingError, match="still moving: \\['\\(left\\)', '\\(right\\)'\\]"):
+        ground_subgoal(layout, preds, {"(left)", "(right)"}, np.zeros(3), np.zeros(3))
+
+
+def test_cyclic_targets_raise():
+    layout = SlotLayout(
+        [Slot("a", ("achieved_goal", 0), ("desired_goal", 0), 0.1), Slot("b", ("achieved_goal", 3), ("desired_goal", 3), 0.1)]
+    )
+    preds = {
+        "(a_above_b)": Predicate("(a_above_b)", "a", lambda s, g: s["b"] + [0, 0, 1]),
+        "(b_above_a)": Predicate("(b_above_a)", "b", lambda s, g: s["a"] + [0, 0, 1]),
+    }
+    with pytest.raises(GroundingError, match="a_above_b.*b_above_a"):
+        ground_subgoal(layout, preds, set(preds), np.zeros(6), np.zeros(6))

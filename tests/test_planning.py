@@ -1,0 +1,145 @@
+from pathlib import Path
+
+import pytest
+
+from sb3_plan import PDDLError, PlanningDomain, Predicate, SearchLimitReached, Slot
+from sb3_plan.domains import blocks
+from sb3_plan.planning import CachedPlanner, PyperplanPlanner, StripsAction, StripsDomain
+
+
+def tower_goal(n):
+    objs = blocks.block_names(n)
+    return frozenset({"(at_target o1)", "(gripper_at_target)"} | {f"(on {objs[i]} {objs[i - 1]})" for i in range(1, n)})
+
+
+@pytest.mark.parametrize(
+    "n, expected",
+    [
+        (1, ["move_gripper_to_o1", "move_o1_to_target", "move_gripper_to_target"]),
+        (2, ["move_gripper_to_o1", "move_o1_to_target", "move_gripper_to_o2", "move_o2_on_o1", "move_gripper_to_target"]),
+        (
+            3,
+            # The paper's six subgoals, then the gripper to its target.
+            ["move_gripper_to_o1", "move_o1_to_target", "move_gripper_to_o2", "move_o2_on_o1",
+             "move_gripper_to_o3", "move_o3_on_o2", "move_gripper_to_target"],
+        ),
+    ],
+)
+def test_blocks_plans_match_the_paper(n, expected):
+    planner = blocks.domain(n_blocks=n).make_planner()
+    plan = planner.plan(frozenset(), tower_goal(n))
+    assert list(plan.actions) == expected
+    assert plan.states[-1] >= tower_goal(n)
+
+
+def test_plan_from_a_half_built_tower_continues_it():
+    planner = blocks.domain(n_blocks=3).make_planner()
+    state = frozenset({"(at_target o1)", "(on o2 o1)"})
+    plan = planner.plan(state, tower_goal(3))
+    assert plan.actions[:2] == ("move_gripper_to_o3", "move_o3_on_o2")
+    assert plan.next_state == state | {"(gripper_at o3)"}
+
+
+def test_placing_a_block_deletes_its_other_location():
+    planner = blocks.domain(n_blocks=2).make_planner()
+    plan = planner.plan(frozenset({"(at_target o2)", "(gripper_at o2)"}), frozenset({"(on o2 o1)"}))
+    assert plan.actions == ("move_o2_on_o1",)
+    assert "(at_target o2)" not in plan.states[1]
+
+
+def test_cache_hits_on_a_repeated_state_and_goal():
+    cached = CachedPlanner(blocks.domain(n_blocks=2).make_planner())
+    first = cached.plan(frozenset(), tower_goal(2))
+    second = cached.plan(frozenset(), tower_goal(2))
+    assert first is second
+    assert (cached.hits, cached.misses) == (1, 1)
+    cached.plan(frozenset({"(gripper_at o1)"}), tower_goal(2))
+    assert (cached.hits, cached.misses) == (1, 2)
+
+
+def test_negative_preconditions_compile_to_strips():
+    strips = StripsDomain(
+        "doors",
+        [
+            StripsAction("open", add=("(open d)",)),
+            StripsAction("close", delete=("(open d)",)),
+            StripsAction("pass_closed", neg_pre=("(open d)",), add=("(passed)",)),
+        ],
+    )
+    compiled = strips.compile()
+    assert "not (" not in compiled.pddl.split(":precondition")[3].split(":effect")[0]
+    planner = PyperplanPlanner(compiled.pddl, complements=compiled.complements)
+    assert planner.plan(frozenset(), frozenset({"(passed)"})).actions == ("pass_closed",)
+    assert planner.plan(frozenset({"(open d)"}), frozenset({"(passed)"})).actions == ("close", "pass_closed")
+    # The complement atom is the planner's business: it never shows in a plan's states.
+    plan = planner.plan(frozenset({"(open d)"}), frozenset({"(passed)"}))
+    assert all("(not_open d)" not in s for s in plan.states)
+
+
+def test_unsolvable_goal_gives_no_plan():
+    planner = PyperplanPlanner(StripsDomain("t", [StripsAction("a", add=("(p)",))], atoms=["(q)"]).compile().pddl)
+    assert planner.plan(frozenset(), frozenset({"(q)"})) is None
+
+
+def test_node_limit_stops_search():
+    planner = blocks.domain(n_blocks=3).make_planner(max_nodes=3)
+    with pytest.raises(SearchLimitReached, match="3 nodes"):
+        planner.plan(frozenset(), tower_goal(3))
+
+
+def test_greedy_ff_search_finds_a_valid_plan():
+    planner = blocks.domain(n_blocks=3).make_planner(search="gbfs_ff")
+    plan = planner.plan(frozenset(), tower_goal(3))
+    assert plan.states[-1] >= tower_goal(3)
+
+
+def test_unknown_search_is_rejected():
+    with pytest.raises(ValueError, match="'bfs' or 'gbfs_ff'"):
+        blocks.domain(n_blocks=1).make_planner(search="astar")
+
+
+SLOTS = [Slot("a", ("achieved_goal", 0), ("desired_goal", 0), 0.1)]
+PREDS = [Predicate("(q)", "a", lambda s, g: g["a"])]
+
+
+def test_pddl_syntax_error_names_the_file(tmp_path: Path):
+    path = tmp_path / "broken.pddl"
+    path.write_text("(define (domain t) (:requirements :strips) (:predicates (q)")
+    with pytest.raises(PDDLError, match="broken.pddl.*missing closing parenthesis"):
+        PlanningDomain.from_pddl_file(path, SLOTS, PREDS)
+
+
+def test_negative_precondition_in_a_file_is_explained(tmp_path: Path):
+    path = tmp_path / "neg.pddl"
+    path.write_text(
+        "(define (domain t) (:requirements :strips) (:predicates (p) (q))"
+        " (:action a :parameters () :precondition (and (not (p))) :effect (and (q))))"
+    )
+    with pytest.raises(PDDLError, match="neg.pddl.*StripsDomain"):
+        PlanningDomain.from_pddl_file(path, SLOTS, PREDS)
+
+
+def test_missing_file_is_reported(tmp_path: Path):
+    with pytest.raises(PDDLError, match="cannot read PDDL domain file"):
+        PlanningDomain.from_pddl_file(tmp_path / "nope.pddl", SLOTS, PREDS)
+
+
+def test_binding_an_atom_the_domain_lacks_is_reported(tmp_path: Path):
+    path = tmp_path / "ok.pddl"
+    path.write_text(
+        "(define (domain t) (:requirements :strips) (:predicates (p) (q))"
+        " (:action a :parameters () :precondition (and) :effect (and (p))))"
+    )
+    with pytest.raises(PDDLError, match="ok.pddl.*\\['\\(q\\)'\\].*declared atoms: \\['\\(p\\)'\\]"):
+        PlanningDomain.from_pddl_file(path, SLOTS, PREDS)
+
+
+def test_file_domain_with_parameters_plans(tmp_path: Path):
+    path = tmp_path / "move.pddl"
+    path.write_text(
+        "(define (domain move) (:requirements :strips) (:constants a)"
+        " (:predicates (at ?x))"
+        " (:action go :parameters (?x) :precondition (and) :effect (and (at ?x))))"
+    )
+    domain = PlanningDomain.from_pddl_file(path, SLOTS, [Predicate("(at a)", "a", lambda s, g: g["a"])])
+    assert domain.make_planner().plan(frozenset(), frozenset({"(at a)"})).actions == ("go a",)
