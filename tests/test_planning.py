@@ -130,8 +130,8 @@ def test_binding_an_atom_the_domain_lacks_is_reported(tmp_path: Path):
         "(define (domain t) (:requirements :strips) (:predicates (p) (q))"
         " (:action a :parameters () :precondition (and) :effect (and (p))))"
     )
-    with pytest.raises(PDDLError, match="ok.pddl.*\\['\\(q\\)'\\].*declared atoms: \\['\\(p\\)'\\]"):
-        PlanningDomain.from_pddl_file(path, SLOTS, PREDS)
+    with pytest.raises(PDDLError, match="ok.pddl.*\\['\\(r\\)'\\].*name/arity\\): \\['p/0', 'q/0'\\]"):
+        PlanningDomain.from_pddl_file(path, SLOTS, [Predicate("(r)", "a", lambda s, g: g["a"])])
 
 
 def test_file_domain_with_parameters_plans(tmp_path: Path):

@@ -15,6 +15,7 @@ from pyperplan.search import breadth_first_search, greedy_best_first_search
 from pyperplan.task import Task
 
 from sb3_plan.planning.base import PDDLError, Plan, SearchLimitReached, State
+from sb3_plan.planning.strips import atom_parts
 
 SearchName = Literal["bfs", "gbfs_ff"]
 
@@ -80,12 +81,14 @@ class PyperplanPlanner:
         self.max_nodes = max_nodes
         self.time_limit = time_limit
         self.complements = dict(complements or {})
-        self.task = self._parse_and_ground(domain_pddl, source)
+        self.task, domain = self._parse_and_ground(domain_pddl, source)
+        self.predicates = {p.name: len(p.signature) for p in domain.predicates.values()}
+        self.constants = frozenset(domain.constants)
         self.facts: frozenset[str] = self.task.facts
         self.nodes_expanded = 0
 
     @staticmethod
-    def _parse_and_ground(domain_pddl: str, source: str) -> Task:
+    def _parse_and_ground(domain_pddl: str, source: str):
         parser = Parser(None)
         parser.domInput = domain_pddl
         try:
@@ -98,15 +101,20 @@ class PyperplanPlanner:
                 f"pyperplan takes :strips only (no negative preconditions, forall or conditional effects); "
                 f"generate such a domain with sb3_plan.planning.StripsDomain, which compiles them away"
             ) from err
-        return _ground_without_statics(problem)
+        return _ground_without_statics(problem), domain
 
     def check_atoms(self, atoms) -> None:
-        """Raise :class:`PDDLError` naming every atom the domain does not declare."""
-        unknown = sorted(set(atoms) - self.facts)
+        """Raise :class:`PDDLError` naming every atom that is no grounding of a declared predicate."""
+        unknown = []
+        for atom in atoms:
+            name, args = atom_parts(atom)
+            if self.predicates.get(name) != len(args) or not set(args) <= self.constants:
+                unknown.append(atom)
         if unknown:
+            declared = sorted(f"{n}/{a}" for n, a in self.predicates.items())
             raise PDDLError(
-                f"{self.source}: the predicate table binds atoms that no action of the domain uses: {unknown}; "
-                f"declared atoms: {sorted(self.facts)}"
+                f"{self.source}: the predicate table binds atoms the domain does not declare: {sorted(unknown)}; "
+                f"declared predicates (name/arity): {declared}, constants: {sorted(self.constants)}"
             )
 
     def plan(self, state: State, goal: State) -> Plan | None:

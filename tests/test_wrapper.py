@@ -1,0 +1,180 @@
+import gymnasium as gym
+import numpy as np
+import pytest
+from conftest import make_pick_and_place
+from hypothesis import given, settings
+from hypothesis import strategies as st
+from hypothesis.extra.numpy import arrays
+from stable_baselines3.common.env_checker import check_env
+from stable_baselines3.common.vec_env import DummyVecEnv, SubprocVecEnv
+from stub_envs import PointGoalEnv, point_domain
+
+from sb3_plan import NoPlanError
+from sb3_plan.wrappers import PlannerSubgoalWrapper
+
+NUMERIC_INFO = (
+    "is_success", "plan_length", "plan_found", "subgoal_is_final_goal", "subgoals_reached",
+    "subgoal_switched", "episode_no_plan", "planner_time", "planner_cache_hits", "planner_cache_misses",
+)
+
+
+def test_spaces_are_declared_and_observations_fit(pick_and_place):
+    space = pick_and_place.observation_space
+    assert space["achieved_goal"].shape == space["desired_goal"].shape == (6,)
+    assert space["observation"] == pick_and_place.env.observation_space["observation"]
+    obs, info = pick_and_place.reset(seed=0)
+    assert space.contains(obs)
+    for _ in range(5):
+        obs, reward, *_ , info = pick_and_place.step(pick_and_place.action_space.sample())
+        assert space.contains(obs)
+    for key in NUMERIC_INFO:
+        assert isinstance(info[key], (int, float, bool, np.number)), key
+
+
+def test_passes_sb3_check_env(pick_and_place):
+    check_env(pick_and_place, warn=False)
+
+
+def test_first_subgoal_puts_the_gripper_at_the_block(pick_and_place):
+    obs, info = pick_and_place.reset(seed=3)
+    block = obs["achieved_goal"][3:]
+    np.testing.assert_allclose(obs["desired_goal"][:3], block + [0, 0, 0.02])
+    np.testing.assert_array_equal(obs["desired_goal"][3:], block)
+    assert info["plan_length"] == 2 and pick_and_place.next_action == "move_gripper_to_o1"
+
+
+def test_seeded_reset_is_reproducible():
+    a, b = make_pick_and_place(), make_pick_and_place()
+    actions = np.random.default_rng(0).uniform(-1, 1, (20, 4)).astype(np.float32)
+    for env in (a, b):
+        env.reset(seed=11)
+    oa, _ = a.reset(seed=5)
+    ob, _ = b.reset(seed=5)
+    for action in actions:
+        for key in oa:
+            np.testing.assert_array_equal(oa[key], ob[key])
+        oa, *_ = a.step(action)
+        ob, *_ = b.step(action)
+
+
+@settings(max_examples=60, deadline=None)
+@given(
+    arrays(np.float64, (8, 6), elements=st.floats(-0.1, 0.1)),
+    arrays(np.float64, (8, 6), elements=st.floats(-0.1, 0.1)),
+)
+def test_vectorised_reward_equals_per_sample_reward(achieved, desired):
+    env = _shared_env()
+    batch = env.compute_reward(achieved, desired, [{}] * 8)
+    assert batch.shape == (8,)
+    for i in range(8):
+        single = env.compute_reward(achieved[i], desired[i], {})
+        assert batch[i] == single
+        per_slot = np.linalg.norm((achieved[i] - desired[i]).reshape(2, 3), axis=1)
+        assert single == (0.0 if np.all(per_slot < 0.025) else -1.0)
+
+
+_ENV = []
+
+
+def _shared_env():
+    if not _ENV:
+        _ENV.append(make_pick_and_place())
+    return _ENV[0]
+
+
+def test_reward_and_success_follow_the_subgoal_and_the_final_goal():
+    wrapped, raw = make_pick_and_place(), gym.make("FetchPickAndPlace-v4")
+    wrapped.reset(seed=2)
+    raw.reset(seed=2)
+    for action in np.random.default_rng(2).uniform(-1, 1, (60, 4)).astype(np.float32):
+        obs, reward, terminated, truncated, info = wrapped.step(action)
+        _, _, _, _, raw_info = raw.step(action)
+        assert reward == wrapped.compute_reward(obs["achieved_goal"], obs["desired_goal"], info)
+        assert info["is_success"] == raw_info["is_success"]
+        if terminated or truncated:
+            break
+
+
+def test_subgoal_changes_only_when_the_abstract_state_changes(pick_and_place):
+    obs, _ = pick_and_place.reset(seed=4)
+    state = pick_and_place.abstract_state
+    for action in np.random.default_rng(4).uniform(-1, 1, (50, 4)).astype(np.float32):
+        previous = obs["desired_goal"]
+        obs, _, _, truncated, info = pick_and_place.step(action)
+        if pick_and_place.abstract_state == state:
+            np.testing.assert_array_equal(obs["desired_goal"], previous)
+            assert not info["subgoal_switched"]
+        state = pick_and_place.abstract_state
+        if truncated:
+            break
+
+
+def test_domain_by_name():
+    env = PlannerSubgoalWrapper(gym.make("FetchPickAndPlace-v4"), "blocks", domain_kwargs={"n_blocks": 1})
+    assert env.domain.layout.names == ("gripper", "o1")
+    with pytest.raises(KeyError, match="unknown domain 'tower'; known domains: \\['blocks'"):
+        PlannerSubgoalWrapper(gym.make("FetchPickAndPlace-v4"), "tower")
+    with pytest.raises(ValueError, match="only used when domain is given by name"):
+        PlannerSubgoalWrapper(gym.make("FetchPickAndPlace-v4"), env.domain, domain_kwargs={"n_blocks": 1})
+
+
+def test_env_without_a_dict_goal_observation_is_rejected():
+    with pytest.raises(TypeError, match="Dict with keys \\('observation', 'achieved_goal', 'desired_goal'\\)"):
+        PlannerSubgoalWrapper(gym.make("Pendulum-v1"), point_domain())
+
+
+def test_slot_beyond_the_env_goal_is_rejected():
+    from sb3_plan.domains import blocks
+
+    with pytest.raises(ValueError, match="slot 'o2'.*achieved_goal\\[3:6\\].*only 3 values"):
+        PlannerSubgoalWrapper(gym.make("FetchPickAndPlace-v4"), blocks.domain(n_blocks=2))
+
+
+def test_nan_observation_raises_naming_the_entry():
+    env = PlannerSubgoalWrapper(PointGoalEnv(nan_at_step=3), point_domain())
+    env.reset(seed=0)
+    env.step(env.action_space.sample())
+    env.step(env.action_space.sample())
+    with pytest.raises(ValueError, match="observation\\[\\[1\\]\\] is NaN or inf"):
+        env.step(env.action_space.sample())
+
+
+def test_no_plan_falls_back_to_the_final_goal_and_counts_it():
+    env = PlannerSubgoalWrapper(PointGoalEnv(), point_domain(reachable=False))
+    with pytest.warns(UserWarning, match="no plan from S=\\[\\] to G=\\['\\(at_goal\\)'\\]"):
+        obs, info = env.reset(seed=0)
+    np.testing.assert_array_equal(obs["desired_goal"], env.unwrapped.goal)
+    assert info["plan_found"] is False and info["subgoal_is_final_goal"] and info["episode_no_plan"] == 1
+    assert env.no_plan_count == 1
+
+
+def test_no_plan_can_raise():
+    env = PlannerSubgoalWrapper(PointGoalEnv(), point_domain(reachable=False), on_no_plan="raise")
+    with pytest.raises(NoPlanError, match="no plan from S=\\[\\] to G="):
+        env.reset(seed=0)
+
+
+def test_goal_already_holding_gives_the_final_goal_as_subgoal():
+    env = PlannerSubgoalWrapper(PointGoalEnv(), point_domain())
+    obs, info = env.reset(seed=0)
+    assert info["plan_length"] == 1 and not info["subgoal_is_final_goal"]
+    env.unwrapped.pos = env.unwrapped.goal.copy()
+    obs, reward, _, _, info = env.step(np.zeros(3, dtype=np.float32))
+    assert info["plan_length"] == 0 and info["subgoal_is_final_goal"] and info["plan_found"]
+    assert reward == 0.0 and info["subgoals_reached"] == 1
+
+
+@pytest.mark.parametrize("vec_cls", [DummyVecEnv, SubprocVecEnv])
+def test_runs_under_vec_envs(vec_cls):
+    vec = vec_cls([make_pick_and_place, make_pick_and_place])
+    try:
+        vec.seed(0)
+        obs = vec.reset()
+        assert obs["desired_goal"].shape == (2, 6)
+        for _ in range(3):
+            obs, rewards, dones, infos = vec.step(np.zeros((2, 4), dtype=np.float32))
+        rewards = vec.env_method("compute_reward", obs["achieved_goal"], obs["desired_goal"], infos, indices=[0])[0]
+        assert rewards.shape == (2,)
+        assert all("planner_cache_hits" in info for info in infos)
+    finally:
+        vec.close()
