@@ -7,6 +7,8 @@ from __future__ import annotations
 
 import numpy as np
 
+REACHED = 0.025
+"""The blocks domain's threshold: a block within it of its subgoal needs no moving."""
 CLOSED_WIDTH = 0.055
 """Finger opening (m) below which the fingers hold a 5 cm block."""
 
@@ -15,31 +17,42 @@ def fetch_blocks(obs: dict[str, np.ndarray]) -> np.ndarray:
     """Fetch + blocks: goal vector = gripper xyz, then each block's xyz.
 
     If the subgoal moves a block, that block is being carried: close the fingers, then follow the
-    subgoal's gripper slot. Otherwise approach the subgoal's gripper slot from above, fingers open
-    (or closed, when a block is already held where it should stay).
+    subgoal's gripper slot. If a block is held and the subgoal's gripper slot is elsewhere, open
+    the fingers first. Otherwise approach the subgoal's gripper slot from above, fingers open.
     """
     achieved, desired = obs["achieved_goal"], obs["desired_goal"]
     grip, grip_goal = achieved[:3], desired[:3]
     blocks = achieved[3:].reshape(-1, 3)
     block_goals = desired[3:].reshape(-1, 3)
-    width = float(obs["observation"][9] + obs["observation"][10])
-    moved = np.linalg.norm(block_goals - blocks, axis=1) > 0.01
+    fingers = 3 + 6 * len(blocks)  # observation layout: gripper, block positions, relative positions, fingers
+    width = float(obs["observation"][fingers] + obs["observation"][fingers + 1])
+    moved = np.linalg.norm(block_goals - blocks, axis=1) > REACHED  # the subgoal still wants it to move
     near = np.linalg.norm(blocks - grip, axis=1) < 0.03
     if moved.any():
         held = blocks[np.argmax(moved)]
         if width > CLOSED_WIDTH and np.linalg.norm(held - grip) < 0.06:
             return _action(held - grip, close=True)  # settle onto the block while the fingers close
-        return _action(_via_above(grip, grip_goal, lift=not near.any()), close=True)
+        others = blocks[~moved] if (~moved).any() else blocks[:0]
+        return _action(_via_above(grip, grip_goal, others), close=True)
     if near.any() and width < CLOSED_WIDTH:
-        return _action(grip_goal - grip, close=True)  # holding a block in place
-    return _action(_via_above(grip, grip_goal, lift=True), close=False)
+        held = blocks[np.argmax(near)]
+        if np.linalg.norm(grip_goal - held) < 0.05:
+            return _action(grip_goal - grip, close=True)  # the subgoal keeps the gripper at the held block
+        return _action(np.zeros(3), close=False)  # the gripper is to leave: release the block first
+    if near.any() and np.linalg.norm(grip_goal - blocks[np.argmax(near)]) >= 0.05:
+        return _action(np.array([0.0, 0.0, 0.05]), close=False)  # leaving a released block: straight up
+    return _action(_via_above(grip, grip_goal, blocks), close=False)
 
 
-def _via_above(grip: np.ndarray, target: np.ndarray, lift: bool) -> np.ndarray:
-    """Step toward target; far from it in xy, travel 5 cm above it so nothing is knocked."""
+def _via_above(grip: np.ndarray, target: np.ndarray, blocks: np.ndarray) -> np.ndarray:
+    """Step toward target; far from it in xy, first rise to a travel height that clears every
+    block not carried (7 cm above the highest one or the target), then travel at that height."""
     delta = target - grip
-    if lift and np.linalg.norm(delta[:2]) > 0.015:
-        delta[2] = max(target[2] + 0.05, grip[2]) - grip[2]
+    hover = max([target[2], *blocks[:, 2]]) + 0.07
+    if np.linalg.norm(delta[:2]) > 0.015:
+        if grip[2] < hover - 0.01:
+            return np.array([0.0, 0.0, hover - grip[2]])
+        delta[2] = hover - grip[2]
     return delta
 
 
@@ -47,4 +60,7 @@ def _action(delta: np.ndarray, close: bool) -> np.ndarray:
     return np.append(np.clip(delta * 12.0, -1.0, 1.0), -1.0 if close else 1.0).astype(np.float32)
 
 
-CONTROLLERS = {"FetchPickAndPlace-v4": fetch_blocks}
+CONTROLLERS = {
+    "FetchPickAndPlace-v4": fetch_blocks,
+    **{f"sb3_plan/FetchStack{n}-v0": fetch_blocks for n in (1, 2, 3)},
+}

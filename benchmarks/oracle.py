@@ -15,6 +15,7 @@ import gymnasium as gym
 import gymnasium_robotics
 import numpy as np
 
+import sb3_plan  # noqa: F401  (registers the sb3_plan/ envs)
 import sb3_plan.domains
 from sb3_plan.wrappers import PlannerSubgoalWrapper
 

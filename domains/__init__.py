@@ -8,6 +8,7 @@ from __future__ import annotations
 import importlib
 
 from sb3_plan.domain import PlanningDomain
+from sb3_plan.envs import PAIRED_DOMAINS
 
 DOMAINS = {"blocks": "sb3_plan.domains.blocks"}
 
@@ -21,6 +22,7 @@ def make(name: str, **kwargs) -> PlanningDomain:
 
 ENV_DOMAINS: dict[str, tuple[str, dict]] = {
     "FetchPickAndPlace-v4": ("blocks", {"n_blocks": 1}),
+    **PAIRED_DOMAINS,
 }
 """The domain each known env pairs with: ``env_id -> (domain name, kwargs)``."""
 

@@ -1,0 +1,27 @@
+"""The seed paper's task envs, registered under the ``sb3_plan/`` namespace on ``import sb3_plan``.
+
+``PAIRED_DOMAINS`` says which planning domain (by name, with its keyword arguments) each env
+pairs with; the envs themselves know nothing of planning.
+"""
+
+from __future__ import annotations
+
+from gymnasium.envs.registration import register, registry
+
+PAIRED_DOMAINS: dict[str, tuple[str, dict]] = {}
+
+
+def _register(env_id: str, entry_point: str, max_episode_steps: int, kwargs: dict, domain: tuple[str, dict]) -> None:
+    if env_id not in registry:
+        register(id=env_id, entry_point=entry_point, max_episode_steps=max_episode_steps, kwargs=kwargs)
+    PAIRED_DOMAINS[env_id] = domain
+
+
+for _n in (1, 2, 3):
+    _register(
+        f"sb3_plan/FetchStack{_n}-v0",
+        "sb3_plan.envs.fetch_stack:FetchStackEnv",
+        max_episode_steps=50 * _n,
+        kwargs={"n_blocks": _n},
+        domain=("blocks", {"n_blocks": _n, "gripper_in_goal": True}),
+    )
