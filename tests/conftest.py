@@ -1,11 +1,14 @@
+import os
 import warnings
 
-import gymnasium as gym
-import gymnasium_robotics
-import pytest
+os.environ.setdefault("MUJOCO_GL", "egl")  # headless rendering
 
-from sb3_plan.domains import blocks
-from sb3_plan.wrappers import PlannerSubgoalWrapper
+import gymnasium as gym  # noqa: E402
+import gymnasium_robotics  # noqa: E402
+import pytest  # noqa: E402
+
+from sb3_plan.domains import blocks  # noqa: E402
+from sb3_plan.wrappers import PlannerSubgoalWrapper  # noqa: E402
 
 warnings.filterwarnings("ignore", message=".*Adroit.*")
 gym.register_envs(gymnasium_robotics)

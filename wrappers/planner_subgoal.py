@@ -145,6 +145,13 @@ class PlannerSubgoalWrapper(gym.Wrapper):
             self._subgoal = self._final_goal.copy()
             self.final_goal_subgoals += 1
         self._subgoal_counted = False
+        self._show_subgoal()
+
+    def _show_subgoal(self) -> None:
+        """Let an env that draws subgoal markers (``set_subgoal_marker``) draw this one."""
+        marker = getattr(self.env.unwrapped, "set_subgoal_marker", None)
+        if marker is not None:
+            marker({name: self._subgoal[self.layout.index(name)] for name in self.layout.names})
 
     def _plan(self, state: frozenset[str], goal: frozenset[str]) -> Plan | None:
         start = time.perf_counter()
@@ -171,7 +178,7 @@ class PlannerSubgoalWrapper(gym.Wrapper):
 
     def compute_reward(self, achieved_goal: np.ndarray, desired_goal: np.ndarray, info: Any = None) -> np.ndarray:
         """Sparse reward, vectorised: 0 where every slot is within its threshold, else -1."""
-        return -(~self.layout.reached(achieved_goal, desired_goal)).astype(np.float32)
+        return -(~self.layout.reached(achieved_goal, desired_goal)).astype(np.float32)[()]  # scalar for one goal
 
     @property
     def subgoal(self) -> np.ndarray:

@@ -1,6 +1,6 @@
 """FetchStack: the Fetch arm stacks 1-3 blocks of 5 cm into a tower at a random place.
 
-Goal vector (k = 3 + 3n): gripper xyz, then each block's xyz. Observation (4 + 3 + 15n values),
+Goal vector (k = 3 + 3n): gripper xyz, then each block's xyz. Observation (10 + 15n values),
 laid out like FetchPickAndPlace's: gripper position (0:3), each block's position (3:3+3n), each
 block's position relative to the gripper, the two finger joints, each block's rotation (Euler),
 linear and angular velocity (block velocities relative to the gripper), the gripper's velocity,
@@ -22,6 +22,7 @@ from sb3_plan.envs.fetch_assets import COLOURS, marker_sites, model_file
 BLOCK_SIZE = 0.05
 THRESHOLD = 0.025
 MIN_SEPARATION = 0.1
+HIDDEN = np.array([0.0, 0.0, -1.0])  # below the floor
 
 
 def block_xml(n_blocks: int) -> str:
@@ -59,7 +60,7 @@ class FetchStackEnv(MujocoFetchEnv, EzPickle):
             "robot0:slide2": 0.0,
             **{f"object{i}:joint": [1.25, 0.53 + 0.1 * i, 0.4, 1.0, 0.0, 0.0, 0.0] for i in range(n_blocks)},
         }
-        self._subgoal_marker: np.ndarray | None = None
+        self._subgoal_marker: dict[str, np.ndarray] | None = None
         MujocoFetchEnv.__init__(
             self,
             model_path=model_file(body, f"fetch_stack{n_blocks}"),
@@ -81,9 +82,8 @@ class FetchStackEnv(MujocoFetchEnv, EzPickle):
     # Goal-env interface ------------------------------------------------------------------------
 
     def compute_reward(self, achieved_goal, goal, info):
-        reached = self._reached(achieved_goal, goal)
         if self.reward_type == "sparse":
-            return -(~reached).astype(np.float32)
+            return -(~self._reached(achieved_goal, goal)).astype(np.float64)[()]  # a float for one goal
         return -np.linalg.norm(np.asarray(achieved_goal) - np.asarray(goal), axis=-1)
 
     def _is_success(self, achieved_goal, desired_goal):
@@ -93,9 +93,9 @@ class FetchStackEnv(MujocoFetchEnv, EzPickle):
         diff = (np.asarray(achieved_goal) - np.asarray(goal)).reshape(*np.shape(goal)[:-1], -1, 3)
         return np.all(np.linalg.norm(diff, axis=-1) < THRESHOLD, axis=-1)
 
-    def set_subgoal_marker(self, subgoal: np.ndarray | None) -> None:
-        """Show ``subgoal`` (a goal vector) as translucent markers in renders; None hides them."""
-        self._subgoal_marker = None if subgoal is None else np.asarray(subgoal, dtype=np.float64).copy()
+    def set_subgoal_marker(self, subgoal: dict[str, np.ndarray] | None) -> None:
+        """Show a subgoal, ``{slot name: xyz}``, as translucent markers in renders; None hides them."""
+        self._subgoal_marker = None if subgoal is None else {k: np.asarray(v, dtype=np.float64) for k, v in subgoal.items()}
 
     # Simulation --------------------------------------------------------------------------------
 
@@ -172,9 +172,9 @@ class FetchStackEnv(MujocoFetchEnv, EzPickle):
 
     def _render_callback(self):
         offset = (self.data.site_xpos - self.model.site_pos).copy()
-        for prefix, vector in (("goal", self.goal), ("subgoal", self._subgoal_marker)):
-            for i, name in enumerate(self.slot_names):
+        goal = {name: self.goal[3 * i : 3 * i + 3] for i, name in enumerate(self.slot_names)}
+        for prefix, where in (("goal", goal), ("subgoal", self._subgoal_marker or {})):
+            for name in self.slot_names:
                 site = self._mujoco.mj_name2id(self.model, self._mujoco.mjtObj.mjOBJ_SITE, f"{prefix}:{name}")
-                pos = np.array([0.0, 0.0, -1.0]) if vector is None else vector[3 * i : 3 * i + 3]
-                self.model.site_pos[site] = pos - offset[site]
+                self.model.site_pos[site] = where.get(name, HIDDEN) - offset[site]
         self._mujoco.mj_forward(self.model, self.data)
