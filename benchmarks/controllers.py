@@ -60,7 +60,14 @@ def _action(delta: np.ndarray, close: bool) -> np.ndarray:
     return np.append(np.clip(delta * 12.0, -1.0, 1.0), -1.0 if close else 1.0).astype(np.float32)
 
 
+def point_mass(obs: dict[str, np.ndarray]) -> np.ndarray:
+    """Point mass on a plane: a PD step toward the subgoal's xy (observation = x, y, vx, vy)."""
+    position, velocity = obs["observation"][:2], obs["observation"][2:4]
+    return np.clip(4.0 * (obs["desired_goal"][:2] - position) - 1.0 * velocity, -1.0, 1.0).astype(np.float32)
+
+
 CONTROLLERS = {
+    "sb3_plan/PointFourRooms-v0": point_mass,
     "FetchPickAndPlace-v4": fetch_blocks,
     **{f"sb3_plan/FetchStack{n}-v0": fetch_blocks for n in (1, 2, 3)},
 }

@@ -39,7 +39,8 @@ def run(env_id: str, episodes: int, seed: int) -> dict:
                 actions.append(env.next_action)
         successes.append(float(info["is_success"]))
         reached.append(info["subgoals_reached"])
-        sequences[" -> ".join(a or "<final goal>" for a in actions)] += 1
+        names = [a or "<final goal>" for a in actions]
+        sequences[" -> ".join(names[:12]) + (f" -> ... ({len(names) - 12} more)" if len(names) > 12 else "")] += 1
     return {
         "env": env_id,
         "episodes": episodes,

@@ -10,7 +10,7 @@ import importlib
 from sb3_plan.domain import PlanningDomain
 from sb3_plan.envs import PAIRED_DOMAINS
 
-DOMAINS = {"blocks": "sb3_plan.domains.blocks"}
+DOMAINS = {"blocks": "sb3_plan.domains.blocks", "four_rooms": "sb3_plan.domains.four_rooms"}
 
 
 def make(name: str, **kwargs) -> PlanningDomain:

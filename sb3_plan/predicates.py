@@ -13,10 +13,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from sb3_plan.slots import SLOT_DIM, SlotLayout, SlotView
+from sb3_plan.slots import SlotLayout, SlotView
 
 TargetFn = Callable[[SlotView, SlotView], np.ndarray]
-"""``target(subgoal, final_goal) -> (B, 3)``: where the predicate wants its slot to be."""
+"""``target(subgoal, final_goal) -> (B, slot dim)``: where the predicate wants its slot to be."""
 
 RegionFn = Callable[[SlotView, SlotView], np.ndarray]
 """``holds(achieved, final_goal) -> (B,) bool``."""
@@ -82,9 +82,10 @@ def validate_predicates(layout: SlotLayout, predicates: list[AnyPredicate]) -> N
                 target = p.target_of(layout, probe, probe)
             except KeyError as err:
                 raise ValueError(f"predicate {p.atom!r}: its target reads an unknown slot: {err}") from err
-            if target.shape != (2, SLOT_DIM):
+            dim = layout.slot(p.slot).dim
+            if target.shape != (2, dim):
                 raise ValueError(
-                    f"predicate {p.atom!r}: target must return shape (B, {SLOT_DIM}) for a (B, k) batch; "
+                    f"predicate {p.atom!r}: target must return shape (B, {dim}) for a (B, k) batch; "
                     f"got {target.shape} for B=2"
                 )
         else:

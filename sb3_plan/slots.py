@@ -1,6 +1,7 @@
-"""Named 3-d slots: the goal vector the planner reasons about.
+"""Named slots: the goal vector the planner reasons about.
 
-A slot is one xyz chunk of the wrapper's goal vector (the gripper, a block, the rake tip, a torso).
+A slot is one chunk of the wrapper's goal vector (the gripper, a block, the rake tip, a torso),
+xyz by default, xy for a point mass on a plane.
 Each slot says where its current value is read from in the env's observation dict and, when the
 env's own goal constrains it, where its final-goal value is read from.
 """
@@ -19,22 +20,24 @@ OBS_KEYS = ("observation", "achieved_goal", "desired_goal")
 
 @dataclass(frozen=True)
 class Slot:
-    """One named xyz chunk of the goal vector.
+    """One named chunk of the goal vector (3 values unless ``dim`` says otherwise).
 
     Args:
         name: unique name, used by predicates (``"gripper"``, ``"o1"``).
-        read_from: ``(key, start)``: the slot's current value is ``obs[key][start:start + 3]``.
+        read_from: ``(key, start)``: the slot's current value is ``obs[key][start:start + dim]``.
         goal_from: ``(key, start)`` of the slot's final-goal value, normally in
             ``desired_goal``; ``None`` when the env's goal leaves the slot free (the gripper in
             FetchPickAndPlace). Predicates on a free slot are never goal atoms, and no predicate
             should read a free slot's final goal (it is only the slot's current value).
         threshold: reach tolerance of the sparse reward for this slot (Euclidean, metres).
+        dim: number of values (3: xyz; 2: xy).
     """
 
     name: str
     read_from: tuple[str, int]
     goal_from: tuple[str, int] | None
     threshold: float
+    dim: int = SLOT_DIM
 
     def __post_init__(self) -> None:
         for what, where in (("read_from", self.read_from), ("goal_from", self.goal_from)):
@@ -48,6 +51,8 @@ class Slot:
                 )
             if not isinstance(start, (int, np.integer)) or start < 0:
                 raise ValueError(f"slot {self.name!r}: {what} start must be an int >= 0, got {start!r}")
+        if not (isinstance(self.dim, (int, np.integer)) and self.dim >= 1):
+            raise ValueError(f"slot {self.name!r}: dim must be an int >= 1, got {self.dim!r}")
         if not self.threshold > 0:
             raise ValueError(f"slot {self.name!r}: threshold must be > 0, got {self.threshold!r}")
 
@@ -55,7 +60,7 @@ class Slot:
 class SlotLayout:
     """The ordered slots of a domain and the vector operations on them.
 
-    Goal vectors have shape ``(..., 3 * n_slots)``; slot ``i`` occupies ``[3i, 3i + 3)``.
+    Goal vectors have shape ``(..., k)`` with k the sum of the slots' dims, slots in order.
     """
 
     def __init__(self, slots: Sequence[Slot]):
@@ -70,17 +75,25 @@ class SlotLayout:
         self._index = {n: i for i, n in enumerate(names)}
         self.thresholds = np.array([s.threshold for s in slots], dtype=np.float64)
         self.constrained = np.array([s.goal_from is not None for s in slots])
+        self.offsets = np.cumsum([0] + [s.dim for s in slots])
+        self._slices = {s.name: slice(int(a), int(a) + s.dim) for s, a in zip(slots, self.offsets)}
 
     @property
     def dim(self) -> int:
-        return SLOT_DIM * len(self.slots)
+        return int(self.offsets[-1])
+
+    def slot(self, name: str) -> Slot:
+        return self.slots[self._index_of(name)]
 
     def index(self, name: str) -> slice:
         """The slice of slot ``name`` in a goal vector."""
+        self._index_of(name)
+        return self._slices[name]
+
+    def _index_of(self, name: str) -> int:
         if name not in self._index:
             raise KeyError(f"unknown slot {name!r}; the layout has slots {list(self.names)}")
-        i = self._index[name]
-        return slice(SLOT_DIM * i, SLOT_DIM * i + SLOT_DIM)
+        return self._index[name]
 
     def validate_against(self, observation_space: spaces.Dict) -> None:
         """Raise if a slot reads past the end of (or from a missing key of) the env's space."""
@@ -92,34 +105,34 @@ class SlotLayout:
                 if key not in observation_space.spaces:
                     raise ValueError(f"slot {slot.name!r}: the env's observation has no key {key!r}")
                 size = int(np.prod(observation_space[key].shape))
-                if start + SLOT_DIM > size:
+                if start + slot.dim > size:
                     raise ValueError(
-                        f"slot {slot.name!r}: {what}={where} needs {key}[{start}:{start + SLOT_DIM}] "
+                        f"slot {slot.name!r}: {what}={where} needs {key}[{start}:{start + slot.dim}] "
                         f"but {key} has only {size} values; fix the slot's start index"
                     )
 
     def read(self, obs: Mapping[str, np.ndarray]) -> np.ndarray:
         """The achieved slot vector of one env observation."""
         return np.concatenate(
-            [np.asarray(obs[k], dtype=np.float64).ravel()[s : s + SLOT_DIM] for k, s in (sl.read_from for sl in self.slots)]
+            [np.asarray(obs[sl.read_from[0]], dtype=np.float64).ravel()[sl.read_from[1] : sl.read_from[1] + sl.dim]
+             for sl in self.slots]
         )
 
     def final_goal(self, obs: Mapping[str, np.ndarray], achieved: np.ndarray) -> np.ndarray:
         """The final-goal slot vector; free slots take their achieved value (they need not move)."""
         parts = []
-        for i, slot in enumerate(self.slots):
+        for slot in self.slots:
             if slot.goal_from is None:
-                parts.append(achieved[SLOT_DIM * i : SLOT_DIM * i + SLOT_DIM])
+                parts.append(achieved[self._slices[slot.name]])
             else:
                 key, start = slot.goal_from
-                parts.append(np.asarray(obs[key], dtype=np.float64).ravel()[start : start + SLOT_DIM])
+                parts.append(np.asarray(obs[key], dtype=np.float64).ravel()[start : start + slot.dim])
         return np.concatenate(parts)
 
     def slot_distances(self, a: np.ndarray, b: np.ndarray) -> np.ndarray:
         """Euclidean distance per slot, shape ``(..., n_slots)``."""
-        a, b = np.asarray(a, dtype=np.float64), np.asarray(b, dtype=np.float64)
-        diff = (a - b).reshape(*a.shape[:-1], len(self.slots), SLOT_DIM)
-        return np.sqrt((diff * diff).sum(axis=-1))
+        diff = np.asarray(a, dtype=np.float64) - np.asarray(b, dtype=np.float64)
+        return np.sqrt(np.add.reduceat(diff * diff, self.offsets[:-1], axis=-1))
 
     def reached(self, achieved: np.ndarray, desired: np.ndarray) -> np.ndarray:
         """True where every slot is within its threshold (the paper's max-of-chunks test)."""

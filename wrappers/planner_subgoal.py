@@ -36,10 +36,13 @@ class PlannerSubgoalWrapper(gym.Wrapper):
     :meth:`compute_reward` on the returned ``achieved_goal`` / ``desired_goal`` (0 when every slot
     is within its threshold, else -1), so HER relabelling and SB3's ``check_env`` agree with it.
 
-    When the subgoal is recomputed: at ``reset``, and after every ``step`` whose abstract state S
-    (or goal atoms G) differs from those of the last grounding. Then the (cached) planner is asked
-    for a plan from S to G and the state after the plan's first action is grounded from the current
-    achieved goal (Algorithm 1). Between two such changes the subgoal stays fixed. With no plan
+    When the subgoal is recomputed: at ``reset``, and after a ``step`` whose abstract state S
+    differs from the S of the last plan, provided that (``replan="monitor"``, the default) the
+    plan's first action is over: its effects G_sub hold, its continuous subgoal is reached, or an
+    atom it should keep (true then and in G_sub) was lost; or the env's goal changed; or the
+    subgoal is the final goal. ``replan="on_change"`` recomputes on every change of S. Then the
+    (cached) planner is asked for a plan from S to G and G_sub is grounded from the current
+    achieved goal (Algorithm 1). Between two recomputations the subgoal stays fixed. With no plan
     (unsolvable, search limit) or an empty one (G already holds) the subgoal is the final goal;
     ``info`` counts these cases.
 
@@ -57,6 +60,8 @@ class PlannerSubgoalWrapper(gym.Wrapper):
             :class:`~sb3_plan.planning.PyperplanPlanner`).
         on_no_plan: ``"final_goal"`` (fall back to the final goal and count it; warns once) or
             ``"raise"`` (:class:`~sb3_plan.NoPlanError`).
+        replan: ``"monitor"`` or ``"on_change"``, see above. Under "on_change", walking away
+            from a precondition (leaving a room's centre for its door) re-plans back to it.
     """
 
     def __init__(
@@ -68,6 +73,7 @@ class PlannerSubgoalWrapper(gym.Wrapper):
         max_nodes: int = 100_000,
         time_limit: float | None = None,
         on_no_plan: Literal["final_goal", "raise"] = "final_goal",
+        replan: Literal["monitor", "on_change"] = "monitor",
     ):
         super().__init__(env)
         _check_goal_env(env)
@@ -84,6 +90,9 @@ class PlannerSubgoalWrapper(gym.Wrapper):
         self.layout.validate_against(env.observation_space)
         self.planner = CachedPlanner(domain.make_planner(search, max_nodes, time_limit))
         self.on_no_plan = on_no_plan
+        if replan not in ("monitor", "on_change"):
+            raise ValueError(f"replan must be 'monitor' or 'on_change', got {replan!r}")
+        self.replan = replan
         goal_box = spaces.Box(-np.inf, np.inf, shape=(self.layout.dim,), dtype=np.float64)
         self.observation_space = spaces.Dict(
             {"observation": env.observation_space["observation"], "achieved_goal": goal_box, "desired_goal": goal_box}
@@ -113,7 +122,7 @@ class PlannerSubgoalWrapper(gym.Wrapper):
             self._subgoal_counted = True
         state = self._abstract(obs, achieved)
         switched = False
-        if state != self._state or self._goal_changed(obs):
+        if self._should_replan(state, reached, obs):
             previous = self._subgoal
             self._replan(obs, achieved, state)
             switched = not np.array_equal(previous, self._subgoal)
@@ -122,6 +131,16 @@ class PlannerSubgoalWrapper(gym.Wrapper):
         new_obs = self._observation(obs, achieved)
         reward = 0.0 if reached else -1.0  # == compute_reward(achieved, desired_goal)
         return new_obs, reward, terminated, truncated, self._info(info, achieved, switched)
+
+    def _should_replan(self, state: frozenset[str], reached: bool, obs: dict) -> bool:
+        if state == self._state and not self._goal_changed(obs):
+            return False
+        if self.replan == "on_change" or not self._pursuing_plan:
+            return True
+        # "monitor": the first action is under way until its effects hold, its continuous subgoal is
+        # reached, or an atom it needs to keep (true at planning time and in G_sub) is lost. Atoms
+        # the action consumes (the room centre one walks away from) may vanish meanwhile.
+        return reached or self._sub_state <= state or not self._kept <= state or self._goal_changed(obs)
 
     def _abstract(self, obs: dict, achieved: np.ndarray) -> frozenset[str]:
         self._final_goal = self.layout.final_goal(obs, achieved)
@@ -137,6 +156,8 @@ class PlannerSubgoalWrapper(gym.Wrapper):
         self.plan_length = len(plan) if plan is not None else -1
         self._pursuing_plan = plan is not None and len(plan) > 0
         self.next_action = plan.actions[0] if self._pursuing_plan else None
+        self._sub_state = plan.next_state if self._pursuing_plan else frozenset()
+        self._kept = state & self._sub_state
         if self._pursuing_plan:
             self._subgoal = ground_subgoal(
                 self.layout, self.domain.by_atom, plan.next_state, achieved, self._final_goal

@@ -25,3 +25,11 @@ for _n in (1, 2, 3):
         kwargs={"n_blocks": _n},
         domain=("blocks", {"n_blocks": _n, "gripper_in_goal": True}),
     )
+
+_register(
+    "sb3_plan/PointFourRooms-v0",
+    "sb3_plan.envs.point_four_rooms:PointFourRoomsEnv",
+    max_episode_steps=700,
+    kwargs={},
+    domain=("four_rooms", {"layout": "point", "dim": 2, "threshold": 0.45}),
+)
