@@ -1,0 +1,84 @@
+import gymnasium as gym
+import numpy as np
+import pytest
+from stable_baselines3.common.env_checker import check_env
+
+import sb3_plan  # noqa: F401
+from sb3_plan.domains import four_rooms
+from sb3_plan.envs.four_rooms_layout import POINT_LAYOUT
+from sb3_plan.grounding import ground_subgoal
+from sb3_plan.wrappers import PlannerSubgoalWrapper
+
+ENV_ID = "sb3_plan/PointFourRooms-v0"
+DOMAIN = four_rooms.domain()
+PLANNER = DOMAIN.make_planner()
+
+
+def plan_between(start_xy, goal_xy):
+    state = DOMAIN.abstraction.state(np.asarray(start_xy, float), np.asarray(goal_xy, float))
+    goal = DOMAIN.abstraction.goal(np.asarray(goal_xy, float))
+    return PLANNER.plan(state, goal)
+
+
+def test_neighbouring_room_goes_room_centre_door_room_centre_target():
+    plan = plan_between([-3.5, -1.5], [-2.0, 2.5])  # 00 -> 01
+    assert plan.actions == (
+        "move_to_room_center_00",
+        "move_to_door_0001_from_00",
+        "move_to_room_center_01_from_door_0001",
+        "move_to_target_in_room_01",
+    )
+
+
+def test_opposite_room_passes_two_doors():
+    plan = plan_between([-3.5, -1.5], [3.0, 3.0])  # 00 -> 11
+    doors = [a for a in plan.actions if a.startswith("move_to_door")]
+    assert len(plan) == 6 and len(doors) == 2
+    assert plan.actions[-1] == "move_to_target_in_room_11"
+
+
+def test_at_a_door_the_plan_enters_the_next_room_instead_of_going_back():
+    plan = plan_between(POINT_LAYOUT.door("0001") + [0.0, -0.1], [-2.0, 2.5])
+    assert plan.actions[0] == "move_to_room_center_01_from_door_0001"
+
+
+def test_goal_atoms_are_the_target_and_its_room():
+    assert DOMAIN.abstraction.goal(np.array([3.0, -3.5])) == {"(at_target)", "(in_room r10)", "(target_in_room r10)"}
+
+
+def test_plan_states_ground_to_the_door_and_room_centres():
+    start, goal = np.array([-3.5, -1.5]), np.array([3.0, 3.0])
+    plan = plan_between(start, goal)
+    for state in plan.states[1:]:
+        subgoal = ground_subgoal(DOMAIN.layout, DOMAIN.by_atom, state, start, goal)
+        places = [a for a in state if a.startswith(("(at_door", "(at_room_center", "(at_target"))]
+        assert len(places) == 1
+        assert places[0] in DOMAIN.abstraction.state(subgoal, goal)
+
+
+def test_goal_room_differs_from_start_room_and_seeding_reproduces():
+    env = gym.make(ENV_ID)
+    for seed in range(20):
+        obs, _ = env.reset(seed=seed)
+        assert POINT_LAYOUT.room_of(obs["achieved_goal"]) != POINT_LAYOUT.room_of(obs["desired_goal"])
+    a, _ = env.reset(seed=3)
+    b, _ = gym.make(ENV_ID).reset(seed=3)
+    np.testing.assert_array_equal(a["desired_goal"], b["desired_goal"])
+    np.testing.assert_array_equal(a["observation"], b["observation"])
+
+
+def test_check_env_raw_and_wrapped():
+    check_env(gym.make(ENV_ID).unwrapped, warn=False)
+    check_env(PlannerSubgoalWrapper(gym.make(ENV_ID), "four_rooms"), warn=False)
+
+
+def test_two_dimensional_slot_shapes():
+    env = PlannerSubgoalWrapper(gym.make(ENV_ID), "four_rooms")
+    obs, info = env.reset(seed=0)
+    assert obs["desired_goal"].shape == (2,) and env.observation_space["desired_goal"].shape == (2,)
+    assert info["plan_length"] >= 3
+
+
+def test_xyz_domain_needs_a_torso_height():
+    with pytest.raises(ValueError, match="torso_z"):
+        four_rooms.domain(dim=3)
