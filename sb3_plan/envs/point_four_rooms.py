@@ -8,6 +8,7 @@ episode runs its full length (no termination at the goal).
 from __future__ import annotations
 
 import gymnasium as gym
+import mujoco
 import numpy as np
 from gymnasium_robotics.envs.maze.point_maze import PointMazeEnv
 
@@ -53,6 +54,20 @@ class PointFourRoomsEnv(PointMazeEnv):
         obs, _, terminated, truncated, info = super().step(action)
         info["is_success"] = float(info.pop("success"))
         return obs, float(self.compute_reward(obs["achieved_goal"], self.goal, info)), terminated, truncated, info
+
+    def set_subgoal_marker(self, subgoal: dict[str, np.ndarray] | None) -> None:
+        """Show a subgoal, ``{"torso": xy}``, as a translucent sphere in renders; None hides it."""
+        self._subgoal_marker = None if subgoal is None or "torso" not in subgoal else np.asarray(subgoal["torso"])
+
+    def render(self):
+        marker = getattr(self, "_subgoal_marker", None)
+        if marker is not None and self.render_mode is not None:
+            viewer = self.point_env.mujoco_renderer._get_viewer(self.render_mode)
+            viewer.add_marker(
+                pos=np.append(marker[:2], 0.2), size=np.full(3, 0.2), rgba=np.array([1.0, 0.6, 0.0, 0.6]),
+                type=mujoco.mjtGeom.mjGEOM_SPHERE, label="",
+            )
+        return super().render()
 
     def compute_reward(self, achieved_goal, desired_goal, info):
         distance = np.linalg.norm(np.asarray(achieved_goal) - np.asarray(desired_goal), axis=-1)
