@@ -1,5 +1,6 @@
 """Gymnasium wrappers of sb3-plan."""
 
+from sb3_plan.wrappers.observation_noise import ObservationNoiseWrapper
 from sb3_plan.wrappers.planner_subgoal import PlannerSubgoalWrapper
 
-__all__ = ["PlannerSubgoalWrapper"]
+__all__ = ["ObservationNoiseWrapper", "PlannerSubgoalWrapper"]

@@ -1,0 +1,91 @@
+"""SB3 callbacks that log what the planner and the subgoals do, beside SB3's own statistics.
+
+They read the ``info`` that :class:`~sb3_plan.wrappers.PlannerSubgoalWrapper` writes, so they
+work under any VecEnv and with rl-zoo3 (``callback: sb3_plan.callbacks.SubgoalMetricsCallback``).
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+from stable_baselines3.common.callbacks import BaseCallback, EvalCallback
+
+
+class _EpisodeStats:
+    """Per-env accumulators of one episode's subgoal statistics, and the finished episodes."""
+
+    def __init__(self) -> None:
+        self.finished: list[dict[str, float]] = []
+        self._running: dict[int, dict[str, float]] = {}
+
+    def add(self, env_index: int, info: dict[str, Any], done: bool) -> None:
+        if "subgoals_reached" not in info:
+            return
+        ep = self._running.setdefault(env_index, {"steps": 0, "planner_time": 0.0, "plan_length": 0.0})
+        ep["steps"] += 1
+        ep["planner_time"] += float(info["planner_time"])
+        ep["plan_length"] += max(float(info["plan_length"]), 0.0)
+        ep["hits"], ep["misses"] = float(info["planner_cache_hits"]), float(info["planner_cache_misses"])
+        if done:
+            self.finished.append(
+                {
+                    "success": float(info["is_success"]),
+                    "subgoals_reached": float(info["subgoals_reached"]),
+                    "plan_length": ep["plan_length"] / ep["steps"],
+                    "planner_time_per_step": ep["planner_time"] / ep["steps"],
+                    "no_plan": float(info["episode_no_plan"] > 0),
+                    "cache_hit_rate": ep["hits"] / max(ep["hits"] + ep["misses"], 1.0),
+                }
+            )
+            del self._running[env_index]
+
+    def record(self, logger, prefix: str) -> None:
+        if not self.finished:
+            return
+        mean = {k: float(np.mean([e[k] for e in self.finished])) for k in self.finished[0]}
+        logger.record(f"{prefix}/success_rate", mean["success"])
+        logger.record(f"{prefix}/subgoals_reached", mean["subgoals_reached"])
+        logger.record(f"{prefix}/plan_length", mean["plan_length"])
+        logger.record(f"{prefix}/cache_hit_rate", mean["cache_hit_rate"])
+        logger.record(f"{prefix}/planner_time_per_step", mean["planner_time_per_step"])
+        logger.record(f"{prefix}/episodes_without_plan", mean["no_plan"])
+        logger.record(f"{prefix}/episodes", len(self.finished))
+        self.finished.clear()
+
+
+class SubgoalMetricsCallback(BaseCallback):
+    """Log, per rollout, the final-goal success rate, mean subgoals reached per episode, plan length,
+    plan-cache hit rate, planner time per step and the share of episodes without a plan, under
+    ``subgoals/`` in SB3's logger (stdout, CSV, TensorBoard)."""
+
+    def __init__(self, verbose: int = 0):
+        super().__init__(verbose)
+        self._stats = _EpisodeStats()
+
+    def _on_step(self) -> bool:
+        for i, (info, done) in enumerate(zip(self.locals["infos"], self.locals["dones"])):
+            self._stats.add(i, info, bool(done))
+        return True
+
+    def _on_rollout_end(self) -> None:
+        self._stats.record(self.logger, "subgoals")
+
+
+class SubgoalEvalCallback(EvalCallback):
+    """SB3's EvalCallback, also logging the evaluation episodes' subgoal statistics under ``eval_subgoals/``."""
+
+    def __init__(self, *args, **kwargs):
+        super().__init__(*args, **kwargs)
+        self._eval_stats = _EpisodeStats()
+
+    def _log_success_callback(self, locals_: dict[str, Any], globals_: dict[str, Any]) -> None:
+        super()._log_success_callback(locals_, globals_)
+        self._eval_stats.add(locals_["i"], locals_["info"], bool(locals_["done"]))
+
+    def _on_step(self) -> bool:
+        keep_going = super()._on_step()
+        if self._eval_stats.finished:  # EvalCallback has dumped its own numbers: dump ours at the same step
+            self._eval_stats.record(self.logger, "eval_subgoals")
+            self.logger.dump(self.num_timesteps)
+        return keep_going

@@ -1,0 +1,92 @@
+import numpy as np
+import pytest
+from conftest import make_pick_and_place
+from stable_baselines3 import DDPG, HerReplayBuffer
+from stable_baselines3.common.logger import configure
+from stub_envs import PointGoalEnv, point_domain
+
+from sb3_plan.callbacks import SubgoalEvalCallback, SubgoalMetricsCallback
+from sb3_plan.wrappers import ObservationNoiseWrapper, PlannerSubgoalWrapper
+
+
+class KnownSignal(PointGoalEnv):
+    """Observation dimension 0 cycles 0, 1, ..., 99 (IQR 49.5); dimension 1 is constant (IQR 0)."""
+
+    def _obs(self):
+        value = float(getattr(self, "t", 0) % 100)
+        pos = np.array([value, 7.0, 0.0])
+        return {"observation": pos, "achieved_goal": pos.copy(), "desired_goal": np.zeros(3)}
+
+
+def test_noise_std_is_kappa_times_the_interquartile_range():
+    env = ObservationNoiseWrapper(KnownSignal(), kappa=0.1, seed=0)
+    env.reset(seed=0)
+    assert np.all(env.noise_std["observation"] == 0)  # before the first refresh
+    for _ in range(99):
+        env.step(np.zeros(3, dtype=np.float32))
+    std = env.noise_std["observation"]
+    np.testing.assert_allclose(std, [0.1 * 49.5, 0.0, 0.0])
+    samples = []
+    for _ in range(400):
+        obs, *_ = env.step(np.zeros(3, dtype=np.float32))
+        samples.append(obs["observation"][1] - 7.0)
+    assert np.all(np.array(samples) == 0.0)  # zero spread, zero noise
+
+
+def test_noise_has_the_right_spread_on_a_wide_signal():
+    env = ObservationNoiseWrapper(KnownSignal(), kappa=0.02, seed=1)
+    env.reset(seed=1)
+    noise = []
+    for t in range(1, 3000):
+        obs, *_ = env.step(np.zeros(3, dtype=np.float32))
+        if t > 200:
+            noise.append(obs["observation"][0] - (t % 100))
+    assert abs(np.std(noise) - 0.02 * 49.5) < 0.1 * 0.02 * 49.5
+    assert abs(np.mean(noise)) < 0.1
+
+
+def test_kappa_zero_is_the_identity():
+    plain, noisy = PointGoalEnv(), ObservationNoiseWrapper(PointGoalEnv(), kappa=0.0)
+    a, _ = plain.reset(seed=4)
+    b, _ = noisy.reset(seed=4)
+    for _ in range(30):
+        for key in a:
+            np.testing.assert_array_equal(a[key], b[key])
+        action = np.full(3, 0.3, dtype=np.float32)
+        a, *_ = plain.step(action)
+        b, *_ = noisy.step(action)
+
+
+def test_success_is_judged_on_the_noise_free_state():
+    env = PlannerSubgoalWrapper(ObservationNoiseWrapper(PointGoalEnv(), kappa=0.5, refresh=1, seed=0), point_domain())
+    env.reset(seed=0)
+    inner = env.unwrapped
+    inner.pos = inner.goal.copy()
+    obs, _, _, _, info = env.step(np.zeros(3, dtype=np.float32))
+    assert info["is_success"] == 1.0
+    assert not np.allclose(obs["achieved_goal"], inner.goal)  # what the agent sees is noisy
+
+
+def test_bad_noise_arguments():
+    with pytest.raises(ValueError, match="kappa must be >= 0"):
+        ObservationNoiseWrapper(PointGoalEnv(), kappa=-0.1)
+    with pytest.raises(ValueError, match="keys \\['pixels'\\]"):
+        ObservationNoiseWrapper(PointGoalEnv(), kappa=0.1, keys=("pixels",))
+
+
+def test_metrics_callbacks_log_subgoal_statistics(tmp_path):
+    env = make_pick_and_place()
+    model = DDPG("MultiInputPolicy", env, replay_buffer_class=HerReplayBuffer, learning_starts=200,
+                 train_freq=(1, "episode"), gradient_steps=1, seed=0)
+    model.set_logger(configure(str(tmp_path), ["csv"]))
+    evaluation = SubgoalEvalCallback(make_pick_and_place(), eval_freq=150, n_eval_episodes=2, verbose=0)
+    model.learn(300, callback=[SubgoalMetricsCallback(), evaluation])
+    import csv
+
+    rows = list(csv.DictReader(open(tmp_path / "progress.csv")))
+    train = [r for r in rows if r.get("subgoals/subgoals_reached")]
+    assert train, "no training row logged subgoal statistics"
+    assert 0.0 <= float(train[-1]["subgoals/cache_hit_rate"]) <= 1.0
+    assert float(train[-1]["subgoals/plan_length"]) > 0
+    evals = [r for r in rows if r.get("eval_subgoals/episodes")]
+    assert evals and float(evals[-1]["eval_subgoals/episodes"]) == 2
