@@ -40,10 +40,12 @@ class _EpisodeStats:
             )
             del self._running[env_index]
 
-    def record(self, logger, prefix: str) -> None:
+    def record(self, logger, prefix: str, timesteps: int = 0, csv_path: str | None = None) -> None:
         if not self.finished:
             return
         mean = {k: float(np.mean([e[k] for e in self.finished])) for k in self.finished[0]}
+        if csv_path is not None:
+            _append_csv(csv_path, {"timesteps": timesteps, "episodes": len(self.finished), **mean})
         logger.record(f"{prefix}/success_rate", mean["success"])
         logger.record(f"{prefix}/subgoals_reached", mean["subgoals_reached"])
         logger.record(f"{prefix}/plan_length", mean["plan_length"])
@@ -54,13 +56,27 @@ class _EpisodeStats:
         self.finished.clear()
 
 
+def _append_csv(path: str, row: dict[str, float]) -> None:
+    import csv
+    import os
+
+    new = not os.path.exists(path)
+    with open(path, "a", newline="") as f:
+        writer = csv.DictWriter(f, fieldnames=list(row))
+        if new:
+            writer.writeheader()
+        writer.writerow(row)
+
+
 class SubgoalMetricsCallback(BaseCallback):
     """Log, per rollout, the final-goal success rate, mean subgoals reached per episode, plan length,
     plan-cache hit rate, planner time per step and the share of episodes without a plan, under
-    ``subgoals/`` in SB3's logger (stdout, CSV, TensorBoard)."""
+    ``subgoals/`` in SB3's logger (stdout, CSV, TensorBoard), and, with ``log_path``, as rows of a
+    CSV file of their own (rl-zoo3 configures no CSV logger)."""
 
-    def __init__(self, verbose: int = 0):
+    def __init__(self, log_path: str | None = None, verbose: int = 0):
         super().__init__(verbose)
+        self.log_path = log_path
         self._stats = _EpisodeStats()
 
     def _on_step(self) -> bool:
@@ -69,7 +85,7 @@ class SubgoalMetricsCallback(BaseCallback):
         return True
 
     def _on_rollout_end(self) -> None:
-        self._stats.record(self.logger, "subgoals")
+        self._stats.record(self.logger, "subgoals", self.num_timesteps, self.log_path)
 
 
 class SubgoalEvalCallback(EvalCallback):
