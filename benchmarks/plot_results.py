@@ -1,0 +1,152 @@
+"""Collect the grid's small logs into docs/results/logs/ and draw the paper-style figures from them.
+
+    python benchmarks/plot_results.py --runs runs/grid      # collect, then plot
+    python benchmarks/plot_results.py                       # plot from the committed logs alone
+
+Per task: evaluation success over env steps, median and 25-75 % band over seeds, one line per
+(variant, kappa). FetchStack3: mean subgoals reached per training episode (the paper's Fig. 4).
+Also writes docs/results/summary.json, the numbers behind docs/results.md's table.
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import json
+import shutil
+from collections import defaultdict
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+LOGS = Path("docs/results/logs")
+KEEP = ("done.json", "config.yml", "subgoals.csv", "evaluations.npz")
+
+
+def collect(runs: Path) -> None:
+    for done in runs.glob("*/*/*/*/done.json"):
+        trial = done.parent
+        target = LOGS / trial.relative_to(runs)
+        target.mkdir(parents=True, exist_ok=True)
+        for name in KEEP:
+            for found in trial.rglob(name):
+                shutil.copy(found, target / name)
+
+
+def load_trials() -> list[dict]:
+    trials = []
+    for done in sorted(LOGS.glob("*/*/*/*/done.json")):
+        meta = json.loads(done.read_text())
+        evals = done.parent / "evaluations.npz"
+        if evals.exists():
+            data = np.load(evals)
+            meta["eval_steps"] = data["timesteps"].tolist()
+            meta["eval_success"] = data["successes"].mean(axis=1).tolist() if "successes" in data else []
+        subgoals = done.parent / "subgoals.csv"
+        if subgoals.exists():
+            rows = list(csv.DictReader(subgoals.open()))
+            meta["train_steps"] = [int(r["timesteps"]) for r in rows]
+            meta["train_subgoals"] = [float(r["subgoals_reached"]) for r in rows]
+        trials.append(meta)
+    return trials
+
+
+def label(trial: dict) -> str:
+    return f"{trial['variant']}, kappa={trial['kappa']:g}"
+
+
+def band(curves: list[tuple[list, list]]):
+    """Median and quartiles of curves sampled at (possibly) different steps, on the shortest grid."""
+    n = min(len(s) for s, _ in curves)
+    steps = np.asarray(curves[0][0][:n])
+    values = np.array([v[:n] for _, v in curves])
+    return steps, np.median(values, 0), np.percentile(values, 25, 0), np.percentile(values, 75, 0)
+
+
+def plot_success(task: str, trials: list[dict], out: Path) -> Path:
+    groups = defaultdict(list)
+    for t in trials:
+        if t.get("eval_success"):
+            groups[label(t)].append((t["eval_steps"], t["eval_success"]))
+    fig, ax = plt.subplots(figsize=(6, 3.6))
+    for name, curves in sorted(groups.items()):
+        steps, med, lo, hi = band(curves)
+        ax.plot(steps, med, label=f"{name} ({len(curves)} seed{'s' if len(curves) > 1 else ''})")
+        ax.fill_between(steps, lo, hi, alpha=0.2)
+    ax.set(title=task, xlabel="env steps", ylabel="evaluation success", ylim=(-0.02, 1.02))
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=7)
+    path = out / f"success_{task.replace('/', '_')}.png"
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+    return path
+
+
+def plot_subgoals(task: str, trials: list[dict], out: Path, minimum: int | None) -> Path | None:
+    curves = [t for t in trials if t.get("train_subgoals")]
+    if not curves:
+        return None
+    fig, ax = plt.subplots(figsize=(6, 3.6))
+    for t in curves:
+        window = 20
+        values = np.convolve(t["train_subgoals"], np.ones(window) / window, mode="valid")
+        ax.plot(t["train_steps"][window - 1 :], values, label=f"{label(t)}, seed {t['seed']}")
+    if minimum:
+        ax.axhline(minimum, color="k", ls="--", lw=0.8, label=f"subgoals of a full solution ({minimum})")
+    ax.set(title=f"{task}: subgoals reached per training episode (mean of 20)", xlabel="env steps",
+           ylabel="subgoals reached")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=7)
+    path = out / f"subgoals_{task.replace('/', '_')}.png"
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+    return path
+
+
+def summarise(trials: list[dict]) -> list[dict]:
+    groups = defaultdict(list)
+    for t in trials:
+        groups[(t["task"], t["algo"], t["variant"], t["kappa"])].append(t)
+    rows = []
+    for (task, algo, variant, kappa), ts in sorted(groups.items()):
+        finals = [t["eval_success"][-1] for t in ts if t.get("eval_success")]
+        best = [max(t["eval_success"]) for t in ts if t.get("eval_success")]
+        rows.append({
+            "task": task, "algo": algo, "variant": variant, "kappa": kappa, "seeds": len(ts),
+            "env_steps": ts[0]["steps"], "wall_s_per_seed": float(np.mean([t["wall_s"] for t in ts])),
+            "final_success_median": float(np.median(finals)) if finals else None,
+            "final_success_iqr": [float(np.percentile(finals, 25)), float(np.percentile(finals, 75))] if finals else None,
+            "best_eval_success_median": float(np.median(best)) if best else None,
+        })
+    return rows
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--runs", type=Path, default=None, help="a run_grid.py output folder to collect first")
+    parser.add_argument("--out", type=Path, default=Path("docs/results"))
+    args = parser.parse_args()
+    if args.runs is not None:
+        collect(args.runs)
+    trials = load_trials()
+    by_task = defaultdict(list)
+    for t in trials:
+        by_task[t["task"]].append(t)
+    for task, ts in sorted(by_task.items()):
+        print(plot_success(task, ts, args.out))
+        if task == "sb3_plan/FetchStack3-v0":
+            print(plot_subgoals(task, ts, args.out, minimum=7))
+    summary = summarise(trials)
+    (args.out / "summary.json").write_text(json.dumps(summary, indent=2))
+    for row in summary:
+        print(json.dumps(row))
+
+
+if __name__ == "__main__":
+    main()
