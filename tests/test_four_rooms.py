@@ -82,3 +82,41 @@ def test_two_dimensional_slot_shapes():
 def test_xyz_domain_needs_a_torso_height():
     with pytest.raises(ValueError, match="torso_z"):
         four_rooms.domain(dim=3)
+
+
+ANT_ID = "sb3_plan/AntFourRooms-v0"
+
+
+@pytest.mark.parametrize("seed", [0, 1, 2])
+def test_ant_teleported_along_its_subgoals_goes_room_door_room_target(seed):
+    env = PlannerSubgoalWrapper(gym.make(ANT_ID), "four_rooms", domain_kwargs={"layout": "ant", "dim": 3, "torso_z": 0.55, "threshold": 0.4})
+    obs, info = env.reset(seed=seed)
+    ant = env.unwrapped.ant_env
+    actions = [env.next_action]
+    for _ in range(12):
+        qpos, qvel = ant.data.qpos.copy(), np.zeros_like(ant.data.qvel)
+        qpos[:3] = env.subgoal  # set the torso on its subgoal
+        ant.set_state(qpos, qvel)
+        obs, _, _, _, info = env.step(np.zeros(8, dtype=np.float32))
+        if env.next_action is None:
+            break
+        actions.append(env.next_action)
+    assert info["is_success"] == 1.0
+    if "from" not in actions[0]:  # unless the ant starts at its room's centre, it goes there first
+        assert actions[0].startswith("move_to_room_center_")
+        actions = actions[1:]
+    assert actions[-1].startswith("move_to_target_in_room_")
+    middle = actions[:-1]
+    assert len(middle) in (2, 4), actions  # one or two doors, each followed by the next room's centre
+    for door, centre in zip(middle[::2], middle[1::2]):
+        assert door.startswith("move_to_door_") and centre.startswith("move_to_room_center_") and "from_door" in centre
+
+
+def test_ant_check_env_and_goal_layout():
+    env = gym.make(ANT_ID)
+    check_env(env.unwrapped, warn=False)
+    obs, _ = env.reset(seed=0)
+    assert obs["achieved_goal"].shape == (3,) and obs["desired_goal"][2] == pytest.approx(0.55)
+    from sb3_plan.envs.four_rooms_layout import ANT_LAYOUT
+
+    assert ANT_LAYOUT.room_of(obs["achieved_goal"]) != ANT_LAYOUT.room_of(obs["desired_goal"])

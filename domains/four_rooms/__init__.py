@@ -19,12 +19,12 @@ from __future__ import annotations
 import numpy as np
 
 from sb3_plan.domain import PlanningDomain
-from sb3_plan.envs.four_rooms_layout import DOORS, POINT_LAYOUT, ROOMS, FourRoomsLayout
+from sb3_plan.envs.four_rooms_layout import ANT_LAYOUT, DOORS, POINT_LAYOUT, ROOMS, FourRoomsLayout
 from sb3_plan.planning import StripsAction, StripsDomain
 from sb3_plan.predicates import Predicate, RegionPredicate
 from sb3_plan.slots import Slot
 
-LAYOUTS = {"point": POINT_LAYOUT}
+LAYOUTS = {"point": POINT_LAYOUT, "ant": ANT_LAYOUT}
 
 
 def strips_domain() -> StripsDomain:
@@ -78,7 +78,7 @@ def domain(
     """The four-rooms domain bound to an env whose goal is the torso position.
 
     Args:
-        layout: the room geometry, by name (``"point"``) or as a :class:`FourRoomsLayout`.
+        layout: the room geometry, by name (``"point"``, ``"ant"``) or as a :class:`FourRoomsLayout`.
         dim: 2 when the goal is the torso's xy, 3 when it is xyz (then ``torso_z`` is the height
             the door and room-centre subgoals ask for).
         threshold: reach tolerance (m) of every place atom and of the reward.

@@ -33,3 +33,11 @@ _register(
     kwargs={},
     domain=("four_rooms", {"layout": "point", "dim": 2, "threshold": 0.45}),
 )
+
+_register(
+    "sb3_plan/AntFourRooms-v0",
+    "sb3_plan.envs.ant_four_rooms:AntFourRoomsEnv",
+    max_episode_steps=700,
+    kwargs={},
+    domain=("four_rooms", {"layout": "ant", "dim": 3, "threshold": 0.4, "torso_z": 0.55}),
+)

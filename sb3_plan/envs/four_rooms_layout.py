@@ -54,9 +54,9 @@ class FourRoomsLayout:
         return [d for d, rooms in DOORS.items() if room in rooms]
 
 
-def point_maze_map() -> list[list[int]]:
-    """A gymnasium-robotics maze map (1 = wall) of the four rooms for the point mass: 1 m cells,
-    a 9 x 9 m interior, 1 m doorways 3 m from the centre."""
+def four_rooms_map() -> list[list[int]]:
+    """A gymnasium-robotics maze map (1 = wall) of the four rooms: 11 x 11 cells, a 9 x 9 cell
+    interior, cross walls on the middle row and column, one-cell doorways 3 cells from the centre."""
     n = 11
     grid = [[1] * n] + [[1] + [0] * (n - 2) + [1] for _ in range(n - 2)] + [[1] * n]
     for i in range(1, n - 1):
@@ -68,3 +68,6 @@ def point_maze_map() -> list[list[int]]:
 
 
 POINT_LAYOUT = FourRoomsLayout(half_size=4.5, door_offset=3.0)
+"""The point mass's maze: 1 m cells."""
+ANT_LAYOUT = FourRoomsLayout(half_size=9.0, door_offset=6.0)
+"""The ant's maze: 2 m cells, an 18 x 18 m interior, 2 m doorways 6 m from the centre."""

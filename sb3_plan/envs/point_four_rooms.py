@@ -12,43 +12,27 @@ import mujoco
 import numpy as np
 from gymnasium_robotics.envs.maze.point_maze import PointMazeEnv
 
-from sb3_plan.envs.four_rooms_layout import POINT_LAYOUT, ROOMS, point_maze_map
+from sb3_plan.envs.four_rooms_goals import FourRoomsCells
+from sb3_plan.envs.four_rooms_layout import POINT_LAYOUT, four_rooms_map
 
 SUCCESS_DISTANCE = 0.45
 
 
-class PointFourRoomsEnv(PointMazeEnv):
+class PointFourRoomsEnv(FourRoomsCells, PointMazeEnv):
     """The point mass in four rooms; start and goal rooms differ in every episode."""
 
     layout = POINT_LAYOUT
 
     def __init__(self, render_mode: str | None = None, **kwargs):
-        self.maze_map = point_maze_map()
+        self.maze_map = four_rooms_map()
         super().__init__(maze_map=self.maze_map, render_mode=render_mode, continuing_task=True, **kwargs)
-        self._cells = {room: [] for room in ROOMS}
-        for r, row in enumerate(self.maze_map):
-            for c, wall in enumerate(row):
-                xy = self.maze.cell_rowcol_to_xy(np.array([r, c]))
-                room = str(self.layout.room_of(xy))
-                interior = abs(xy[0]) > 0.5 and abs(xy[1]) > 0.5  # not a doorway cell
-                if not wall and interior:
-                    self._cells[room].append(np.array([r, c]))
+        self._index_room_cells()
 
     def reset(self, *, seed: int | None = None, options: dict | None = None):
         gym.Env.reset(self, seed=seed)  # seeds np_random before the rooms are drawn
-        start, goal = self.np_random.choice(len(ROOMS), size=2, replace=False)
-        cells = {
-            "reset_cell": self._pick(ROOMS[start]),
-            "goal_cell": self._pick(ROOMS[goal]),
-            **(options or {}),
-        }
-        obs, info = super().reset(seed=seed, options=cells)
+        obs, info = super().reset(seed=seed, options=self._draw_cells(options))
         info["is_success"] = float(info.pop("success"))
         return obs, info
-
-    def _pick(self, room: str) -> np.ndarray:
-        cells = self._cells[room]
-        return cells[self.np_random.integers(len(cells))]
 
     def step(self, action):
         obs, _, terminated, truncated, info = super().step(action)
