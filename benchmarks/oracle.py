@@ -1,6 +1,6 @@
 """Run a scripted controller through PlannerSubgoalWrapper; print success and subgoals as JSON.
 
-    python benchmarks/oracle.py --env FetchPickAndPlace-v4 --episodes 50
+    python benchmarks/oracle.py --env FetchPickAndPlace-v4 --episodes 50 [--replan on_change]
 """
 
 from __future__ import annotations
@@ -23,9 +23,9 @@ sys.path.insert(0, str(Path(__file__).parent))
 from controllers import CONTROLLERS  # noqa: E402
 
 
-def run(env_id: str, episodes: int, seed: int) -> dict:
+def run(env_id: str, episodes: int, seed: int, replan: str = "monitor") -> dict:
     gym.register_envs(gymnasium_robotics)
-    env = PlannerSubgoalWrapper(gym.make(env_id), sb3_plan.domains.for_env(env_id))
+    env = PlannerSubgoalWrapper(gym.make(env_id), sb3_plan.domains.for_env(env_id), replan=replan)
     controller = CONTROLLERS[env_id]
     successes, reached, sequences = [], [], collections.Counter()
     for episode in range(episodes):
@@ -45,6 +45,7 @@ def run(env_id: str, episodes: int, seed: int) -> dict:
         "env": env_id,
         "episodes": episodes,
         "seed": seed,
+        "replan": replan,
         "success_rate": float(np.mean(successes)),
         "mean_subgoals_reached": float(np.mean(reached)),
         "min_subgoals_reached": int(np.min(reached)),
@@ -58,8 +59,9 @@ def main() -> None:
     parser.add_argument("--env", required=True, choices=sorted(CONTROLLERS))
     parser.add_argument("--episodes", type=int, default=50)
     parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--replan", default="monitor", choices=["monitor", "on_change"])
     args = parser.parse_args()
-    print(json.dumps(run(args.env, args.episodes, args.seed), indent=2))
+    print(json.dumps(run(args.env, args.episodes, args.seed, args.replan), indent=2))
 
 
 if __name__ == "__main__":
