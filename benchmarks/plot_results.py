@@ -27,19 +27,19 @@ LOGS = Path("docs/results/logs")
 KEEP = ("done.json", "config.yml", "subgoals.csv", "evaluations.npz")
 
 
-def collect(runs: Path) -> None:
+def collect(runs: Path, logs: Path = LOGS) -> None:
     for done in runs.glob("*/*/*/*/done.json"):
         trial = done.parent
-        target = LOGS / trial.relative_to(runs)
+        target = logs / trial.relative_to(runs)
         target.mkdir(parents=True, exist_ok=True)
         for name in KEEP:
             for found in trial.rglob(name):
                 shutil.copy(found, target / name)
 
 
-def load_trials() -> list[dict]:
+def load_trials(logs: Path = LOGS) -> list[dict]:
     trials = []
-    for done in sorted(LOGS.glob("*/*/*/*/done.json")):
+    for done in sorted(logs.glob("*/*/*/*/done.json")):
         meta = json.loads(done.read_text())
         evals = done.parent / "evaluations.npz"
         if evals.exists():
@@ -131,10 +131,11 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--runs", type=Path, default=None, help="a run_grid.py output folder to collect first")
     parser.add_argument("--out", type=Path, default=Path("docs/results"))
+    parser.add_argument("--logs", type=Path, default=LOGS, help="where the collected logs live")
     args = parser.parse_args()
     if args.runs is not None:
-        collect(args.runs)
-    trials = load_trials()
+        collect(args.runs, args.logs)
+    trials = load_trials(args.logs)
     by_task = defaultdict(list)
     for t in trials:
         by_task[t["task"]].append(t)
