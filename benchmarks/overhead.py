@@ -2,7 +2,8 @@
 
     python benchmarks/overhead.py --env FetchPickAndPlace-v4 --steps 3000
 
-Prints JSON. Both envs replay the same seeded action sequence; times are medians per step.
+Prints JSON. Both envs replay the same seeded action sequence, in interleaved chunks of 250
+steps; times are medians per step, the first chunk left out as warm-up.
 """
 
 from __future__ import annotations
@@ -19,16 +20,21 @@ import sb3_plan.domains
 from sb3_plan.wrappers import PlannerSubgoalWrapper
 
 
-def step_times(env: gym.Env, actions: np.ndarray, seed: int) -> np.ndarray:
-    env.reset(seed=seed)
-    times = np.empty(len(actions))
-    for i, action in enumerate(actions):
-        start = time.perf_counter()
-        _, _, terminated, truncated, _ = env.step(action)
-        times[i] = time.perf_counter() - start
-        if terminated or truncated:
-            env.reset(seed=seed + i)
-    return times
+class Stepper:
+    """Steps one env through a fixed action sequence, chunk by chunk, timing each step."""
+
+    def __init__(self, env: gym.Env, actions: np.ndarray, seed: int):
+        self.env, self.actions, self.seed, self.i, self.times = env, actions, seed, 0, []
+        env.reset(seed=seed)
+
+    def run(self, n: int) -> None:
+        for action in self.actions[self.i : self.i + n]:
+            start = time.perf_counter()
+            _, _, terminated, truncated, _ = self.env.step(action)
+            self.times.append(time.perf_counter() - start)
+            if terminated or truncated:
+                self.env.reset(seed=self.seed + self.i)
+            self.i += 1
 
 
 def planning_times(env_id: str, repeats: int) -> dict:
@@ -61,10 +67,11 @@ def main() -> None:
     wrapped = PlannerSubgoalWrapper(gym.make(args.env), sb3_plan.domains.for_env(args.env))
     raw.action_space.seed(args.seed)
     actions = np.array([raw.action_space.sample() for _ in range(args.steps)])
-    step_times(raw, actions[:200], args.seed)  # warm-up
-    step_times(wrapped, actions[:200], args.seed)
-    raw_t = np.median(step_times(raw, actions, args.seed))
-    wrapped_t = np.median(step_times(wrapped, actions, args.seed))
+    raw_run, wrapped_run = Stepper(raw, actions, args.seed), Stepper(wrapped, actions, args.seed)
+    while raw_run.i < len(actions):  # interleaved chunks, so machine load hits both alike
+        raw_run.run(250)
+        wrapped_run.run(250)
+    raw_t, wrapped_t = np.median(raw_run.times[250:]), np.median(wrapped_run.times[250:])
     result = {
         "env": args.env,
         "steps": args.steps,
