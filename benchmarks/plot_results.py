@@ -78,13 +78,7 @@ def plot_success(task: str, trials: list[dict], out: Path) -> Path:
         ax.plot(steps, med, label=f"{name} ({len(curves)} seed{'s' if len(curves) > 1 else ''})")
         ax.fill_between(steps, lo, hi, alpha=0.2)
     ax.set(title=task, xlabel="env steps", ylabel="evaluation success", ylim=(-0.02, 1.02))
-    ax.grid(alpha=0.3)
-    ax.legend(fontsize=7)
-    path = out / f"success_{task.replace('/', '_')}.png"
-    fig.tight_layout()
-    fig.savefig(path, dpi=120)
-    plt.close(fig)
-    return path
+    return _save(fig, ax, out / f"success_{task.replace('/', '_')}.png")
 
 
 def plot_subgoals(task: str, trials: list[dict], out: Path, minimum: int | None) -> Path | None:
@@ -100,9 +94,12 @@ def plot_subgoals(task: str, trials: list[dict], out: Path, minimum: int | None)
         ax.axhline(minimum, color="k", ls="--", lw=0.8, label=f"subgoals of a full solution ({minimum})")
     ax.set(title=f"{task}: subgoals reached per training episode (mean of 20)", xlabel="env steps",
            ylabel="subgoals reached")
+    return _save(fig, ax, out / f"subgoals_{task.replace('/', '_')}.png")
+
+
+def _save(fig, ax, path: Path) -> Path:
     ax.grid(alpha=0.3)
     ax.legend(fontsize=7)
-    path = out / f"subgoals_{task.replace('/', '_')}.png"
     fig.tight_layout()
     fig.savefig(path, dpi=120)
     plt.close(fig)

@@ -91,7 +91,7 @@ def main() -> None:
 
     import ray
 
-    ray.init(address=args.address, include_dashboard=False, log_to_driver=False,
+    ray.init(address=args.address or "local", include_dashboard=False, log_to_driver=False,
              runtime_env=None if args.address is None else {"working_dir": str(ROOT)})
     remote = ray.remote(num_cpus=args.cpus_per_trial)(run_trial)
     grid = list(itertools.product(args.tasks, args.variants, args.kappas, args.seeds))
