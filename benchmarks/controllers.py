@@ -56,8 +56,58 @@ def _via_above(grip: np.ndarray, target: np.ndarray, blocks: np.ndarray) -> np.n
     return delta
 
 
-def _action(delta: np.ndarray, close: bool) -> np.ndarray:
-    return np.append(np.clip(delta * 12.0, -1.0, 1.0), -1.0 if close else 1.0).astype(np.float32)
+def _action(delta: np.ndarray, close: bool, gain: float = 12.0) -> np.ndarray:
+    return np.append(np.clip(delta * gain, -1.0, 1.0), -1.0 if close else 1.0).astype(np.float32)
+
+
+HANDLE_WIDTH = 0.032
+RAKE_GRASP = np.array([-0.45, 0.0, 0.0])
+"""The rake's grasp point relative to its tip (FetchToolUse's geometry, read off the subgoal too)."""
+
+
+RAKE_CONTACT = np.array([0.046, 0.075, 0.0])
+"""Rake tip relative to a block it drags: behind it, the block under one half of the head."""
+
+
+def fetch_rake(obs: dict[str, np.ndarray]) -> np.ndarray:
+    """Fetch + rake: goal vector = gripper, rake tip, block.
+
+    Not holding the rake: go to the subgoal's gripper slot (the grasp point) from above and close.
+    Holding it: bring the head into contact behind the block (beside the block's row while
+    passing it, then sideways), and once the subgoal moves the block, follow the subgoal's
+    gripper slot, pulling.
+    """
+    achieved, desired = obs["achieved_goal"], obs["desired_goal"]
+    grip, tip, block = achieved[:3], achieved[3:6], achieved[6:9]
+    grip_goal, block_goal = desired[:3], desired[6:9]
+    width = float(obs["observation"][12] + obs["observation"][13])
+    grasp = tip + RAKE_GRASP
+    holding = np.linalg.norm(grip - grasp) < 0.03 and width < HANDLE_WIDTH + 0.01
+    if not holding:
+        if np.linalg.norm(grip - grasp) < 0.012:
+            return _action(np.zeros(3), close=True)
+        return _action(_via_above(grip, grasp, tip[None]), close=False)
+    side = 1.0 if tip[1] >= block[1] else -1.0
+    contact = block + RAKE_CONTACT * [1.0, side, 1.0]
+    lateral = tip[1] - block[1]
+    clear_x = contact[0] + 0.02  # far enough past the block to move sideways without touching it
+    past = tip[0] > block[0] + 0.045  # the head's near face is beyond the block's far face
+    if np.linalg.norm((tip - contact)[:2]) > 0.012 and not (tip[0] < contact[0] + 0.005 and abs(tip[1] - contact[1]) < 0.012):
+        if not past and abs(lateral) < 0.15:  # the head (11 cm half-width) would touch the block
+            step = np.array([0.0, side * (0.155 - abs(lateral)), 0.0])
+        elif tip[0] < clear_x - 0.005:
+            step = np.array([clear_x - tip[0], 0.0, 0.0])  # past the block, beside its row
+        elif abs(tip[1] - contact[1]) > 0.01:
+            step = np.array([clear_x - tip[0], contact[1] - tip[1], 0.0])  # sideways, behind it
+        else:
+            step = contact - tip  # onto the block
+    elif np.linalg.norm(block_goal - block) > 0.03:  # in contact: pull, keeping the block under the head
+        step = grip_goal - grip
+        step[1] += contact[1] - tip[1]
+    else:
+        step = desired[3:6] - tip
+    step[2] = 0.0  # the rake slides on the table: neither lift it nor press it down
+    return _action(step, close=True, gain=8.0)
 
 
 def point_mass(obs: dict[str, np.ndarray]) -> np.ndarray:
@@ -67,6 +117,7 @@ def point_mass(obs: dict[str, np.ndarray]) -> np.ndarray:
 
 
 CONTROLLERS = {
+    "sb3_plan/FetchToolUse-v0": fetch_rake,
     "sb3_plan/PointFourRooms-v0": point_mass,
     "FetchPickAndPlace-v4": fetch_blocks,
     **{f"sb3_plan/FetchStack{n}-v0": fetch_blocks for n in (1, 2, 3)},

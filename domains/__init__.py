@@ -10,7 +10,11 @@ import importlib
 from sb3_plan.domain import PlanningDomain
 from sb3_plan.envs import PAIRED_DOMAINS
 
-DOMAINS = {"blocks": "sb3_plan.domains.blocks", "four_rooms": "sb3_plan.domains.four_rooms"}
+DOMAINS = {
+    "blocks": "sb3_plan.domains.blocks",
+    "four_rooms": "sb3_plan.domains.four_rooms",
+    "tool_use": "sb3_plan.domains.tool_use",
+}
 
 
 def make(name: str, **kwargs) -> PlanningDomain:

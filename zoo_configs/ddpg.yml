@@ -143,3 +143,56 @@ sb3_plan/PointFourRooms-v0:
   noise_std: 0.2
   gradient_steps: 210  # 15 per 50 env steps
   normalize: "{'norm_obs': True, 'norm_reward': False}"
+
+sb3_plan/FetchToolUse-v0:
+  env_wrapper:
+    - sb3_plan.wrappers.ObservationNoiseWrapper:
+        kappa: 0.0
+    - sb3_plan.wrappers.PlannerSubgoalWrapper:
+        domain: tool_use
+  callback:
+    - sb3_plan.callbacks.SubgoalMetricsCallback
+  monitor_kwargs: "dict(info_keywords=('is_success',))"
+  policy: 'MultiInputPolicy'
+  replay_buffer_class: HerReplayBuffer
+  replay_buffer_kwargs: "dict(goal_selection_strategy='future', n_sampled_goal=4)"
+  gamma: 0.99  # 1 - 1/100
+  train_freq: [1, "episode"]
+  n_timesteps: !!float 2e5
+  policy_kwargs: "dict(net_arch=[336, 336, 336])"  # 12 x 28 observation values
+  learning_rate: !!float 1e-3
+  batch_size: 256
+  tau: 0.05
+  buffer_size: 500000  # 5000 episodes of 100 steps
+  learning_starts: 1000
+  noise_type: 'normal'
+  noise_std: 0.2
+  gradient_steps: 30  # 15 per 50 env steps
+  normalize: "{'norm_obs': True, 'norm_reward': False}"
+
+sb3_plan/AntFourRooms-v0:
+  env_wrapper:
+    - sb3_plan.wrappers.ObservationNoiseWrapper:
+        kappa: 0.0
+    - sb3_plan.wrappers.PlannerSubgoalWrapper:
+        domain: four_rooms
+        domain_kwargs: {layout: ant, dim: 3, threshold: 0.4, torso_z: 0.55}
+  callback:
+    - sb3_plan.callbacks.SubgoalMetricsCallback
+  monitor_kwargs: "dict(info_keywords=('is_success',))"
+  policy: 'MultiInputPolicy'
+  replay_buffer_class: HerReplayBuffer
+  replay_buffer_kwargs: "dict(goal_selection_strategy='future', n_sampled_goal=4)"
+  gamma: 0.99857  # 1 - 1/700
+  train_freq: [1, "episode"]
+  n_timesteps: !!float 4e5
+  policy_kwargs: "dict(net_arch=[324, 324, 324])"  # 12 x 27 observation values
+  learning_rate: !!float 1e-3
+  batch_size: 256
+  tau: 0.05
+  buffer_size: 1000000  # 5000 episodes of 700 steps (capped at 1e6)
+  learning_starts: 1000
+  noise_type: 'normal'
+  noise_std: 0.2
+  gradient_steps: 210  # 15 per 50 env steps
+  normalize: "{'norm_obs': True, 'norm_reward': False}"

@@ -133,3 +133,54 @@ sb3_plan/PointFourRooms-v0:
   ent_coef: 'auto'
   gradient_steps: 140  # 1 per 5 env steps
   normalize: "{'norm_obs': True, 'norm_reward': False}"
+
+sb3_plan/FetchToolUse-v0:
+  env_wrapper:
+    - sb3_plan.wrappers.ObservationNoiseWrapper:
+        kappa: 0.0
+    - sb3_plan.wrappers.PlannerSubgoalWrapper:
+        domain: tool_use
+  callback:
+    - sb3_plan.callbacks.SubgoalMetricsCallback
+  monitor_kwargs: "dict(info_keywords=('is_success',))"
+  policy: 'MultiInputPolicy'
+  replay_buffer_class: HerReplayBuffer
+  replay_buffer_kwargs: "dict(goal_selection_strategy='future', n_sampled_goal=4)"
+  gamma: 0.99  # 1 - 1/100
+  train_freq: [1, "episode"]
+  n_timesteps: !!float 2e5
+  policy_kwargs: "dict(net_arch=[256, 256, 256], n_critics=2)"
+  learning_rate: !!float 1e-3
+  batch_size: 512
+  tau: 0.05
+  buffer_size: 500000
+  learning_starts: 1000
+  ent_coef: 'auto'
+  gradient_steps: 20  # 1 per 5 env steps
+  normalize: "{'norm_obs': True, 'norm_reward': False}"
+
+sb3_plan/AntFourRooms-v0:
+  env_wrapper:
+    - sb3_plan.wrappers.ObservationNoiseWrapper:
+        kappa: 0.0
+    - sb3_plan.wrappers.PlannerSubgoalWrapper:
+        domain: four_rooms
+        domain_kwargs: {layout: ant, dim: 3, threshold: 0.4, torso_z: 0.55}
+  callback:
+    - sb3_plan.callbacks.SubgoalMetricsCallback
+  monitor_kwargs: "dict(info_keywords=('is_success',))"
+  policy: 'MultiInputPolicy'
+  replay_buffer_class: HerReplayBuffer
+  replay_buffer_kwargs: "dict(goal_selection_strategy='future', n_sampled_goal=4)"
+  gamma: 0.99857  # 1 - 1/700
+  train_freq: [1, "episode"]
+  n_timesteps: !!float 4e5
+  policy_kwargs: "dict(net_arch=[256, 256, 256], n_critics=2)"
+  learning_rate: !!float 1e-3
+  batch_size: 512
+  tau: 0.05
+  buffer_size: 1000000
+  learning_starts: 1000
+  ent_coef: 'auto'
+  gradient_steps: 140  # 1 per 5 env steps
+  normalize: "{'norm_obs': True, 'norm_reward': False}"

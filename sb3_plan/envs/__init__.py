@@ -41,3 +41,11 @@ _register(
     kwargs={},
     domain=("four_rooms", {"layout": "ant", "dim": 3, "threshold": 0.4, "torso_z": 0.55}),
 )
+
+_register(
+    "sb3_plan/FetchToolUse-v0",
+    "sb3_plan.envs.fetch_tool_use:FetchToolUseEnv",
+    max_episode_steps=100,
+    kwargs={},
+    domain=("tool_use", {}),
+)

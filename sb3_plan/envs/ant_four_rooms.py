@@ -56,6 +56,7 @@ class AntFourRoomsEnv(FourRoomsCells, AntMazeEnv):
             reset_noise_scale=0.0,
             frame_skip=frame_skip,
             include_cfrc_ext_in_observation=False,
+            default_camera_config={"distance": 26.0, "elevation": -70.0, "azimuth": 90.0, "lookat": np.zeros(3), "trackbodyid": -1},
             **kwargs,
         )
         self._model_names = MujocoModelNames(self.ant_env.model)

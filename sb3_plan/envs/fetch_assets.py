@@ -24,14 +24,17 @@ HEADER = f"""<?xml version="1.0" encoding="utf-8"?>
 
 ROBOT = f'<include file="{ASSETS / "fetch" / "robot.xml"}"/>'
 
-TABLE = """
-    <geom name="floor0" pos="0.8 0.75 0" size="0.85 0.7 1" type="plane" condim="3" material="floor_mat"/>
+def table(center_x: float = 1.3, half_x: float = 0.25, half_y: float = 0.35) -> str:
+    """Floor, light and a table 0.4 m high (gymnasium-robotics' Fetch table by default)."""
+    return f"""
+    <geom name="floor0" pos="0.8 0.75 0" size="1.2 0.9 1" type="plane" condim="3" material="floor_mat"/>
     <body name="floor0" pos="0.8 0.75 0"/>
-    <body pos="1.3 0.75 0.2" name="table0">
-      <geom size="0.25 0.35 0.2" type="box" mass="2000" material="table_mat"/>
+    <body pos="{center_x} 0.75 0.2" name="table0">
+      <geom size="{half_x} {half_y} 0.2" type="box" mass="2000" material="table_mat"/>
     </body>
     <light directional="true" ambient="0.2 0.2 0.2" diffuse="0.8 0.8 0.8" specular="0.3 0.3 0.3" castshadow="false" pos="0 0 4" dir="0 0 -1" name="light0"/>
 """
+
 
 FINGER_ACTUATORS = """
   <actuator>
@@ -52,9 +55,9 @@ def marker_sites(names: list[str], prefix: str, alpha: float, size: float = 0.02
     return "\n    ".join(sites)
 
 
-def model_file(body: str, name: str) -> str:
-    """Write the full model XML (header + worldbody ``body`` + finger actuators); return its path."""
-    xml = HEADER + "  <worldbody>\n" + ROBOT + "\n" + TABLE + body + "\n  </worldbody>\n" + FINGER_ACTUATORS + "</mujoco>\n"
+def model_file(body: str, name: str, table_xml: str | None = None) -> str:
+    """Write the full model XML (header + table + worldbody ``body`` + finger actuators); return its path."""
+    xml = HEADER + "  <worldbody>\n" + ROBOT + "\n" + (table_xml or table()) + body + "\n  </worldbody>\n" + FINGER_ACTUATORS + "</mujoco>\n"
     digest = hashlib.sha1(xml.encode()).hexdigest()[:12]
     folder = Path(tempfile.gettempdir()) / "sb3_plan_models"
     folder.mkdir(exist_ok=True)

@@ -14,15 +14,14 @@ from __future__ import annotations
 
 import numpy as np
 from gymnasium.utils.ezpickle import EzPickle
-from gymnasium_robotics.envs.fetch import MujocoFetchEnv
 from gymnasium_robotics.utils import rotations
 
 from sb3_plan.envs.fetch_assets import COLOURS, marker_sites, model_file
+from sb3_plan.envs.fetch_slots import FetchSlotsEnv
 
 BLOCK_SIZE = 0.05
 THRESHOLD = 0.025
 MIN_SEPARATION = 0.1
-HIDDEN = np.array([0.0, 0.0, -1.0])  # below the floor
 
 
 def block_xml(n_blocks: int) -> str:
@@ -39,7 +38,7 @@ def block_xml(n_blocks: int) -> str:
     return "".join(bodies)
 
 
-class FetchStackEnv(MujocoFetchEnv, EzPickle):
+class FetchStackEnv(FetchSlotsEnv, EzPickle):
     """Fetch with ``n_blocks`` blocks to stack; see the module docstring for spaces and success."""
 
     def __init__(self, n_blocks: int = 2, reward_type: str = "sparse", **kwargs):
@@ -47,6 +46,7 @@ class FetchStackEnv(MujocoFetchEnv, EzPickle):
             raise ValueError(f"n_blocks must be between 1 and 5, got {n_blocks}")
         self.n_blocks = n_blocks
         self.slot_names = ["gripper"] + [f"o{i + 1}" for i in range(n_blocks)]
+        self.thresholds = np.full(1 + n_blocks, THRESHOLD)
         body = (
             block_xml(n_blocks)
             + "\n    "
@@ -61,7 +61,7 @@ class FetchStackEnv(MujocoFetchEnv, EzPickle):
             **{f"object{i}:joint": [1.25, 0.53 + 0.1 * i, 0.4, 1.0, 0.0, 0.0, 0.0] for i in range(n_blocks)},
         }
         self._subgoal_marker: dict[str, np.ndarray] | None = None
-        MujocoFetchEnv.__init__(
+        FetchSlotsEnv.__init__(
             self,
             model_path=model_file(body, f"fetch_stack{n_blocks}"),
             has_object=True,
@@ -78,24 +78,6 @@ class FetchStackEnv(MujocoFetchEnv, EzPickle):
             **kwargs,
         )
         EzPickle.__init__(self, n_blocks=n_blocks, reward_type=reward_type, **kwargs)
-
-    # Goal-env interface ------------------------------------------------------------------------
-
-    def compute_reward(self, achieved_goal, goal, info):
-        if self.reward_type == "sparse":
-            return -(~self._reached(achieved_goal, goal)).astype(np.float64)[()]  # a float for one goal
-        return -np.linalg.norm(np.asarray(achieved_goal) - np.asarray(goal), axis=-1)
-
-    def _is_success(self, achieved_goal, desired_goal):
-        return self._reached(achieved_goal, desired_goal).astype(np.float32)
-
-    def _reached(self, achieved_goal, goal) -> np.ndarray:
-        diff = (np.asarray(achieved_goal) - np.asarray(goal)).reshape(*np.shape(goal)[:-1], -1, 3)
-        return np.all(np.linalg.norm(diff, axis=-1) < THRESHOLD, axis=-1)
-
-    def set_subgoal_marker(self, subgoal: dict[str, np.ndarray] | None) -> None:
-        """Show a subgoal, ``{slot name: xyz}``, as translucent markers in renders; None hides them."""
-        self._subgoal_marker = None if subgoal is None else {k: np.asarray(v, dtype=np.float64) for k, v in subgoal.items()}
 
     # Simulation --------------------------------------------------------------------------------
 
@@ -131,12 +113,7 @@ class FetchStackEnv(MujocoFetchEnv, EzPickle):
         }
 
     def _reset_sim(self):
-        self._mujoco.mj_resetData(self.model, self.data)
-        self.data.time = self.initial_time
-        self.data.qpos[:] = np.copy(self.initial_qpos)
-        self.data.qvel[:] = np.copy(self.initial_qvel)
-        if self.model.na != 0:
-            self.data.act[:] = None
+        self._reset_robot()
         origin = self.initial_gripper_xpos[:2]
         placed: list[np.ndarray] = []
         for i in range(self.n_blocks):
@@ -146,7 +123,6 @@ class FetchStackEnv(MujocoFetchEnv, EzPickle):
             qpos[:2], qpos[2], qpos[3:] = xy, self.height_offset, [1.0, 0.0, 0.0, 0.0]
             self._utils.set_joint_qpos(self.model, self.data, f"object{i}:joint", qpos)
         self._mujoco.mj_forward(self.model, self.data)
-        self._subgoal_marker = None
         return True
 
     def _sample_xy(self, origin: np.ndarray, avoid: list[np.ndarray]) -> np.ndarray:
@@ -169,12 +145,3 @@ class FetchStackEnv(MujocoFetchEnv, EzPickle):
         tower_top = self.height_offset + self.n_blocks * BLOCK_SIZE
         goal[0] = [gripper_xy[0], gripper_xy[1], tower_top + self.np_random.uniform(0.0, 0.15)]
         return goal.ravel()
-
-    def _render_callback(self):
-        offset = (self.data.site_xpos - self.model.site_pos).copy()
-        goal = {name: self.goal[3 * i : 3 * i + 3] for i, name in enumerate(self.slot_names)}
-        for prefix, where in (("goal", goal), ("subgoal", self._subgoal_marker or {})):
-            for name in self.slot_names:
-                site = self._mujoco.mj_name2id(self.model, self._mujoco.mjtObj.mjOBJ_SITE, f"{prefix}:{name}")
-                self.model.site_pos[site] = where.get(name, HIDDEN) - offset[site]
-        self._mujoco.mj_forward(self.model, self.data)
