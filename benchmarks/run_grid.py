@@ -64,11 +64,12 @@ def run_trial(task: str, algo: str, variant: str, kappa: float, seed: int, steps
         "--n-eval-envs", "1", "-f", str(folder / "logs"), "--log-interval", "10",
     ]
     env = {**os.environ, "OMP_NUM_THREADS": "1", "MKL_NUM_THREADS": "1", "MUJOCO_GL": os.environ.get("MUJOCO_GL", "egl")}
+    commit = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=ROOT, capture_output=True, text=True).stdout.strip()
     start = time.time()
     with open(folder / "train.log", "w") as log:
         code = subprocess.call(command, cwd=ROOT, stdout=log, stderr=subprocess.STDOUT, env=env)
     result = {"task": task, "algo": algo, "variant": variant, "kappa": kappa, "seed": seed, "steps": steps,
-              "wall_s": round(time.time() - start, 1), "returncode": code}
+              "wall_s": round(time.time() - start, 1), "returncode": code, "commit": commit}
     if code == 0:
         done.write_text(json.dumps(result, indent=2))
     return result

@@ -1,7 +1,8 @@
 """Four-rooms navigation (seed appendix C), generated from the room and door layout.
 
 Atoms: ``(at_door D)``, ``(at_room_center R)``, ``(at_target)`` (groundable: the torso at a door,
-a room centre, the goal) and the region atoms ``(in_room R)``, ``(target_in_room R)``. Actions,
+a room centre, the goal) and the region atoms ``(in_room R)`` (in R's quadrant or in one of its
+doorways: a doorway belongs to both its rooms) and ``(target_in_room R)``. Actions,
 for every room R and each door D of R:
 
 - ``move_to_room_center_R``: in R and at none of R's doors (negative preconditions, compiled to
@@ -97,10 +98,22 @@ def domain(
     predicates = [Predicate("(at_target)", "torso", lambda s, g: g["torso"])]
     for room in ROOMS:
         predicates.append(Predicate(f"(at_room_center r{room})", "torso", fixed(geometry.room_center(room))))
-        predicates.append(RegionPredicate(f"(in_room r{room})", lambda s, g, r=room: geometry.in_room(s["torso"], r)))
+        predicates.append(RegionPredicate(f"(in_room r{room})", _in_room(geometry, room, threshold)))
         predicates.append(
             RegionPredicate(f"(target_in_room r{room})", lambda s, g, r=room: geometry.in_room(g["torso"], r))
         )
     for door in DOORS:
         predicates.append(Predicate(f"(at_door d{door})", "torso", fixed(geometry.door(door))))
     return PlanningDomain.from_strips(strips_domain(), slots, predicates)
+
+
+def _in_room(geometry: FourRoomsLayout, room: str, threshold: float):
+    """In the room's quadrant, or in one of its doorways (a doorway belongs to both its rooms)."""
+    doors = [geometry.door(d) for d in geometry.doors_of(room)]
+
+    def holds(s, g):
+        xy = s["torso"][..., :2]
+        near_door = np.any([np.linalg.norm(xy - d, axis=-1) < threshold for d in doors], axis=0)
+        return geometry.in_room(xy, room) | near_door
+
+    return holds
