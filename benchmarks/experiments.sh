@@ -13,5 +13,5 @@ $G --tasks sb3_plan/FetchStack2-v0 --variants single_subgoal --kappas 0 --seeds 
 $G --tasks sb3_plan/FetchStack2-v0 --variants planned --kappas 0.04 --seeds 0 --steps 100000 --eval-freq 20000 --eval-episodes 10
 # Not run yet (no time left in the session that made docs/results.md): the rest of the noise sweep
 # $G --tasks sb3_plan/FetchStack2-v0 --variants planned plain --kappas 0 0.01 0.04 0.06 --seeds 0 1 2 --steps 400000
-# Run alongside the above at low priority (it mostly uses the core the single FetchStack3 trial leaves idle):
+# Run alongside the above, at low priority:
 # nice -n 19 $G --out runs/grid_long --tasks sb3_plan/PointFourRooms-v0 --variants planned plain --seeds 0 --steps 200000 --eval-freq 20000 --eval-episodes 10

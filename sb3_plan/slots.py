@@ -151,6 +151,3 @@ class SlotView:
 
     def __getitem__(self, name: str) -> np.ndarray:
         return self.vectors[..., self.layout.index(name)]
-
-    def __len__(self) -> int:
-        return self.vectors.shape[0]

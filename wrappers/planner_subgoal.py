@@ -164,7 +164,6 @@ class PlannerSubgoalWrapper(gym.Wrapper):
             )
         else:
             self._subgoal = self._final_goal.copy()
-            self.final_goal_subgoals += 1
         self._subgoal_counted = False
         self._show_subgoal()
 
@@ -238,7 +237,6 @@ class PlannerSubgoalWrapper(gym.Wrapper):
     def _reset_episode_stats(self) -> None:
         self.subgoals_reached = 0
         self.episode_no_plan = 0
-        self.final_goal_subgoals = 0
         self.plan_length = -1
         self.next_action: str | None = None
         self._planner_time = 0.0
