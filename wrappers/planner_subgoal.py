@@ -109,7 +109,8 @@ class PlannerSubgoalWrapper(gym.Wrapper):
         obs, info = self.env.reset(seed=seed, options=options)
         self._reset_episode_stats()
         achieved = self._read(obs)
-        self._replan(obs, achieved, self._abstract(obs, achieved))
+        self._observed_state = self._abstract(obs, achieved)
+        self._replan(obs, achieved, self._observed_state)
         return self._observation(obs, achieved), self._info(info, achieved, switched=False)
 
     def step(self, action):
@@ -120,7 +121,7 @@ class PlannerSubgoalWrapper(gym.Wrapper):
         if reached and self._pursuing_plan and not self._subgoal_counted:
             self.subgoals_reached += 1
             self._subgoal_counted = True
-        state = self._abstract(obs, achieved)
+        state = self._observed_state = self._abstract(obs, achieved)
         switched = False
         if self._should_replan(state, reached, obs):
             previous = self._subgoal
@@ -210,7 +211,8 @@ class PlannerSubgoalWrapper(gym.Wrapper):
 
     @property
     def abstract_state(self) -> frozenset[str]:
-        return self._state
+        """S of the latest observation (the plan may have been made from an earlier S)."""
+        return self._observed_state
 
     @property
     def goal_atoms(self) -> frozenset[str]:
