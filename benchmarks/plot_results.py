@@ -4,7 +4,8 @@
     python benchmarks/plot_results.py                       # plot from the committed logs alone
 
 Per task: evaluation success over env steps, median and 25-75 % band over seeds, one line per
-(variant, kappa). FetchStack3: mean subgoals reached per training episode (the paper's Fig. 4).
+(variant, kappa, budget); and, where SubgoalMetricsCallback logged them, the subgoals reached per
+training episode (for FetchStack3 the paper's Fig. 4).
 Also writes docs/results/summary.json, the numbers behind docs/results.md's table.
 """
 
@@ -25,12 +26,17 @@ import numpy as np  # noqa: E402
 
 LOGS = Path("docs/results/logs")
 KEEP = ("done.json", "config.yml", "subgoals.csv", "evaluations.npz")
+FULL_SOLUTION = {"sb3_plan/FetchStack1-v0": 3, "sb3_plan/FetchStack2-v0": 5, "sb3_plan/FetchStack3-v0": 7,
+                 "sb3_plan/FetchToolUse-v0": 3, "FetchPickAndPlace-v4": 2}
+"""Planned subgoals of a full solution (the scripted controllers' count; four rooms varies by rooms)."""
 
 
 def collect(runs: Path, logs: Path = LOGS) -> None:
+    """Copy each finished trial's small files to logs/<task>/<algo-variant>/kappa<k>/seed<s>-<steps>k."""
     for done in runs.glob("*/*/*/*/done.json"):
         trial = done.parent
-        target = logs / trial.relative_to(runs)
+        steps = json.loads(done.read_text())["steps"]
+        target = logs / trial.parent.relative_to(runs) / f"{trial.name}-{steps // 1000}k"
         target.mkdir(parents=True, exist_ok=True)
         for name in KEEP:
             for found in trial.rglob(name):
@@ -56,7 +62,7 @@ def load_trials(logs: Path = LOGS) -> list[dict]:
 
 
 def label(trial: dict) -> str:
-    return f"{trial['variant']}, kappa={trial['kappa']:g}"
+    return f"{trial['variant']}, kappa={trial['kappa']:g}, {trial['steps'] // 1000}k steps"
 
 
 def band(curves: list[tuple[list, list]]):
@@ -92,7 +98,7 @@ def plot_subgoals(task: str, trials: list[dict], out: Path, minimum: int | None)
         ax.plot(t["train_steps"][window - 1 :], values, label=f"{label(t)}, seed {t['seed']}")
     if minimum:
         ax.axhline(minimum, color="k", ls="--", lw=0.8, label=f"subgoals of a full solution ({minimum})")
-    ax.set(title=f"{task}: subgoals reached per training episode (mean of 20)", xlabel="env steps",
+    ax.set(title=f"{task.split('/')[-1]}: subgoals reached per training episode", xlabel="env steps (mean of 20 episodes)",
            ylabel="subgoals reached")
     return _save(fig, ax, out / f"subgoals_{task.replace('/', '_')}.png")
 
@@ -109,9 +115,9 @@ def _save(fig, ax, path: Path) -> Path:
 def summarise(trials: list[dict]) -> list[dict]:
     groups = defaultdict(list)
     for t in trials:
-        groups[(t["task"], t["algo"], t["variant"], t["kappa"])].append(t)
+        groups[(t["task"], t["algo"], t["variant"], t["kappa"], t["steps"])].append(t)
     rows = []
-    for (task, algo, variant, kappa), ts in sorted(groups.items()):
+    for (task, algo, variant, kappa, _), ts in sorted(groups.items()):
         finals = [t["eval_success"][-1] for t in ts if t.get("eval_success")]
         best = [max(t["eval_success"]) for t in ts if t.get("eval_success")]
         rows.append({
@@ -126,20 +132,19 @@ def summarise(trials: list[dict]) -> list[dict]:
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--runs", type=Path, default=None, help="a run_grid.py output folder to collect first")
+    parser.add_argument("--runs", type=Path, nargs="*", default=[], help="run_grid.py output folders to collect first")
     parser.add_argument("--out", type=Path, default=Path("docs/results"))
     parser.add_argument("--logs", type=Path, default=LOGS, help="where the collected logs live")
     args = parser.parse_args()
-    if args.runs is not None:
-        collect(args.runs, args.logs)
+    for runs in args.runs:
+        collect(runs, args.logs)
     trials = load_trials(args.logs)
     by_task = defaultdict(list)
     for t in trials:
         by_task[t["task"]].append(t)
     for task, ts in sorted(by_task.items()):
         print(plot_success(task, ts, args.out))
-        if task == "sb3_plan/FetchStack3-v0":
-            print(plot_subgoals(task, ts, args.out, minimum=7))
+        print(plot_subgoals(task, ts, args.out, minimum=FULL_SOLUTION.get(task)))
     summary = summarise(trials)
     (args.out / "summary.json").write_text(json.dumps(summary, indent=2))
     for row in summary:
