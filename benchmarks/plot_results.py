@@ -31,16 +31,37 @@ FULL_SOLUTION = {"sb3_plan/FetchStack1-v0": 3, "sb3_plan/FetchStack2-v0": 5, "sb
 """Planned subgoals of a full solution (the scripted controllers' count; four rooms varies by rooms)."""
 
 
-def collect(runs: Path, logs: Path = LOGS) -> None:
-    """Copy each finished trial's small files to logs/<task>/<algo-variant>/kappa<k>/seed<s>-<steps>k."""
-    for done in runs.glob("*/*/*/*/done.json"):
-        trial = done.parent
-        steps = json.loads(done.read_text())["steps"]
-        target = logs / trial.parent.relative_to(runs) / f"{trial.name}-{steps // 1000}k"
+def collect(runs: Path, logs: Path = LOGS, unfinished: bool = False) -> None:
+    """Copy each finished trial's small files to logs/<task>/<algo-variant>/kappa<k>/seed<s>-<steps>k.
+
+    With ``unfinished``, trials still running (or killed) are collected too, their done.json
+    written here from their logs with ``"stopped_early": true`` and the last evaluated step.
+    """
+    for config in runs.glob("*/*/*/*/config.yml"):
+        trial = config.parent
+        done = trial / "done.json"
+        if done.exists():
+            meta = json.loads(done.read_text())
+        elif unfinished and list(trial.rglob("evaluations.npz")):
+            meta = _unfinished_meta(trial)
+        else:
+            continue
+        target = logs / trial.parent.relative_to(runs) / f"{trial.name}-{meta['steps'] // 1000}k"
         target.mkdir(parents=True, exist_ok=True)
         for name in KEEP:
             for found in trial.rglob(name):
                 shutil.copy(found, target / name)
+        (target / "done.json").write_text(json.dumps(meta, indent=2))
+
+
+def _unfinished_meta(trial: Path) -> dict:
+    import yaml
+
+    task = next(iter(yaml.safe_load((trial / "config.yml").read_text())))
+    algo, variant = trial.parent.parent.name.split("-", 1)
+    steps = int(np.load(next(trial.rglob("evaluations.npz")))["timesteps"][-1])
+    return {"task": task, "algo": algo, "variant": variant, "kappa": float(trial.parent.name[len("kappa"):]),
+            "seed": int(trial.name[len("seed"):]), "steps": steps, "wall_s": None, "stopped_early": True}
 
 
 def load_trials(logs: Path = LOGS) -> list[dict]:
@@ -122,7 +143,9 @@ def summarise(trials: list[dict]) -> list[dict]:
         best = [max(t["eval_success"]) for t in ts if t.get("eval_success")]
         rows.append({
             "task": task, "algo": algo, "variant": variant, "kappa": kappa, "seeds": len(ts),
-            "env_steps": ts[0]["steps"], "wall_s_per_seed": float(np.mean([t["wall_s"] for t in ts])),
+            "env_steps": ts[0]["steps"],
+            "wall_s_per_seed": float(np.mean([t["wall_s"] for t in ts])) if all(t["wall_s"] for t in ts) else None,
+            "stopped_early": any(t.get("stopped_early") for t in ts),
             "final_success_median": float(np.median(finals)) if finals else None,
             "final_success_iqr": [float(np.percentile(finals, 25)), float(np.percentile(finals, 75))] if finals else None,
             "best_eval_success_median": float(np.median(best)) if best else None,
@@ -135,9 +158,10 @@ def main() -> None:
     parser.add_argument("--runs", type=Path, nargs="*", default=[], help="run_grid.py output folders to collect first")
     parser.add_argument("--out", type=Path, default=Path("docs/results"))
     parser.add_argument("--logs", type=Path, default=LOGS, help="where the collected logs live")
+    parser.add_argument("--unfinished", action="store_true", help="also collect trials without done.json")
     args = parser.parse_args()
     for runs in args.runs:
-        collect(runs, args.logs)
+        collect(runs, args.logs, args.unfinished)
     trials = load_trials(args.logs)
     by_task = defaultdict(list)
     for t in trials:
