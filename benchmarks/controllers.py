@@ -92,7 +92,9 @@ def fetch_rake(obs: dict[str, np.ndarray]) -> np.ndarray:
     lateral = tip[1] - block[1]
     clear_x = contact[0] + 0.02  # far enough past the block to move sideways without touching it
     past = tip[0] > block[0] + 0.045  # the head's near face is beyond the block's far face
-    if np.linalg.norm((tip - contact)[:2]) > 0.012 and not (tip[0] < contact[0] + 0.005 and abs(tip[1] - contact[1]) < 0.012):
+    if np.linalg.norm((tip - contact)[:2]) > 0.012 and not (
+        tip[0] < contact[0] + 0.005 and abs(tip[1] - contact[1]) < 0.012
+    ):
         if not past and abs(lateral) < 0.15:  # the head (11 cm half-width) would touch the block
             step = np.array([0.0, side * (0.155 - abs(lateral)), 0.0])
         elif tip[0] < clear_x - 0.005:

@@ -1,6 +1,6 @@
 """Run a scripted controller through PlannerSubgoalWrapper; print success and subgoals as JSON.
 
-    python benchmarks/oracle.py --env FetchPickAndPlace-v4 --episodes 50 [--replan on_change]
+python benchmarks/oracle.py --env FetchPickAndPlace-v4 --episodes 50 [--replan on_change]
 """
 
 from __future__ import annotations

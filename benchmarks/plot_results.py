@@ -26,8 +26,13 @@ import numpy as np  # noqa: E402
 
 LOGS = Path("docs/results/logs")
 KEEP = ("done.json", "config.yml", "subgoals.csv", "evaluations.npz")
-FULL_SOLUTION = {"sb3_plan/FetchStack1-v0": 3, "sb3_plan/FetchStack2-v0": 5, "sb3_plan/FetchStack3-v0": 7,
-                 "sb3_plan/FetchToolUse-v0": 3, "FetchPickAndPlace-v4": 2}
+FULL_SOLUTION = {
+    "sb3_plan/FetchStack1-v0": 3,
+    "sb3_plan/FetchStack2-v0": 5,
+    "sb3_plan/FetchStack3-v0": 7,
+    "sb3_plan/FetchToolUse-v0": 3,
+    "FetchPickAndPlace-v4": 2,
+}
 """Planned subgoals of a full solution (the scripted controllers' count; four rooms varies by rooms)."""
 
 
@@ -60,8 +65,16 @@ def _unfinished_meta(trial: Path) -> dict:
     task = next(iter(yaml.safe_load((trial / "config.yml").read_text())))
     algo, variant = trial.parent.parent.name.split("-", 1)
     steps = int(np.load(next(trial.rglob("evaluations.npz")))["timesteps"][-1])
-    return {"task": task, "algo": algo, "variant": variant, "kappa": float(trial.parent.name[len("kappa"):]),
-            "seed": int(trial.name[len("seed"):]), "steps": steps, "wall_s": None, "stopped_early": True}
+    return {
+        "task": task,
+        "algo": algo,
+        "variant": variant,
+        "kappa": float(trial.parent.name[len("kappa") :]),
+        "seed": int(trial.name[len("seed") :]),
+        "steps": steps,
+        "wall_s": None,
+        "stopped_early": True,
+    }
 
 
 def load_trials(logs: Path = LOGS) -> list[dict]:
@@ -119,8 +132,11 @@ def plot_subgoals(task: str, trials: list[dict], out: Path, minimum: int | None)
         ax.plot(t["train_steps"][window - 1 :], values, label=f"{label(t)}, seed {t['seed']}")
     if minimum:
         ax.axhline(minimum, color="k", ls="--", lw=0.8, label=f"subgoals of a full solution ({minimum})")
-    ax.set(title=f"{task.split('/')[-1]}: subgoals reached per training episode", xlabel="env steps (mean of 20 episodes)",
-           ylabel="subgoals reached")
+    ax.set(
+        title=f"{task.split('/')[-1]}: subgoals reached per training episode",
+        xlabel="env steps (mean of 20 episodes)",
+        ylabel="subgoals reached",
+    )
     return _save(fig, ax, out / f"subgoals_{task.replace('/', '_')}.png")
 
 
@@ -141,15 +157,23 @@ def summarise(trials: list[dict]) -> list[dict]:
     for (task, algo, variant, kappa, _), ts in sorted(groups.items()):
         finals = [t["eval_success"][-1] for t in ts if t.get("eval_success")]
         best = [max(t["eval_success"]) for t in ts if t.get("eval_success")]
-        rows.append({
-            "task": task, "algo": algo, "variant": variant, "kappa": kappa, "seeds": len(ts),
-            "env_steps": ts[0]["steps"],
-            "wall_s_per_seed": float(np.mean([t["wall_s"] for t in ts])) if all(t["wall_s"] for t in ts) else None,
-            "stopped_early": any(t.get("stopped_early") for t in ts),
-            "final_success_median": float(np.median(finals)) if finals else None,
-            "final_success_iqr": [float(np.percentile(finals, 25)), float(np.percentile(finals, 75))] if finals else None,
-            "best_eval_success_median": float(np.median(best)) if best else None,
-        })
+        rows.append(
+            {
+                "task": task,
+                "algo": algo,
+                "variant": variant,
+                "kappa": kappa,
+                "seeds": len(ts),
+                "env_steps": ts[0]["steps"],
+                "wall_s_per_seed": float(np.mean([t["wall_s"] for t in ts])) if all(t["wall_s"] for t in ts) else None,
+                "stopped_early": any(t.get("stopped_early") for t in ts),
+                "final_success_median": float(np.median(finals)) if finals else None,
+                "final_success_iqr": [float(np.percentile(finals, 25)), float(np.percentile(finals, 75))]
+                if finals
+                else None,
+                "best_eval_success_median": float(np.median(best)) if best else None,
+            }
+        )
     return rows
 
 

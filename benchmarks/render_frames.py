@@ -1,6 +1,6 @@
 """Render one frame of each env through PlannerSubgoalWrapper (goal and subgoal markers) to docs/frames/.
 
-    MUJOCO_GL=egl python benchmarks/render_frames.py --steps 25
+MUJOCO_GL=egl python benchmarks/render_frames.py --steps 25
 """
 
 from __future__ import annotations
@@ -22,8 +22,12 @@ sys.path.insert(0, str(Path(__file__).parent))
 from controllers import CONTROLLERS  # noqa: E402
 
 ENVS = [
-    "sb3_plan/FetchStack1-v0", "sb3_plan/FetchStack2-v0", "sb3_plan/FetchStack3-v0", "sb3_plan/FetchToolUse-v0",
-    "sb3_plan/PointFourRooms-v0", "sb3_plan/AntFourRooms-v0",
+    "sb3_plan/FetchStack1-v0",
+    "sb3_plan/FetchStack2-v0",
+    "sb3_plan/FetchStack3-v0",
+    "sb3_plan/FetchToolUse-v0",
+    "sb3_plan/PointFourRooms-v0",
+    "sb3_plan/AntFourRooms-v0",
 ]
 
 

@@ -47,8 +47,17 @@ def trial_config(task: str, algo: str, variant: str, kappa: float, folder: Path)
     return {task: entry}
 
 
-def run_trial(task: str, algo: str, variant: str, kappa: float, seed: int, steps: int, out: str,
-              eval_freq: int, eval_episodes: int) -> dict:
+def run_trial(
+    task: str,
+    algo: str,
+    variant: str,
+    kappa: float,
+    seed: int,
+    steps: int,
+    out: str,
+    eval_freq: int,
+    eval_episodes: int,
+) -> dict:
     folder = trial_dir(Path(out), task, algo, variant, kappa, seed)
     done = folder / "done.json"
     if done.exists():
@@ -58,18 +67,56 @@ def run_trial(task: str, algo: str, variant: str, kappa: float, seed: int, steps
     config = folder / "config.yml"
     config.write_text(yaml.safe_dump(trial_config(task, algo, variant, kappa, folder)))
     command = [
-        sys.executable, "-m", "rl_zoo3.train", "--algo", algo, "--env", task,
-        "--gym-packages", "gymnasium_robotics", "sb3_plan", "--conf-file", str(config), "-n", str(steps),
-        "--seed", str(seed), "--eval-freq", str(eval_freq), "--eval-episodes", str(eval_episodes),
-        "--n-eval-envs", "1", "-f", str(folder / "logs"), "--log-interval", "10",
+        sys.executable,
+        "-m",
+        "rl_zoo3.train",
+        "--algo",
+        algo,
+        "--env",
+        task,
+        "--gym-packages",
+        "gymnasium_robotics",
+        "sb3_plan",
+        "--conf-file",
+        str(config),
+        "-n",
+        str(steps),
+        "--seed",
+        str(seed),
+        "--eval-freq",
+        str(eval_freq),
+        "--eval-episodes",
+        str(eval_episodes),
+        "--n-eval-envs",
+        "1",
+        "-f",
+        str(folder / "logs"),
+        "--log-interval",
+        "10",
     ]
-    env = {**os.environ, "OMP_NUM_THREADS": "1", "MKL_NUM_THREADS": "1", "MUJOCO_GL": os.environ.get("MUJOCO_GL", "egl")}
-    commit = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=ROOT, capture_output=True, text=True).stdout.strip()
+    env = {
+        **os.environ,
+        "OMP_NUM_THREADS": "1",
+        "MKL_NUM_THREADS": "1",
+        "MUJOCO_GL": os.environ.get("MUJOCO_GL", "egl"),
+    }
+    commit = subprocess.run(
+        ["git", "rev-parse", "--short", "HEAD"], cwd=ROOT, capture_output=True, text=True
+    ).stdout.strip()
     start = time.time()
     with open(folder / "train.log", "w") as log:
         code = subprocess.call(command, cwd=ROOT, stdout=log, stderr=subprocess.STDOUT, env=env)
-    result = {"task": task, "algo": algo, "variant": variant, "kappa": kappa, "seed": seed, "steps": steps,
-              "wall_s": round(time.time() - start, 1), "returncode": code, "commit": commit}
+    result = {
+        "task": task,
+        "algo": algo,
+        "variant": variant,
+        "kappa": kappa,
+        "seed": seed,
+        "steps": steps,
+        "wall_s": round(time.time() - start, 1),
+        "returncode": code,
+        "commit": commit,
+    }
     if code == 0:
         done.write_text(json.dumps(result, indent=2))
     return result
@@ -92,12 +139,18 @@ def main() -> None:
 
     import ray
 
-    ray.init(address=args.address or "local", include_dashboard=False, log_to_driver=False,
-             runtime_env=None if args.address is None else {"working_dir": str(ROOT)})
+    ray.init(
+        address=args.address or "local",
+        include_dashboard=False,
+        log_to_driver=False,
+        runtime_env=None if args.address is None else {"working_dir": str(ROOT)},
+    )
     remote = ray.remote(num_cpus=args.cpus_per_trial)(run_trial)
     grid = list(itertools.product(args.tasks, args.variants, args.kappas, args.seeds))
     pending = {
-        remote.remote(t, args.algo, v, k, s, args.steps, str(Path(args.out).resolve()), args.eval_freq, args.eval_episodes): (t, v, k, s)
+        remote.remote(
+            t, args.algo, v, k, s, args.steps, str(Path(args.out).resolve()), args.eval_freq, args.eval_episodes
+        ): (t, v, k, s)
         for t, v, k, s in grid
     }
     print(f"{len(grid)} trials; results in {args.out}", flush=True)

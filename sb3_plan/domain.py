@@ -41,7 +41,9 @@ class PlanningDomain:
         cls, strips: StripsDomain, slots: Sequence[Slot], predicates: Sequence[AnyPredicate]
     ) -> PlanningDomain:
         compiled = strips.compile()
-        return cls(strips.name, slots, predicates, compiled.pddl, f"<generated domain {strips.name}>", compiled.complements)
+        return cls(
+            strips.name, slots, predicates, compiled.pddl, f"<generated domain {strips.name}>", compiled.complements
+        )
 
     @classmethod
     def from_pddl_file(

@@ -114,8 +114,10 @@ class SlotLayout:
     def read(self, obs: Mapping[str, np.ndarray]) -> np.ndarray:
         """The achieved slot vector of one env observation."""
         return np.concatenate(
-            [np.asarray(obs[sl.read_from[0]], dtype=np.float64).ravel()[sl.read_from[1] : sl.read_from[1] + sl.dim]
-             for sl in self.slots]
+            [
+                np.asarray(obs[sl.read_from[0]], dtype=np.float64).ravel()[sl.read_from[1] : sl.read_from[1] + sl.dim]
+                for sl in self.slots
+            ]
         )
 
     def final_goal(self, obs: Mapping[str, np.ndarray], achieved: np.ndarray) -> np.ndarray:

@@ -17,8 +17,12 @@ IDS = sorted(PAIRED_DOMAINS)
 
 def test_every_registered_env_pairs_with_a_domain():
     assert set(IDS) == {
-        "sb3_plan/FetchStack1-v0", "sb3_plan/FetchStack2-v0", "sb3_plan/FetchStack3-v0",
-        "sb3_plan/FetchToolUse-v0", "sb3_plan/PointFourRooms-v0", "sb3_plan/AntFourRooms-v0",
+        "sb3_plan/FetchStack1-v0",
+        "sb3_plan/FetchStack2-v0",
+        "sb3_plan/FetchStack3-v0",
+        "sb3_plan/FetchToolUse-v0",
+        "sb3_plan/PointFourRooms-v0",
+        "sb3_plan/AntFourRooms-v0",
     }
 
 

@@ -72,7 +72,8 @@ def test_goal_atoms_are_the_tower_and_the_gripper_target():
 
 def test_render_draws_goal_and_subgoal_markers():
     env = PlannerSubgoalWrapper(
-        gym.make("sb3_plan/FetchStack2-v0", render_mode="rgb_array"), sb3_plan.domains.for_env("sb3_plan/FetchStack2-v0")
+        gym.make("sb3_plan/FetchStack2-v0", render_mode="rgb_array"),
+        sb3_plan.domains.for_env("sb3_plan/FetchStack2-v0"),
     )
     obs, _ = env.reset(seed=0)
     frame = env.render()

@@ -89,7 +89,9 @@ ANT_ID = "sb3_plan/AntFourRooms-v0"
 
 @pytest.mark.parametrize("seed", [0, 1, 2])
 def test_ant_teleported_along_its_subgoals_goes_room_door_room_target(seed):
-    env = PlannerSubgoalWrapper(gym.make(ANT_ID), "four_rooms", domain_kwargs={"layout": "ant", "dim": 3, "torso_z": 0.55, "threshold": 0.4})
+    env = PlannerSubgoalWrapper(
+        gym.make(ANT_ID), "four_rooms", domain_kwargs={"layout": "ant", "dim": 3, "torso_z": 0.55, "threshold": 0.4}
+    )
     obs, info = env.reset(seed=seed)
     ant = env.unwrapped.ant_env
     actions = [env.next_action]

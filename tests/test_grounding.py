@@ -93,7 +93,10 @@ def test_conflicting_targets_raise_naming_the_predicates():
 
 def test_cyclic_targets_raise():
     layout = SlotLayout(
-        [Slot("a", ("achieved_goal", 0), ("desired_goal", 0), 0.1), Slot("b", ("achieved_goal", 3), ("desired_goal", 3), 0.1)]
+        [
+            Slot("a", ("achieved_goal", 0), ("desired_goal", 0), 0.1),
+            Slot("b", ("achieved_goal", 3), ("desired_goal", 3), 0.1),
+        ]
     )
     preds = {
         "(a_above_b)": Predicate("(a_above_b)", "a", lambda s, g: s["b"] + [0, 0, 1]),

@@ -1,12 +1,13 @@
 import numpy as np
 import pytest
-from conftest import make_pick_and_place
 from stable_baselines3 import DDPG, HerReplayBuffer
 from stable_baselines3.common.logger import configure
-from stub_envs import PointGoalEnv, point_domain
 
 from sb3_plan.callbacks import SubgoalEvalCallback, SubgoalMetricsCallback
 from sb3_plan.wrappers import ObservationNoiseWrapper, PlannerSubgoalWrapper
+
+from conftest import make_pick_and_place
+from stub_envs import PointGoalEnv, point_domain
 
 
 class KnownSignal(PointGoalEnv):
@@ -76,8 +77,15 @@ def test_bad_noise_arguments():
 
 def test_metrics_callbacks_log_subgoal_statistics(tmp_path):
     env = make_pick_and_place()
-    model = DDPG("MultiInputPolicy", env, replay_buffer_class=HerReplayBuffer, learning_starts=200,
-                 train_freq=(1, "episode"), gradient_steps=1, seed=0)
+    model = DDPG(
+        "MultiInputPolicy",
+        env,
+        replay_buffer_class=HerReplayBuffer,
+        learning_starts=200,
+        train_freq=(1, "episode"),
+        gradient_steps=1,
+        seed=0,
+    )
     model.set_logger(configure(str(tmp_path), ["csv"]))
     evaluation = SubgoalEvalCallback(make_pick_and_place(), eval_freq=150, n_eval_episodes=2, verbose=0)
     model.learn(300, callback=[SubgoalMetricsCallback(), evaluation])

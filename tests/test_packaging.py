@@ -1,7 +1,8 @@
 """Every package folder of the source tree is installed, under the sb3_plan namespace."""
 
-import tomllib
 from pathlib import Path
+
+import tomllib
 
 ROOT = Path(__file__).parents[1]
 

@@ -16,12 +16,28 @@ def tower_goal(n):
     "n, expected",
     [
         (1, ["move_gripper_to_o1", "move_o1_to_target", "move_gripper_to_target"]),
-        (2, ["move_gripper_to_o1", "move_o1_to_target", "move_gripper_to_o2", "move_o2_on_o1", "move_gripper_to_target"]),
+        (
+            2,
+            [
+                "move_gripper_to_o1",
+                "move_o1_to_target",
+                "move_gripper_to_o2",
+                "move_o2_on_o1",
+                "move_gripper_to_target",
+            ],
+        ),
         (
             3,
             # The paper's six subgoals, then the gripper to its target.
-            ["move_gripper_to_o1", "move_o1_to_target", "move_gripper_to_o2", "move_o2_on_o1",
-             "move_gripper_to_o3", "move_o3_on_o2", "move_gripper_to_target"],
+            [
+                "move_gripper_to_o1",
+                "move_o1_to_target",
+                "move_gripper_to_o2",
+                "move_o2_on_o1",
+                "move_gripper_to_o3",
+                "move_o3_on_o2",
+                "move_gripper_to_target",
+            ],
         ),
     ],
 )
@@ -143,3 +159,17 @@ def test_file_domain_with_parameters_plans(tmp_path: Path):
     )
     domain = PlanningDomain.from_pddl_file(path, SLOTS, [Predicate("(at a)", "a", lambda s, g: g["a"])])
     assert domain.make_planner().plan(frozenset(), frozenset({"(at a)"})).actions == ("go a",)
+
+
+def test_time_limit_stops_search():
+    planner = blocks.domain(n_blocks=3).make_planner(time_limit=0.0)
+    with pytest.raises(SearchLimitReached, match="time limit"):
+        planner.plan(frozenset(), tower_goal(3))
+
+
+def test_search_limits_are_not_cached():
+    cached = CachedPlanner(blocks.domain(n_blocks=3).make_planner(max_nodes=2))
+    for _ in range(2):
+        with pytest.raises(SearchLimitReached):
+            cached.plan(frozenset(), tower_goal(3))
+    assert (cached.hits, cached.misses, len(cached)) == (0, 2, 0)

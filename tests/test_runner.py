@@ -12,9 +12,23 @@ def test_grid_runs_resumes_and_plots(tmp_path):
     out, logs, figures = tmp_path / "grid", tmp_path / "logs", tmp_path / "figures"
     figures.mkdir()
     command = [
-        sys.executable, str(ROOT / "benchmarks" / "run_grid.py"), "--tasks", "sb3_plan/FetchStack1-v0",
-        "--variants", "planned", "plain", "--seeds", "0", "--steps", "1100", "--eval-freq", "1000",
-        "--eval-episodes", "2", "--out", str(out),
+        sys.executable,
+        str(ROOT / "benchmarks" / "run_grid.py"),
+        "--tasks",
+        "sb3_plan/FetchStack1-v0",
+        "--variants",
+        "planned",
+        "plain",
+        "--seeds",
+        "0",
+        "--steps",
+        "1100",
+        "--eval-freq",
+        "1000",
+        "--eval-episodes",
+        "2",
+        "--out",
+        str(out),
     ]
     first = subprocess.run(command, cwd=ROOT, capture_output=True, text=True, timeout=600)
     assert first.returncode == 0, first.stdout[-2000:] + first.stderr[-2000:]
@@ -29,9 +43,20 @@ def test_grid_runs_resumes_and_plots(tmp_path):
     assert json.loads((trial / "done.json").read_text())["wall_s"] == done["wall_s"]  # not rerun
 
     plot = subprocess.run(
-        [sys.executable, str(ROOT / "benchmarks" / "plot_results.py"), "--runs", str(out), "--logs", str(logs),
-         "--out", str(figures)],
-        cwd=ROOT, capture_output=True, text=True, timeout=300,
+        [
+            sys.executable,
+            str(ROOT / "benchmarks" / "plot_results.py"),
+            "--runs",
+            str(out),
+            "--logs",
+            str(logs),
+            "--out",
+            str(figures),
+        ],
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+        timeout=300,
     )
     assert plot.returncode == 0, plot.stderr[-2000:]
     assert (figures / "success_sb3_plan_FetchStack1-v0.png").exists()

@@ -4,10 +4,11 @@ import sys
 from pathlib import Path
 
 import numpy as np
-from conftest import make_pick_and_place
 from stable_baselines3 import DDPG, HerReplayBuffer
 
 from sb3_plan.her import SingleSubgoalHerReplayBuffer
+
+from conftest import make_pick_and_place
 
 sys.path.insert(0, str(Path(__file__).parents[1] / "benchmarks"))
 from controllers import fetch_blocks  # noqa: E402
@@ -51,7 +52,9 @@ def test_single_subgoal_buffer_stores_switch_steps_against_the_old_subgoal():
         next_obs, reward, terminated, truncated, info = env.step(action)
         switches += info["subgoal_switched"]
         batch = lambda o: {k: v[None] for k, v in o.items()}  # noqa: E731
-        buffer.add(batch(obs), batch(next_obs), action[None], np.array([reward]), np.array([terminated or truncated]), [info])
+        buffer.add(
+            batch(obs), batch(next_obs), action[None], np.array([reward]), np.array([terminated or truncated]), [info]
+        )
         obs = env.reset()[0] if terminated or truncated else next_obs
     n = buffer.size()
     obs_goal = buffer.observations["desired_goal"][:n, 0]

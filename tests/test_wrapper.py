@@ -1,20 +1,30 @@
 import gymnasium as gym
 import numpy as np
 import pytest
-from conftest import make_pick_and_place
 from hypothesis import given, settings
 from hypothesis import strategies as st
 from hypothesis.extra.numpy import arrays
 from stable_baselines3.common.env_checker import check_env
 from stable_baselines3.common.vec_env import DummyVecEnv, SubprocVecEnv
-from stub_envs import PointGoalEnv, point_domain
 
+import sb3_plan  # noqa: F401  (registers the sb3_plan/ envs)
 from sb3_plan import NoPlanError
 from sb3_plan.wrappers import PlannerSubgoalWrapper
 
+from conftest import make_pick_and_place
+from stub_envs import PointGoalEnv, point_domain
+
 NUMERIC_INFO = (
-    "is_success", "plan_length", "plan_found", "subgoal_is_final_goal", "subgoals_reached",
-    "subgoal_switched", "episode_no_plan", "planner_time", "planner_cache_hits", "planner_cache_misses",
+    "is_success",
+    "plan_length",
+    "plan_found",
+    "subgoal_is_final_goal",
+    "subgoals_reached",
+    "subgoal_switched",
+    "episode_no_plan",
+    "planner_time",
+    "planner_cache_hits",
+    "planner_cache_misses",
 )
 
 
@@ -25,7 +35,7 @@ def test_spaces_are_declared_and_observations_fit(pick_and_place):
     obs, info = pick_and_place.reset(seed=0)
     assert space.contains(obs)
     for _ in range(5):
-        obs, reward, *_ , info = pick_and_place.step(pick_and_place.action_space.sample())
+        obs, reward, *_, info = pick_and_place.step(pick_and_place.action_space.sample())
         assert space.contains(obs)
     for key in NUMERIC_INFO:
         assert isinstance(info[key], (int, float, bool, np.number)), key
@@ -178,3 +188,16 @@ def test_runs_under_vec_envs(vec_cls):
         assert all("planner_cache_hits" in info for info in infos)
     finally:
         vec.close()
+
+
+def test_search_limit_falls_back_to_the_final_goal_and_is_counted():
+    env = PlannerSubgoalWrapper(
+        gym.make("sb3_plan/FetchStack3-v0"),
+        "blocks",
+        domain_kwargs={"n_blocks": 3, "gripper_in_goal": True},
+        max_nodes=2,
+    )
+    obs, info = env.reset(seed=0)
+    assert info["plan_found"] is False and info["subgoal_is_final_goal"]
+    assert env.search_limit_count == 1 and env.no_plan_count == 0
+    np.testing.assert_array_equal(obs["desired_goal"], env.final_goal)

@@ -96,8 +96,12 @@ def domain(n_blocks: int = 1, gripper_in_goal: bool = False, table_z: float | No
     objs = block_names(n_blocks)
     first_block = 3 if gripper_in_goal else 0
     slots = [
-        Slot("gripper", ("achieved_goal", 0) if gripper_in_goal else ("observation", 0),
-             ("desired_goal", 0) if gripper_in_goal else None, THRESHOLD)
+        Slot(
+            "gripper",
+            ("achieved_goal", 0) if gripper_in_goal else ("observation", 0),
+            ("desired_goal", 0) if gripper_in_goal else None,
+            THRESHOLD,
+        )
     ]
     for i, o in enumerate(objs):
         start = first_block + 3 * i
@@ -110,9 +114,7 @@ def domain(n_blocks: int = 1, gripper_in_goal: bool = False, table_z: float | No
         predicates.append(Predicate(f"(at_target {o})", o, _at_target(o, table_z)))
         for under in objs:
             if under != o:
-                predicates.append(
-                    Predicate(f"(on {o} {under})", o, lambda s, g, under=under: s[under] + BLOCK_HEIGHT)
-                )
+                predicates.append(Predicate(f"(on {o} {under})", o, lambda s, g, under=under: s[under] + BLOCK_HEIGHT))
     return PlanningDomain.from_strips(strips_domain(n_blocks), slots, predicates)
 
 

@@ -50,7 +50,11 @@ def strips_domain() -> StripsDomain:
         for door in doors:
             at_door = f"(at_door d{door})"
             other = next(r for r in DOORS[door] if r != room)
-            actions.append(StripsAction(f"move_to_door_{door}_from_{room}", pre=(center,), add=(at_door,), delete=elsewhere(at_door)))
+            actions.append(
+                StripsAction(
+                    f"move_to_door_{door}_from_{room}", pre=(center,), add=(at_door,), delete=elsewhere(at_door)
+                )
+            )
             actions.append(
                 StripsAction(
                     f"move_to_room_center_{room}_from_door_{door}",

@@ -56,7 +56,13 @@ class AntFourRoomsEnv(FourRoomsCells, AntMazeEnv):
             reset_noise_scale=0.0,
             frame_skip=frame_skip,
             include_cfrc_ext_in_observation=False,
-            default_camera_config={"distance": 26.0, "elevation": -70.0, "azimuth": 90.0, "lookat": np.zeros(3), "trackbodyid": -1},
+            default_camera_config={
+                "distance": 26.0,
+                "elevation": -70.0,
+                "azimuth": 90.0,
+                "lookat": np.zeros(3),
+                "trackbodyid": -1,
+            },
             **kwargs,
         )
         self._model_names = MujocoModelNames(self.ant_env.model)
@@ -65,7 +71,11 @@ class AntFourRoomsEnv(FourRoomsCells, AntMazeEnv):
         goal = spaces.Box(-np.inf, np.inf, shape=(3,), dtype="float64")
         n_obs = self.ant_env.observation_space.shape[0] - 2
         self.observation_space = spaces.Dict(
-            {"observation": spaces.Box(-np.inf, np.inf, shape=(n_obs,), dtype="float64"), "achieved_goal": goal, "desired_goal": goal}
+            {
+                "observation": spaces.Box(-np.inf, np.inf, shape=(n_obs,), dtype="float64"),
+                "achieved_goal": goal,
+                "desired_goal": goal,
+            }
         )
         self.render_mode = render_mode
         self._subgoal_marker: np.ndarray | None = None
@@ -111,7 +121,10 @@ class AntFourRoomsEnv(FourRoomsCells, AntMazeEnv):
             import mujoco
 
             self.ant_env.mujoco_renderer._get_viewer(self.render_mode).add_marker(
-                pos=self._subgoal_marker, size=np.full(3, 0.4), rgba=np.array([1.0, 0.6, 0.0, 0.5]),
-                type=mujoco.mjtGeom.mjGEOM_SPHERE, label="",
+                pos=self._subgoal_marker,
+                size=np.full(3, 0.4),
+                rgba=np.array([1.0, 0.6, 0.0, 0.5]),
+                type=mujoco.mjtGeom.mjGEOM_SPHERE,
+                label="",
             )
         return self.ant_env.render()

@@ -17,12 +17,13 @@ ASSETS = Path(gymnasium_robotics.__file__).parent / "envs" / "assets"
 
 HEADER = f"""<?xml version="1.0" encoding="utf-8"?>
 <mujoco>
-  <compiler angle="radian" coordinate="local" meshdir="{ASSETS / 'stls' / 'fetch'}" texturedir="{ASSETS / 'textures'}"/>
+  <compiler angle="radian" coordinate="local" meshdir="{ASSETS / "stls" / "fetch"}" texturedir="{ASSETS / "textures"}"/>
   <option timestep="0.002"><flag warmstart="enable"/></option>
-  <include file="{ASSETS / 'fetch' / 'shared.xml'}"/>
+  <include file="{ASSETS / "fetch" / "shared.xml"}"/>
 """
 
 ROBOT = f'<include file="{ASSETS / "fetch" / "robot.xml"}"/>'
+
 
 def table(center_x: float = 1.3, half_x: float = 0.25, half_y: float = 0.35) -> str:
     """Floor, light and a table 0.4 m high (gymnasium-robotics' Fetch table by default)."""
@@ -57,7 +58,17 @@ def marker_sites(names: list[str], prefix: str, alpha: float, size: float = 0.02
 
 def model_file(body: str, name: str, table_xml: str | None = None) -> str:
     """Write the full model XML (header + table + worldbody ``body`` + finger actuators); return its path."""
-    xml = HEADER + "  <worldbody>\n" + ROBOT + "\n" + (table_xml or table()) + body + "\n  </worldbody>\n" + FINGER_ACTUATORS + "</mujoco>\n"
+    xml = (
+        HEADER
+        + "  <worldbody>\n"
+        + ROBOT
+        + "\n"
+        + (table_xml or table())
+        + body
+        + "\n  </worldbody>\n"
+        + FINGER_ACTUATORS
+        + "</mujoco>\n"
+    )
     digest = hashlib.sha1(xml.encode()).hexdigest()[:12]
     folder = Path(tempfile.gettempdir()) / "sb3_plan_models"
     folder.mkdir(exist_ok=True)

@@ -33,7 +33,9 @@ class FetchSlotsEnv(MujocoFetchEnv):
 
     def set_subgoal_marker(self, subgoal: dict[str, np.ndarray] | None) -> None:
         """Show a subgoal, ``{slot name: xyz}``, as translucent markers in renders; None hides them."""
-        self._subgoal_marker = None if subgoal is None else {k: np.asarray(v, dtype=np.float64) for k, v in subgoal.items()}
+        self._subgoal_marker = (
+            None if subgoal is None else {k: np.asarray(v, dtype=np.float64) for k, v in subgoal.items()}
+        )
 
     def _reset_robot(self) -> None:
         """Put the robot back to its initial state (what MujocoFetchEnv._reset_sim does first)."""

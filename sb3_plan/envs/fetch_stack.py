@@ -100,7 +100,15 @@ class FetchStackEnv(FetchSlotsEnv, EzPickle):
             velr.append(self._utils.get_site_xvelr(self.model, self.data, site) * dt)
         cat = np.concatenate
         return (
-            grip_pos, cat(pos), cat(rel), robot_qpos[-2:], cat(rot), cat(velp), cat(velr), grip_velp, robot_qvel[-2:] * dt
+            grip_pos,
+            cat(pos),
+            cat(rel),
+            robot_qpos[-2:],
+            cat(rot),
+            cat(velp),
+            cat(velr),
+            grip_velp,
+            robot_qvel[-2:] * dt,
         )
 
     def _get_obs(self):

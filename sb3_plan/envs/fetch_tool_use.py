@@ -10,8 +10,8 @@ about 1.76 m, and less at table height); the target lies within reach, nearer th
 Goal vector (9 values): gripper, rake tip, block. The goal of the gripper and of the rake is
 where they end a pull: the rake's head just behind the block at its target, the block under the
 half of the head on the side the rake starts on (a T-rake drags with an edge: its handle would
-hit a block under the head's centre), the gripper at the rake's grasp point. Success: every slot within its threshold (gripper 0.02, rake 0.08, block
-0.03, the seed's). Observation: gripper position, rake tip, block position, block relative to
+hit a block under the head's centre), the gripper at the rake's grasp point. Success: every
+slot within its threshold (gripper 0.02, rake 0.08, block 0.03, the seed's). Observation: gripper position, rake tip, block position, block relative to
 the gripper, the two finger joints, block rotation, velocities (gripper, rake, block), finger
 velocities. Episode length 100.
 """
@@ -38,6 +38,8 @@ def behind(block: np.ndarray, rake: np.ndarray) -> np.ndarray:
     """Where the rake tip pulls the block from: behind it, on the side of y the rake is on."""
     side = np.where(rake[..., 1:2] >= block[..., 1:2], 1.0, -1.0)
     return block + BEHIND * np.concatenate([np.ones_like(side), side, np.ones_like(side)], axis=-1)
+
+
 TABLE_Z = 0.4
 REACH_X = 1.76
 
@@ -65,8 +67,12 @@ class FetchToolUseEnv(FetchSlotsEnv, EzPickle):
     thresholds = np.array([0.02, 0.08, 0.03])
 
     def __init__(self, reward_type: str = "sparse", **kwargs):
-        body = RAKE_XML + "\n    " + marker_sites(self.slot_names, "goal", 0.5) + "\n    " + marker_sites(
-            self.slot_names, "subgoal", 0.25, size=0.015
+        body = (
+            RAKE_XML
+            + "\n    "
+            + marker_sites(self.slot_names, "goal", 0.5)
+            + "\n    "
+            + marker_sites(self.slot_names, "subgoal", 0.25, size=0.015)
         )
         self._subgoal_marker = None
         FetchSlotsEnv.__init__(
@@ -81,8 +87,12 @@ class FetchToolUseEnv(FetchSlotsEnv, EzPickle):
             obj_range=0.15,
             target_range=0.1,
             distance_threshold=0.03,
-            initial_qpos={"robot0:slide0": 0.405, "robot0:slide1": 0.48, "robot0:slide2": 0.0,
-                          "object0:joint": [1.9, 0.75, TABLE_Z + 0.025, 1.0, 0.0, 0.0, 0.0]},
+            initial_qpos={
+                "robot0:slide0": 0.405,
+                "robot0:slide1": 0.48,
+                "robot0:slide2": 0.0,
+                "object0:joint": [1.9, 0.75, TABLE_Z + 0.025, 1.0, 0.0, 0.0, 0.0],
+            },
             reward_type=reward_type,
             **kwargs,
         )
@@ -98,11 +108,25 @@ class FetchToolUseEnv(FetchSlotsEnv, EzPickle):
         velp = lambda site: self._utils.get_site_xvelp(self.model, self.data, site) * dt  # noqa: E731
         robot_qpos, robot_qvel = self._utils.robot_get_obs(self.model, self.data, self._model_names.joint_names)
         block_rot = rotations.mat2euler(self._utils.get_site_xmat(self.model, self.data, "object0"))
-        observation = np.concatenate([
-            grip, tip, block, block - grip, robot_qpos[-2:], block_rot,
-            velp("robot0:grip"), velp("rake:tip"), velp("object0"), robot_qvel[-2:] * dt,
-        ])
-        return {"observation": observation, "achieved_goal": np.concatenate([grip, tip, block]), "desired_goal": self.goal.copy()}
+        observation = np.concatenate(
+            [
+                grip,
+                tip,
+                block,
+                block - grip,
+                robot_qpos[-2:],
+                block_rot,
+                velp("robot0:grip"),
+                velp("rake:tip"),
+                velp("object0"),
+                robot_qvel[-2:] * dt,
+            ]
+        )
+        return {
+            "observation": observation,
+            "achieved_goal": np.concatenate([grip, tip, block]),
+            "desired_goal": self.goal.copy(),
+        }
 
     def _reset_sim(self):
         self._reset_robot()
@@ -124,7 +148,9 @@ class FetchToolUseEnv(FetchSlotsEnv, EzPickle):
     def _sample_goal(self):
         _, rake, block = self._positions()
         # A straight pull: the head cannot push sideways, so the target lies on the block's row.
-        target = np.array([self.np_random.uniform(1.42, 1.55), block[1] + self.np_random.uniform(-0.02, 0.02), block[2]])
+        target = np.array(
+            [self.np_random.uniform(1.42, 1.55), block[1] + self.np_random.uniform(-0.02, 0.02), block[2]]
+        )
         tip = behind(target, rake + (target - block))  # on the side the rake starts on
         grip = tip + GRASP_OFFSET
         return np.concatenate([grip, tip, target])

@@ -48,8 +48,11 @@ class PointFourRoomsEnv(FourRoomsCells, PointMazeEnv):
         if marker is not None and self.render_mode is not None:
             viewer = self.point_env.mujoco_renderer._get_viewer(self.render_mode)
             viewer.add_marker(
-                pos=np.append(marker[:2], 0.2), size=np.full(3, 0.2), rgba=np.array([1.0, 0.6, 0.0, 0.6]),
-                type=mujoco.mjtGeom.mjGEOM_SPHERE, label="",
+                pos=np.append(marker[:2], 0.2),
+                size=np.full(3, 0.2),
+                rgba=np.array([1.0, 0.6, 0.0, 0.6]),
+                type=mujoco.mjtGeom.mjGEOM_SPHERE,
+                label="",
             )
         return super().render()
 
