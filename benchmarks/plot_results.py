@@ -192,7 +192,9 @@ def main() -> None:
         by_task[t["task"]].append(t)
     for task, ts in sorted(by_task.items()):
         print(plot_success(task, ts, args.out))
-        print(plot_subgoals(task, ts, args.out, minimum=FULL_SOLUTION.get(task)))
+        subgoals = plot_subgoals(task, ts, args.out, minimum=FULL_SOLUTION.get(task))
+        if subgoals:
+            print(subgoals)
     summary = summarise(trials)
     (args.out / "summary.json").write_text(json.dumps(summary, indent=2))
     for row in summary:
