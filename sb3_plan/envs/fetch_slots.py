@@ -19,6 +19,25 @@ class FetchSlotsEnv(MujocoFetchEnv):
     slot_names: list[str]
     thresholds: np.ndarray
 
+    def __init__(self, model_path: str, objects_qpos: dict, reward_type: str = "sparse", **kwargs):
+        """The Fetch settings every sb3_plan Fetch task shares (those of FetchPickAndPlace)."""
+        self._subgoal_marker: dict[str, np.ndarray] | None = None
+        super().__init__(
+            model_path=model_path,
+            has_object=True,
+            block_gripper=False,
+            n_substeps=20,
+            gripper_extra_height=0.2,
+            target_in_the_air=False,
+            target_offset=0.0,
+            obj_range=0.15,
+            target_range=0.15,
+            distance_threshold=float(self.thresholds.min()),
+            initial_qpos={"robot0:slide0": 0.405, "robot0:slide1": 0.48, "robot0:slide2": 0.0, **objects_qpos},
+            reward_type=reward_type,
+            **kwargs,
+        )
+
     def compute_reward(self, achieved_goal, goal, info):
         if self.reward_type == "sparse":
             return -(~self._reached(achieved_goal, goal)).astype(np.float64)[()]  # a float for one goal

@@ -54,29 +54,8 @@ class FetchStackEnv(FetchSlotsEnv, EzPickle):
             + "\n    "
             + marker_sites(self.slot_names, "subgoal", 0.25, size=0.015)
         )
-        initial_qpos = {
-            "robot0:slide0": 0.405,
-            "robot0:slide1": 0.48,
-            "robot0:slide2": 0.0,
-            **{f"object{i}:joint": [1.25, 0.53 + 0.1 * i, 0.4, 1.0, 0.0, 0.0, 0.0] for i in range(n_blocks)},
-        }
-        self._subgoal_marker: dict[str, np.ndarray] | None = None
-        FetchSlotsEnv.__init__(
-            self,
-            model_path=model_file(body, f"fetch_stack{n_blocks}"),
-            has_object=True,
-            block_gripper=False,
-            n_substeps=20,
-            gripper_extra_height=0.2,
-            target_in_the_air=False,
-            target_offset=0.0,
-            obj_range=0.15,
-            target_range=0.15,
-            distance_threshold=THRESHOLD,
-            initial_qpos=initial_qpos,
-            reward_type=reward_type,
-            **kwargs,
-        )
+        objects_qpos = {f"object{i}:joint": [1.25, 0.53 + 0.1 * i, 0.4, 1.0, 0.0, 0.0, 0.0] for i in range(n_blocks)}
+        FetchSlotsEnv.__init__(self, model_file(body, f"fetch_stack{n_blocks}"), objects_qpos, reward_type, **kwargs)
         EzPickle.__init__(self, n_blocks=n_blocks, reward_type=reward_type, **kwargs)
 
     # Simulation --------------------------------------------------------------------------------

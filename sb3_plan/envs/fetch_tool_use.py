@@ -74,26 +74,11 @@ class FetchToolUseEnv(FetchSlotsEnv, EzPickle):
             + "\n    "
             + marker_sites(self.slot_names, "subgoal", 0.25, size=0.015)
         )
-        self._subgoal_marker = None
         FetchSlotsEnv.__init__(
             self,
-            model_path=model_file(body, "fetch_tool_use", table(center_x=1.5, half_x=0.5, half_y=0.4)),
-            has_object=True,
-            block_gripper=False,
-            n_substeps=20,
-            gripper_extra_height=0.2,
-            target_in_the_air=False,
-            target_offset=0.0,
-            obj_range=0.15,
-            target_range=0.1,
-            distance_threshold=0.03,
-            initial_qpos={
-                "robot0:slide0": 0.405,
-                "robot0:slide1": 0.48,
-                "robot0:slide2": 0.0,
-                "object0:joint": [1.9, 0.75, TABLE_Z + 0.025, 1.0, 0.0, 0.0, 0.0],
-            },
-            reward_type=reward_type,
+            model_file(body, "fetch_tool_use", table(center_x=1.5, half_x=0.5, half_y=0.4)),
+            {"object0:joint": [1.9, 0.75, TABLE_Z + 0.025, 1.0, 0.0, 0.0, 0.0]},
+            reward_type,
             **kwargs,
         )
         EzPickle.__init__(self, reward_type=reward_type, **kwargs)
