@@ -33,8 +33,9 @@ class PlanningDomain:
         validate_predicates(self.layout, self.predicates)
         self.by_atom = {p.atom: p for p in self.predicates}
         self.abstraction = Abstraction(self.layout, self.predicates)
-        # Parse once now so a broken domain fails at construction, naming its source.
-        self.make_planner()
+        # Parse and ground once, now, so a broken domain fails at construction, naming its source.
+        self._planner = PyperplanPlanner(self.pddl, self.source, self.complements)
+        self._planner.check_atoms(p.atom for p in self.predicates)
 
     @classmethod
     def from_strips(
@@ -59,9 +60,5 @@ class PlanningDomain:
     def make_planner(
         self, search: SearchName = "bfs", max_nodes: int = 100_000, time_limit: float | None = None
     ) -> PyperplanPlanner:
-        """A fresh (uncached) planner over this domain; every bound atom is checked to exist."""
-        planner = PyperplanPlanner(
-            self.pddl, self.source, self.complements, search=search, max_nodes=max_nodes, time_limit=time_limit
-        )
-        planner.check_atoms(p.atom for p in self.predicates)
-        return planner
+        """A fresh (uncached) planner over this domain, sharing the task grounded at construction."""
+        return self._planner.configured(search, max_nodes, time_limit)

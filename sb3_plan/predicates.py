@@ -37,7 +37,7 @@ class Predicate:
     def resolved_threshold(self, layout: SlotLayout) -> float:
         if self.threshold is not None:
             return float(self.threshold)
-        return float(layout.thresholds[list(layout.names).index(self.slot)])
+        return float(layout.slot(self.slot).threshold)
 
     def target_of(self, layout: SlotLayout, subgoal: np.ndarray, final_goal: np.ndarray) -> np.ndarray:
         return np.asarray(self.target(SlotView(layout, subgoal), SlotView(layout, final_goal)), dtype=np.float64)

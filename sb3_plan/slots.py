@@ -74,7 +74,6 @@ class SlotLayout:
         self.names = tuple(names)
         self._index = {n: i for i, n in enumerate(names)}
         self.thresholds = np.array([s.threshold for s in slots], dtype=np.float64)
-        self.constrained = np.array([s.goal_from is not None for s in slots])
         self.offsets = np.cumsum([0] + [s.dim for s in slots])
         self._slices = {s.name: slice(int(a), int(a) + s.dim) for s, a in zip(slots, self.offsets)}
 

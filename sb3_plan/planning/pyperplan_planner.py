@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import copy
 import time
 from collections.abc import Mapping
 from typing import Literal
@@ -36,6 +37,12 @@ class _LimitedTask(Task):
         if self.deadline is not None and time.perf_counter() > self.deadline:
             raise SearchLimitReached("search ran past its time limit")
         return super().get_successor_states(state)
+
+
+def _checked(search: str) -> SearchName:
+    if search not in ("bfs", "gbfs_ff"):
+        raise ValueError(f"search must be 'bfs' or 'gbfs_ff', got {search!r}")
+    return search
 
 
 def _ground_without_statics(problem) -> Task:
@@ -74,18 +81,24 @@ class PyperplanPlanner:
         max_nodes: int = 100_000,
         time_limit: float | None = None,
     ):
-        if search not in ("bfs", "gbfs_ff"):
-            raise ValueError(f"search must be 'bfs' or 'gbfs_ff', got {search!r}")
         self.source = source
-        self.search = search
+        self.search = _checked(search)
         self.max_nodes = max_nodes
         self.time_limit = time_limit
         self.complements = dict(complements or {})
         self.task, domain = self._parse_and_ground(domain_pddl, source)
         self.predicates = {p.name: len(p.signature) for p in domain.predicates.values()}
         self.constants = frozenset(domain.constants)
-        self.facts: frozenset[str] = self.task.facts
         self.nodes_expanded = 0
+
+    def configured(
+        self, search: SearchName = "bfs", max_nodes: int = 100_000, time_limit: float | None = None
+    ) -> PyperplanPlanner:
+        """A planner with other search settings over the same parsed and grounded task."""
+        planner = copy.copy(self)
+        planner.search, planner.max_nodes, planner.time_limit = _checked(search), max_nodes, time_limit
+        planner.nodes_expanded = 0
+        return planner
 
     @staticmethod
     def _parse_and_ground(domain_pddl: str, source: str):
