@@ -16,19 +16,13 @@ from PIL import Image
 
 import sb3_plan  # noqa: F401  (registers the sb3_plan/ envs)
 import sb3_plan.domains
+from sb3_plan.envs import PAIRED_DOMAINS
 from sb3_plan.wrappers import PlannerSubgoalWrapper
 
 sys.path.insert(0, str(Path(__file__).parent))
 from controllers import CONTROLLERS  # noqa: E402
 
-ENVS = [
-    "sb3_plan/FetchStack1-v0",
-    "sb3_plan/FetchStack2-v0",
-    "sb3_plan/FetchStack3-v0",
-    "sb3_plan/FetchToolUse-v0",
-    "sb3_plan/PointFourRooms-v0",
-    "sb3_plan/AntFourRooms-v0",
-]
+ENVS = list(PAIRED_DOMAINS)
 
 
 def main() -> None:

@@ -23,7 +23,7 @@ from gymnasium_robotics.envs.maze.ant_maze_v5 import AntMazeEnv
 from gymnasium_robotics.envs.maze.maze_v4 import MazeEnv
 from gymnasium_robotics.utils.mujoco_utils import MujocoModelNames
 
-from sb3_plan.envs.four_rooms_goals import FourRoomsCells
+from sb3_plan.envs.four_rooms_goals import FourRoomsCells, TorsoSubgoalMarker
 from sb3_plan.envs.four_rooms_layout import ANT_LAYOUT, four_rooms_map
 
 TORSO_Z = 0.55
@@ -31,7 +31,7 @@ TORSO_Z = 0.55
 TOLERANCE = np.array([0.4, 0.4, 0.2])
 
 
-class AntFourRoomsEnv(FourRoomsCells, AntMazeEnv):
+class AntFourRoomsEnv(FourRoomsCells, TorsoSubgoalMarker, AntMazeEnv):
     """The ant in four rooms; start and goal rooms differ in every episode."""
 
     layout = ANT_LAYOUT
@@ -78,7 +78,6 @@ class AntFourRoomsEnv(FourRoomsCells, AntMazeEnv):
             }
         )
         self.render_mode = render_mode
-        self._subgoal_marker: np.ndarray | None = None
         self._index_room_cells(clear_of_walls=True)  # the ant's legs span about 1.5 m
         EzPickle.__init__(self, render_mode, frame_skip, **kwargs)
 
@@ -112,19 +111,6 @@ class AntFourRoomsEnv(FourRoomsCells, AntMazeEnv):
     def compute_reward(self, achieved_goal, desired_goal, info):
         return -(~self._reached(achieved_goal, desired_goal)).astype(np.float64)[()]
 
-    def set_subgoal_marker(self, subgoal: dict[str, np.ndarray] | None) -> None:
-        """Show a subgoal, ``{"torso": xyz}``, as a translucent sphere in renders; None hides it."""
-        self._subgoal_marker = None if subgoal is None or "torso" not in subgoal else np.asarray(subgoal["torso"])
-
     def render(self):
-        if self._subgoal_marker is not None and self.render_mode is not None:
-            import mujoco
-
-            self.ant_env.mujoco_renderer._get_viewer(self.render_mode).add_marker(
-                pos=self._subgoal_marker,
-                size=np.full(3, 0.4),
-                rgba=np.array([1.0, 0.6, 0.0, 0.5]),
-                type=mujoco.mjtGeom.mjGEOM_SPHERE,
-                label="",
-            )
+        self._add_subgoal_marker(self.ant_env, size=0.4, alpha=0.5)
         return self.ant_env.render()

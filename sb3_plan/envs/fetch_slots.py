@@ -69,7 +69,7 @@ class FetchSlotsEnv(MujocoFetchEnv):
     def _render_callback(self):
         offset = (self.data.site_xpos - self.model.site_pos).copy()
         goal = {name: self.goal[3 * i : 3 * i + 3] for i, name in enumerate(self.slot_names)}
-        for prefix, where in (("goal", goal), ("subgoal", getattr(self, "_subgoal_marker", None) or {})):
+        for prefix, where in (("goal", goal), ("subgoal", self._subgoal_marker or {})):
             for name in self.slot_names:
                 site = self._mujoco.mj_name2id(self.model, self._mujoco.mjtObj.mjOBJ_SITE, f"{prefix}:{name}")
                 self.model.site_pos[site] = where.get(name, HIDDEN) - offset[site]

@@ -1,7 +1,8 @@
-"""Start and goal cells in two different rooms, for the maze-based four-rooms envs."""
+"""What the maze-based four-rooms envs share: start and goal rooms, the subgoal marker."""
 
 from __future__ import annotations
 
+import mujoco
 import numpy as np
 
 from sb3_plan.envs.four_rooms_layout import ROOMS
@@ -32,3 +33,26 @@ class FourRoomsCells:
         start, goal = self.np_random.choice(len(ROOMS), size=2, replace=False)
         pick = lambda room: self._cells[room][self.np_random.integers(len(self._cells[room]))]  # noqa: E731
         return {"reset_cell": pick(ROOMS[start]), "goal_cell": pick(ROOMS[goal]), **(options or {})}
+
+
+class TorsoSubgoalMarker:
+    """Mixin: draws the wrapper's ``{"torso": ...}`` subgoal as a translucent sphere in renders."""
+
+    _subgoal_marker: np.ndarray | None = None
+
+    def set_subgoal_marker(self, subgoal: dict[str, np.ndarray] | None) -> None:
+        """Show a subgoal, ``{"torso": xy or xyz}``; None hides it."""
+        self._subgoal_marker = None if subgoal is None or "torso" not in subgoal else np.asarray(subgoal["torso"])
+
+    def _add_subgoal_marker(self, mujoco_env, size: float, alpha: float, height: float | None = None) -> None:
+        """Queue the marker on ``mujoco_env``'s viewer; ``height`` is the z of a 2-d subgoal."""
+        if self._subgoal_marker is None or self.render_mode is None:
+            return
+        pos = self._subgoal_marker if height is None else np.append(self._subgoal_marker[:2], height)
+        mujoco_env.mujoco_renderer._get_viewer(self.render_mode).add_marker(
+            pos=pos,
+            size=np.full(3, size),
+            rgba=np.array([1.0, 0.6, 0.0, alpha]),
+            type=mujoco.mjtGeom.mjGEOM_SPHERE,
+            label="",
+        )

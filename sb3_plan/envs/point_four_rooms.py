@@ -8,17 +8,16 @@ episode runs its full length (no termination at the goal).
 from __future__ import annotations
 
 import gymnasium as gym
-import mujoco
 import numpy as np
 from gymnasium_robotics.envs.maze.point_maze import PointMazeEnv
 
-from sb3_plan.envs.four_rooms_goals import FourRoomsCells
+from sb3_plan.envs.four_rooms_goals import FourRoomsCells, TorsoSubgoalMarker
 from sb3_plan.envs.four_rooms_layout import POINT_LAYOUT, four_rooms_map
 
 SUCCESS_DISTANCE = 0.45
 
 
-class PointFourRoomsEnv(FourRoomsCells, PointMazeEnv):
+class PointFourRoomsEnv(FourRoomsCells, TorsoSubgoalMarker, PointMazeEnv):
     """The point mass in four rooms; start and goal rooms differ in every episode."""
 
     layout = POINT_LAYOUT
@@ -39,21 +38,8 @@ class PointFourRoomsEnv(FourRoomsCells, PointMazeEnv):
         info["is_success"] = float(info.pop("success"))
         return obs, float(self.compute_reward(obs["achieved_goal"], self.goal, info)), terminated, truncated, info
 
-    def set_subgoal_marker(self, subgoal: dict[str, np.ndarray] | None) -> None:
-        """Show a subgoal, ``{"torso": xy}``, as a translucent sphere in renders; None hides it."""
-        self._subgoal_marker = None if subgoal is None or "torso" not in subgoal else np.asarray(subgoal["torso"])
-
     def render(self):
-        marker = getattr(self, "_subgoal_marker", None)
-        if marker is not None and self.render_mode is not None:
-            viewer = self.point_env.mujoco_renderer._get_viewer(self.render_mode)
-            viewer.add_marker(
-                pos=np.append(marker[:2], 0.2),
-                size=np.full(3, 0.2),
-                rgba=np.array([1.0, 0.6, 0.0, 0.6]),
-                type=mujoco.mjtGeom.mjGEOM_SPHERE,
-                label="",
-            )
+        self._add_subgoal_marker(self.point_env, size=0.2, alpha=0.6, height=0.2)
         return super().render()
 
     def compute_reward(self, achieved_goal, desired_goal, info):
