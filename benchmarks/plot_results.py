@@ -23,9 +23,9 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
+from trial_logs import merged_evaluations, write_merged  # noqa: E402
 
 LOGS = Path("docs/results/logs")
-KEEP = ("done.json", "config.yml", "subgoals.csv", "evaluations.npz")
 FULL_SOLUTION = {
     "sb3_plan/FetchStack1-v0": 3,
     "sb3_plan/FetchStack2-v0": 5,
@@ -37,7 +37,8 @@ FULL_SOLUTION = {
 
 
 def collect(runs: Path, logs: Path = LOGS, unfinished: bool = False) -> None:
-    """Copy each finished trial's small files to logs/<task>/<algo-variant>/kappa<k>/seed<s>-<steps>k.
+    """Copy each finished trial's small files to logs/<task>/<algo-variant>/kappa<k>/seed<s>-<steps>k,
+    its evaluations and subgoal rows merged over resumed segments.
 
     With ``unfinished``, trials still running (or killed) are collected too, their done.json
     written here from their logs with ``"stopped_early": true`` and the last evaluated step.
@@ -47,15 +48,14 @@ def collect(runs: Path, logs: Path = LOGS, unfinished: bool = False) -> None:
         done = trial / "done.json"
         if done.exists():
             meta = json.loads(done.read_text())
-        elif unfinished and list(trial.rglob("evaluations.npz")):
+        elif unfinished and merged_evaluations(trial) is not None:
             meta = _unfinished_meta(trial)
         else:
             continue
         target = logs / trial.parent.relative_to(runs) / f"{trial.name}-{meta['steps'] // 1000}k"
         target.mkdir(parents=True, exist_ok=True)
-        for name in KEEP:
-            for found in trial.rglob(name):
-                shutil.copy(found, target / name)
+        shutil.copy(config, target / "config.yml")
+        write_merged(trial, target)
         (target / "done.json").write_text(json.dumps(meta, indent=2))
 
 
@@ -64,7 +64,7 @@ def _unfinished_meta(trial: Path) -> dict:
 
     task = next(iter(yaml.safe_load((trial / "config.yml").read_text())))
     algo, variant = trial.parent.parent.name.split("-", 1)
-    steps = int(np.load(next(trial.rglob("evaluations.npz")))["timesteps"][-1])
+    steps = int(merged_evaluations(trial)["timesteps"][-1])
     return {
         "task": task,
         "algo": algo,

@@ -6,7 +6,12 @@
 On this machine Ray starts embedded (one trial per CPU); ``--address auto`` (or ray://...) runs the
 same grid on an existing Ray cluster. Each trial writes, under OUT/<task>/<algo>-<variant>/
 kappa<k>/seed<s>/: config.yml (the rl-zoo3 file it ran), train.log, the rl-zoo3 log folder
-(evaluations.npz holds the evaluation success), subgoals.csv (SubgoalMetricsCallback), done.json.
+(evaluations.npz holds the evaluation success; the final model, replay buffer and VecNormalize
+statistics), checkpoints/ every --checkpoint-freq steps, subgoals.csv (SubgoalMetricsCallback),
+done.json. A killed trial resumes from its latest checkpoint, a finished one asked for more
+--steps continues from its final save; each resume is a segment from<k>/ (benchmarks/trial_logs.py).
+A resumed segment draws fresh random streams (seed + k) and explores randomly for its first
+learning_starts steps again, so it is not bit-identical to an uninterrupted run.
 Variants: ``planned`` (zoo_configs/<algo>.yml), ``plain`` (zoo_configs/<algo>_plain_her.yml),
 ``single_subgoal`` (planned with sb3_plan.her.SingleSubgoalHerReplayBuffer).
 """
@@ -17,12 +22,14 @@ import argparse
 import itertools
 import json
 import os
+import shutil
 import subprocess
 import sys
-import time
 from pathlib import Path
 
 import yaml
+from huggingface_sb3 import EnvironmentName
+from trial_logs import Checkpoint, latest_checkpoint, segments
 
 ROOT = Path(__file__).resolve().parents[1]
 VARIANT_FILES = {"planned": "{algo}.yml", "single_subgoal": "{algo}.yml", "plain": "{algo}_plain_her.yml"}
@@ -33,18 +40,43 @@ def trial_dir(out: Path, task: str, algo: str, variant: str, kappa: float, seed:
     return out / task.replace("/", "_") / f"{algo}-{variant}" / f"kappa{kappa:g}" / f"seed{seed}"
 
 
-def trial_config(task: str, algo: str, variant: str, kappa: float, folder: Path) -> dict:
-    """The task's rl-zoo3 entry with this trial's noise level, metrics file and replay buffer."""
+def trial_config(task: str, algo: str, variant: str, kappa: float, segment: Path, checkpoint_freq: int) -> dict:
+    """The task's rl-zoo3 entry with this trial's noise level, metrics file, replay buffer and checkpoints."""
     source = ROOT / "zoo_configs" / VARIANT_FILES[variant].format(algo=algo)
     entry = yaml.safe_load(source.read_text())[task]
     for wrapper in entry.get("env_wrapper", []):
         if isinstance(wrapper, dict) and "sb3_plan.wrappers.ObservationNoiseWrapper" in wrapper:
             wrapper["sb3_plan.wrappers.ObservationNoiseWrapper"]["kappa"] = float(kappa)
+    callbacks = []
     if "callback" in entry:
-        entry["callback"] = [{"sb3_plan.callbacks.SubgoalMetricsCallback": {"log_path": str(folder / "subgoals.csv")}}]
+        callbacks.append({"sb3_plan.callbacks.SubgoalMetricsCallback": {"log_path": str(segment / "subgoals.csv")}})
+    if checkpoint_freq > 0:
+        callbacks.append(
+            {
+                "stable_baselines3.common.callbacks.CheckpointCallback": {
+                    "save_freq": checkpoint_freq,
+                    "save_path": str(segment / "checkpoints"),
+                    "save_replay_buffer": True,
+                    "save_vecnormalize": True,
+                }
+            }
+        )
+    if callbacks:
+        entry["callback"] = callbacks
     if variant == "single_subgoal":
         entry["replay_buffer_class"] = SINGLE_SUBGOAL_BUFFER
     return {task: entry}
+
+
+def resume_input(checkpoint: Checkpoint, segment: Path, task: str) -> Path:
+    """Lay the checkpoint out the way ``rl_zoo3.train -i`` looks for it; returns the model path."""
+    folder = segment / "resume"
+    (folder / EnvironmentName(task)).mkdir(parents=True)
+    (folder / "model.zip").symlink_to(checkpoint.model.resolve())
+    (folder / "replay_buffer.pkl").symlink_to(checkpoint.replay_buffer.resolve())
+    if checkpoint.vecnormalize is not None:
+        (folder / EnvironmentName(task) / "vecnormalize.pkl").symlink_to(checkpoint.vecnormalize.resolve())
+    return folder / "model.zip"
 
 
 def run_trial(
@@ -57,43 +89,42 @@ def run_trial(
     out: str,
     eval_freq: int,
     eval_episodes: int,
+    checkpoint_freq: int,
 ) -> dict:
+    """Run (or resume, or extend to ``steps``) one trial; its result, as done.json holds it."""
     folder = trial_dir(Path(out), task, algo, variant, kappa, seed)
     done = folder / "done.json"
-    if done.exists():
-        return json.loads(done.read_text())
-    folder.mkdir(parents=True, exist_ok=True)
-    (folder / "subgoals.csv").unlink(missing_ok=True)
-    config = folder / "config.yml"
-    config.write_text(yaml.safe_dump(trial_config(task, algo, variant, kappa, folder)))
+    finished = json.loads(done.read_text()) if done.exists() else None
+    if finished and finished["steps"] >= steps:
+        return finished
+    checkpoint = latest_checkpoint(folder)
+    start = checkpoint.step if checkpoint else 0
+    result = {"task": task, "algo": algo, "variant": variant, "kappa": kappa, "seed": seed, "steps": steps}
+    if start >= steps or (finished and not checkpoint):
+        problem = f"its furthest checkpoint is at step {start}" if checkpoint else "it has no checkpoint to extend"
+        return {**result, "returncode": 1, "error": f"{folder} cannot run to {steps} steps: {problem}"}
+    segment = folder / f"from{start}" if start else folder
+    for first, old in segments(folder):
+        if first >= start and first > 0:
+            shutil.rmtree(old)
+    if not start:  # a fresh trial: nothing of an earlier attempt without checkpoints is kept
+        for name in ("logs", "checkpoints"):
+            shutil.rmtree(folder / name, ignore_errors=True)
+        for name in ("subgoals.csv", "segment.yml"):
+            (folder / name).unlink(missing_ok=True)
+    done.unlink(missing_ok=True)
+    segment.mkdir(parents=True, exist_ok=True)
+    config = segment / "config.yml"
+    config.write_text(yaml.safe_dump(trial_config(task, algo, variant, kappa, segment, checkpoint_freq)))
     command = [
-        sys.executable,
-        "-m",
-        "rl_zoo3.train",
-        "--algo",
-        algo,
-        "--env",
-        task,
-        "--gym-packages",
-        "gymnasium_robotics",
-        "sb3_plan",
-        "--conf-file",
-        str(config),
-        "-n",
-        str(steps),
-        "--seed",
-        str(seed),
-        "--eval-freq",
-        str(eval_freq),
-        "--eval-episodes",
-        str(eval_episodes),
-        "--n-eval-envs",
-        "1",
-        "-f",
-        str(folder / "logs"),
-        "--log-interval",
-        "10",
+        *(sys.executable, "-m", "rl_zoo3.train", "--algo", algo, "--env", task),
+        *("--gym-packages", "gymnasium_robotics", "sb3_plan", "--conf-file", str(config)),
+        *("-n", str(steps - start), "--seed", str(seed + start)),
+        *("--eval-freq", str(eval_freq), "--eval-episodes", str(eval_episodes), "--n-eval-envs", "1"),
+        *("-f", str(segment / "logs"), "--log-interval", "10", "--save-replay-buffer"),
     ]
+    if checkpoint:
+        command += ["-i", str(resume_input(checkpoint, segment, task))]
     env = {
         **os.environ,
         "OMP_NUM_THREADS": "1",
@@ -103,21 +134,19 @@ def run_trial(
     commit = subprocess.run(
         ["git", "rev-parse", "--short", "HEAD"], cwd=ROOT, capture_output=True, text=True
     ).stdout.strip()
-    start = time.time()
-    with open(folder / "train.log", "w") as log:
+    with open(segment / "train.log", "w") as log:
         code = subprocess.call(command, cwd=ROOT, stdout=log, stderr=subprocess.STDOUT, env=env)
-    result = {
-        "task": task,
-        "algo": algo,
-        "variant": variant,
-        "kappa": kappa,
-        "seed": seed,
-        "steps": steps,
-        "wall_s": round(time.time() - start, 1),
-        "returncode": code,
-        "commit": commit,
-    }
+    result.update(returncode=code, commit=commit)
     if code == 0:
+        (segment / "segment.yml").write_text(yaml.safe_dump({"start": start, "steps": steps - start}))
+        # an interrupted segment ran from writing its config to its log's last line
+        walls = [(f / "train.log").stat().st_mtime - (f / "config.yml").stat().st_mtime for _, f in segments(folder)]
+        result.update(wall_s=round(sum(walls), 1), segments=[first for first, _ in segments(folder)])
+        for _, old in segments(folder):
+            shutil.rmtree(old / "checkpoints", ignore_errors=True)  # the final save below supersedes them
+            if old != segment:
+                for buffer in (old / "logs").glob("*/*/replay_buffer.pkl"):
+                    buffer.unlink()
         done.write_text(json.dumps(result, indent=2))
     return result
 
@@ -135,12 +164,26 @@ def main() -> None:
     parser.add_argument("--out", default="runs/grid")
     parser.add_argument("--address", default=None, help="an existing Ray cluster (auto, ray://host:port)")
     parser.add_argument("--cpus-per-trial", type=float, default=1.0)
+    parser.add_argument(
+        "--num-cpus", type=int, default=None, help="CPUs of the embedded Ray (default: all); ignored with --address"
+    )
+    parser.add_argument(
+        "--checkpoint-freq",
+        type=int,
+        default=50000,
+        help="env steps between checkpoints (model, replay buffer, VecNormalize), rounded to a multiple of "
+        "--eval-freq so resumed evaluations stay on one grid; 0: none",
+    )
     args = parser.parse_args()
+    checkpoint_freq = (
+        max(round(args.checkpoint_freq / args.eval_freq), 1) * args.eval_freq if args.checkpoint_freq else 0
+    )
 
     import ray
 
     ray.init(
         address=args.address or "local",
+        num_cpus=None if args.address else args.num_cpus,
         include_dashboard=False,
         log_to_driver=False,
         runtime_env=None if args.address is None else {"working_dir": str(ROOT)},
@@ -149,7 +192,8 @@ def main() -> None:
     grid = list(itertools.product(args.tasks, args.variants, args.kappas, args.seeds))
     pending = {
         remote.remote(
-            t, args.algo, v, k, s, args.steps, str(Path(args.out).resolve()), args.eval_freq, args.eval_episodes
+            *(t, args.algo, v, k, s, args.steps, str(Path(args.out).resolve())),
+            *(args.eval_freq, args.eval_episodes, checkpoint_freq),
         ): (t, v, k, s)
         for t, v, k, s in grid
     }

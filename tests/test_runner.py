@@ -1,8 +1,11 @@
 """The experiment runner end to end on a tiny budget, then the plots from its logs."""
 
 import json
+import os
+import signal
 import subprocess
 import sys
+import time
 from pathlib import Path
 
 ROOT = Path(__file__).parents[1]
@@ -62,3 +65,56 @@ def test_grid_runs_resumes_and_plots(tmp_path):
     assert (figures / "success_sb3_plan_FetchStack1-v0.png").exists()
     summary = json.loads((figures / "summary.json").read_text())
     assert {row["variant"] for row in summary} == {"planned", "plain"}
+
+
+def _grid_command(out: Path, steps: int) -> list[str]:
+    return [
+        *(sys.executable, str(ROOT / "benchmarks" / "run_grid.py"), "--tasks", "sb3_plan/FetchStack1-v0"),
+        *("--seeds", "0", "--steps", str(steps), "--eval-freq", "500", "--eval-episodes", "1"),
+        *("--checkpoint-freq", "1000", "--num-cpus", "1", "--out", str(out)),
+    ]
+
+
+def _kill_everything_under(session: subprocess.Popen, marker: str) -> None:
+    """What the end of a session does to a running grid: its driver, Ray and the training die."""
+    os.killpg(session.pid, signal.SIGKILL)
+    for cmdline in Path("/proc").glob("[0-9]*/cmdline"):
+        try:
+            if marker.encode() in cmdline.read_bytes():
+                os.kill(int(cmdline.parent.name), signal.SIGKILL)
+        except (OSError, ValueError):
+            pass  # gone already
+    session.wait(timeout=60)
+
+
+def test_killed_trial_resumes_from_its_checkpoint_and_a_finished_one_extends(tmp_path):
+    sys.path.insert(0, str(ROOT / "benchmarks"))
+    from trial_logs import merged_evaluations
+
+    out = tmp_path / "grid"
+    trial = out / "sb3_plan_FetchStack1-v0" / "ddpg-planned" / "kappa0" / "seed0"
+    checkpoint = trial / "checkpoints" / "rl_model_vecnormalize_1000_steps.pkl"
+    session = subprocess.Popen(
+        _grid_command(out, 5000), cwd=ROOT, start_new_session=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL
+    )
+    deadline = time.time() + 300
+    while not checkpoint.exists() and session.poll() is None and time.time() < deadline:
+        time.sleep(0.2)
+    assert checkpoint.exists(), "the trial wrote no checkpoint at step 1000"
+    time.sleep(1)  # let the pickle be closed
+    _kill_everything_under(session, str(tmp_path))
+    assert not (trial / "done.json").exists()
+
+    resumed = subprocess.run(_grid_command(out, 1500), cwd=ROOT, capture_output=True, text=True, timeout=600)
+    assert resumed.returncode == 0, resumed.stdout[-2000:] + resumed.stderr[-2000:]
+    done = json.loads((trial / "done.json").read_text())
+    assert done["segments"] == [0, 1000] and done["steps"] == 1500
+    assert "Loading replay buffer" in (trial / "from1000" / "train.log").read_text()
+    assert merged_evaluations(trial)["timesteps"].tolist() == [500, 1000, 1500]
+
+    extended = subprocess.run(_grid_command(out, 2000), cwd=ROOT, capture_output=True, text=True, timeout=600)
+    assert extended.returncode == 0, extended.stdout[-2000:] + extended.stderr[-2000:]
+    assert json.loads((trial / "done.json").read_text())["segments"] == [0, 1000, 1500]
+    assert merged_evaluations(trial)["timesteps"].tolist() == [500, 1000, 1500, 2000]
+    assert len(list(trial.rglob("replay_buffer.pkl"))) == 1  # only the final save keeps its buffer
+    assert not list(trial.rglob("checkpoints/*"))
