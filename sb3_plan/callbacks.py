@@ -32,6 +32,7 @@ class _EpisodeStats:
                 {
                     "success": float(info["is_success"]),
                     "subgoals_reached": float(info["subgoals_reached"]),
+                    "plan_progress": float(info["plan_progress"]),
                     "plan_length": ep["plan_length"] / ep["steps"],
                     "planner_time_per_step": ep["planner_time"] / ep["steps"],
                     "no_plan": float(info["episode_no_plan"] > 0),
@@ -48,6 +49,7 @@ class _EpisodeStats:
             _append_csv(csv_path, {"timesteps": timesteps, "episodes": len(self.finished), **mean})
         logger.record(f"{prefix}/success_rate", mean["success"])
         logger.record(f"{prefix}/subgoals_reached", mean["subgoals_reached"])
+        logger.record(f"{prefix}/plan_progress", mean["plan_progress"])
         logger.record(f"{prefix}/plan_length", mean["plan_length"])
         logger.record(f"{prefix}/cache_hit_rate", mean["cache_hit_rate"])
         logger.record(f"{prefix}/planner_time_per_step", mean["planner_time_per_step"])
@@ -69,7 +71,8 @@ def _append_csv(path: str, row: dict[str, float]) -> None:
 
 
 class SubgoalMetricsCallback(BaseCallback):
-    """Log, per rollout, the final-goal success rate, mean subgoals reached per episode, plan length,
+    """Log, per rollout, the final-goal success rate, mean subgoals reached and plan steps done
+    (``plan_progress``) per episode, plan length,
     plan-cache hit rate, planner time per step and the share of episodes without a plan, under
     ``subgoals/`` in SB3's logger (stdout, CSV, TensorBoard), and, with ``log_path``, as rows of a
     CSV file of their own (rl-zoo3 configures no CSV logger)."""

@@ -96,5 +96,6 @@ def test_metrics_callbacks_log_subgoal_statistics(tmp_path):
     assert train, "no training row logged subgoal statistics"
     assert 0.0 <= float(train[-1]["subgoals/cache_hit_rate"]) <= 1.0
     assert float(train[-1]["subgoals/plan_length"]) > 0
+    assert 0.0 <= float(train[-1]["subgoals/plan_progress"]) <= 2.0  # the one-block plan has two steps
     evals = [r for r in rows if r.get("eval_subgoals/episodes")]
     assert evals and float(evals[-1]["eval_subgoals/episodes"]) == 2

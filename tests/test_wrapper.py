@@ -8,7 +8,8 @@ from stable_baselines3.common.env_checker import check_env
 from stable_baselines3.common.vec_env import DummyVecEnv, SubprocVecEnv
 
 import sb3_plan  # noqa: F401  (registers the sb3_plan/ envs)
-from sb3_plan import NoPlanError
+from sb3_plan import NoPlanError, PlanningDomain, Predicate, Slot
+from sb3_plan.planning import StripsAction, StripsDomain
 from sb3_plan.wrappers import PlannerSubgoalWrapper
 
 from conftest import make_pick_and_place
@@ -20,6 +21,7 @@ NUMERIC_INFO = (
     "plan_found",
     "subgoal_is_final_goal",
     "subgoals_reached",
+    "plan_progress",
     "subgoal_switched",
     "episode_no_plan",
     "planner_time",
@@ -171,7 +173,30 @@ def test_goal_already_holding_gives_the_final_goal_as_subgoal():
     env.unwrapped.pos = env.unwrapped.goal.copy()
     obs, reward, _, _, info = env.step(np.zeros(3, dtype=np.float32))
     assert info["plan_length"] == 0 and info["subgoal_is_final_goal"] and info["plan_found"]
-    assert reward == 0.0 and info["subgoals_reached"] == 1
+    assert reward == 0.0 and info["subgoals_reached"] == 1 and info["plan_progress"] == 1
+
+
+def test_plan_progress_does_not_count_an_atom_lost_and_won_back():
+    actions = [
+        StripsAction("go_mid", add=("(at_mid)",)),
+        StripsAction("go_goal", pre=("(at_mid)",), add=("(at_goal)",), delete=("(at_mid)",)),
+    ]
+    strips = StripsDomain("point", actions, atoms=["(at_mid)", "(at_goal)"])
+    predicates = [
+        Predicate("(at_mid)", "point", lambda s, g: np.zeros_like(g["point"])),
+        Predicate("(at_goal)", "point", lambda s, g: g["point"]),
+    ]
+    slots = [Slot("point", ("achieved_goal", 0), ("desired_goal", 0), 0.05)]
+    env = PlannerSubgoalWrapper(
+        PointGoalEnv(), PlanningDomain.from_strips(strips, slots, predicates), replan="on_change"
+    )
+    env.reset(seed=0)
+    env.unwrapped.goal = np.full(3, 0.8)
+    for _ in range(3):  # onto the midpoint and off again, three times
+        for pos in (np.zeros(3), np.full(3, 0.4)):
+            env.unwrapped.pos = pos
+            *_, info = env.step(np.zeros(3, dtype=np.float32))
+    assert info["subgoals_reached"] == 3 and info["plan_progress"] == 1 and info["plan_length"] == 2
 
 
 @pytest.mark.parametrize("vec_cls", [DummyVecEnv, SubprocVecEnv])

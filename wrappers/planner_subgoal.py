@@ -155,6 +155,10 @@ class PlannerSubgoalWrapper(gym.Wrapper):
         plan = self._plan(state, self._goal)
         self._plan_found = plan is not None
         self.plan_length = len(plan) if plan is not None else -1
+        if plan is not None:
+            if self._first_plan_length < 0:
+                self._first_plan_length = self._shortest_plan_length = len(plan)
+            self._shortest_plan_length = min(self._shortest_plan_length, len(plan))
         self._pursuing_plan = plan is not None and len(plan) > 0
         self.next_action = plan.actions[0] if self._pursuing_plan else None
         self._sub_state = plan.next_state if self._pursuing_plan else frozenset()
@@ -233,6 +237,15 @@ class PlannerSubgoalWrapper(gym.Wrapper):
     def _goal_changed(self, obs: dict) -> bool:
         return np.asarray(obs["desired_goal"]).tobytes() != self._env_goal
 
+    @property
+    def plan_progress(self) -> int:
+        """Plan steps done this episode: the first plan's length less the shortest plan since.
+
+        Unlike ``subgoals_reached`` it does not grow when the agent loses an atom and wins it back
+        (a block slipping, a gripper dithering at a threshold), so it is the paper's Fig. 4 measure.
+        """
+        return max(self._first_plan_length - self._shortest_plan_length, 0)
+
     def _observation(self, obs: dict, achieved: np.ndarray) -> dict[str, np.ndarray]:
         return {"observation": obs["observation"], "achieved_goal": achieved, "desired_goal": self._subgoal.copy()}
 
@@ -240,6 +253,8 @@ class PlannerSubgoalWrapper(gym.Wrapper):
         self.subgoals_reached = 0
         self.episode_no_plan = 0
         self.plan_length = -1
+        self._first_plan_length = -1
+        self._shortest_plan_length = -1
         self.next_action: str | None = None
         self._planner_time = 0.0
         self._env_goal = b""
@@ -253,6 +268,7 @@ class PlannerSubgoalWrapper(gym.Wrapper):
             plan_found=self._plan_found,
             subgoal_is_final_goal=not self._pursuing_plan,
             subgoals_reached=self.subgoals_reached,
+            plan_progress=self.plan_progress,
             subgoal_switched=switched,
             episode_no_plan=self.episode_no_plan,
             planner_time=self._planner_time,
