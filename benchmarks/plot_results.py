@@ -91,6 +91,8 @@ def load_trials(logs: Path = LOGS) -> list[dict]:
             rows = list(csv.DictReader(subgoals.open()))
             meta["train_steps"] = [int(r["timesteps"]) for r in rows]
             meta["train_subgoals"] = [float(r["subgoals_reached"]) for r in rows]
+            if rows and "plan_progress" in rows[0]:
+                meta["train_progress"] = [float(r["plan_progress"]) for r in rows]
         trials.append(meta)
     return trials
 
@@ -121,23 +123,27 @@ def plot_success(task: str, trials: list[dict], out: Path) -> Path:
     return _save(fig, ax, out / f"success_{task.replace('/', '_')}.png")
 
 
-def plot_subgoals(task: str, trials: list[dict], out: Path, minimum: int | None) -> Path | None:
-    curves = [t for t in trials if t.get("train_subgoals")]
+def plot_subgoals(task: str, trials: list[dict], out: Path, minimum: int | None, key: str = "train_subgoals"):
+    """Per training episode, mean of 20: subgoals reached (``train_subgoals``, loops counted again)
+    or plan steps done (``train_progress``, the paper's Fig. 4 measure; logged since plan_progress)."""
+    curves = [t for t in trials if t.get(key)]
     if not curves:
         return None
+    measure = {"train_subgoals": ("subgoals", "subgoals reached"), "train_progress": ("progress", "plan steps done")}
+    name, ylabel = measure[key]
     fig, ax = plt.subplots(figsize=(6, 3.6))
     for t in curves:
         window = 20
-        values = np.convolve(t["train_subgoals"], np.ones(window) / window, mode="valid")
+        values = np.convolve(t[key], np.ones(window) / window, mode="valid")
         ax.plot(t["train_steps"][window - 1 :], values, label=f"{label(t)}, seed {t['seed']}")
     if minimum:
-        ax.axhline(minimum, color="k", ls="--", lw=0.8, label=f"subgoals of a full solution ({minimum})")
+        ax.axhline(minimum, color="k", ls="--", lw=0.8, label=f"steps of a full solution ({minimum})")
     ax.set(
-        title=f"{task.split('/')[-1]}: subgoals reached per training episode",
+        title=f"{task.split('/')[-1]}: {ylabel} per training episode",
         xlabel="env steps (mean of 20 episodes)",
-        ylabel="subgoals reached",
+        ylabel=ylabel,
     )
-    return _save(fig, ax, out / f"subgoals_{task.replace('/', '_')}.png")
+    return _save(fig, ax, out / f"{name}_{task.replace('/', '_')}.png")
 
 
 def _save(fig, ax, path: Path) -> Path:
@@ -192,9 +198,10 @@ def main() -> None:
         by_task[t["task"]].append(t)
     for task, ts in sorted(by_task.items()):
         print(plot_success(task, ts, args.out))
-        subgoals = plot_subgoals(task, ts, args.out, minimum=FULL_SOLUTION.get(task))
-        if subgoals:
-            print(subgoals)
+        for key in ("train_subgoals", "train_progress"):
+            figure = plot_subgoals(task, ts, args.out, FULL_SOLUTION.get(task), key)
+            if figure:
+                print(figure)
     summary = summarise(trials)
     (args.out / "summary.json").write_text(json.dumps(summary, indent=2))
     for row in summary:
