@@ -40,13 +40,33 @@ def trial_dir(out: Path, task: str, algo: str, variant: str, kappa: float, seed:
     return out / task.replace("/", "_") / f"{algo}-{variant}" / f"kappa{kappa:g}" / f"seed{seed}"
 
 
-def trial_config(task: str, algo: str, variant: str, kappa: float, segment: Path, checkpoint_freq: int) -> dict:
-    """The task's rl-zoo3 entry with this trial's noise level, metrics file, replay buffer and checkpoints."""
+def variant_label(variant: str, wrapper_kwargs: dict) -> str:
+    """The variant's name in folders and figures: ``planned+keep_margin=1.5`` for overridden kwargs."""
+    return variant + "".join(f"+{key}={value}" for key, value in sorted(wrapper_kwargs.items()))
+
+
+def trial_config(
+    task: str,
+    algo: str,
+    variant: str,
+    kappa: float,
+    segment: Path,
+    checkpoint_freq: int,
+    wrapper_kwargs: dict | None = None,
+) -> dict:
+    """The task's rl-zoo3 entry with this trial's noise level, PlannerSubgoalWrapper kwargs,
+    metrics file, replay buffer and checkpoints."""
     source = ROOT / "zoo_configs" / VARIANT_FILES[variant].format(algo=algo)
     entry = yaml.safe_load(source.read_text())[task]
+    planner_wrapped = False
     for wrapper in entry.get("env_wrapper", []):
         if isinstance(wrapper, dict) and "sb3_plan.wrappers.ObservationNoiseWrapper" in wrapper:
             wrapper["sb3_plan.wrappers.ObservationNoiseWrapper"]["kappa"] = float(kappa)
+        if isinstance(wrapper, dict) and "sb3_plan.wrappers.PlannerSubgoalWrapper" in wrapper:
+            wrapper["sb3_plan.wrappers.PlannerSubgoalWrapper"].update(wrapper_kwargs or {})
+            planner_wrapped = True
+    if wrapper_kwargs and not planner_wrapped:
+        raise ValueError(f"--wrapper-kwargs given, but {source.name} has no PlannerSubgoalWrapper for {task}")
     callbacks = []
     if "callback" in entry:
         callbacks.append({"sb3_plan.callbacks.SubgoalMetricsCallback": {"log_path": str(segment / "subgoals.csv")}})
@@ -90,16 +110,18 @@ def run_trial(
     eval_freq: int,
     eval_episodes: int,
     checkpoint_freq: int,
+    wrapper_kwargs: dict,
 ) -> dict:
     """Run (or resume, or extend to ``steps``) one trial; its result, as done.json holds it."""
-    folder = trial_dir(Path(out), task, algo, variant, kappa, seed)
+    label = variant_label(variant, wrapper_kwargs)
+    folder = trial_dir(Path(out), task, algo, label, kappa, seed)
     done = folder / "done.json"
     finished = json.loads(done.read_text()) if done.exists() else None
     if finished and finished["steps"] >= steps:
         return finished
     checkpoint = latest_checkpoint(folder)
     start = checkpoint.step if checkpoint else 0
-    result = {"task": task, "algo": algo, "variant": variant, "kappa": kappa, "seed": seed, "steps": steps}
+    result = {"task": task, "algo": algo, "variant": label, "kappa": kappa, "seed": seed, "steps": steps}
     if start >= steps or (finished and not checkpoint):
         problem = f"its furthest checkpoint is at step {start}" if checkpoint else "it has no checkpoint to extend"
         return {**result, "returncode": 1, "error": f"{folder} cannot run to {steps} steps: {problem}"}
@@ -115,7 +137,9 @@ def run_trial(
     done.unlink(missing_ok=True)
     segment.mkdir(parents=True, exist_ok=True)
     config = segment / "config.yml"
-    config.write_text(yaml.safe_dump(trial_config(task, algo, variant, kappa, segment, checkpoint_freq)))
+    config.write_text(
+        yaml.safe_dump(trial_config(task, algo, variant, kappa, segment, checkpoint_freq, wrapper_kwargs))
+    )
     command = [
         *(sys.executable, "-m", "rl_zoo3.train", "--algo", algo, "--env", task),
         *("--gym-packages", "gymnasium_robotics", "sb3_plan", "--conf-file", str(config)),
@@ -174,7 +198,20 @@ def main() -> None:
         help="env steps between checkpoints (model, replay buffer, VecNormalize), rounded to a multiple of "
         "--eval-freq so resumed evaluations stay on one grid; 0: none",
     )
+    parser.add_argument(
+        "--wrapper-kwargs",
+        nargs="*",
+        default=[],
+        metavar="KEY=VALUE",
+        help="PlannerSubgoalWrapper arguments to override (values parsed as YAML), e.g. keep_margin=1.5",
+    )
     args = parser.parse_args()
+    wrapper_kwargs = {}
+    for item in args.wrapper_kwargs:
+        key, sep, value = item.partition("=")
+        if not sep:
+            parser.error(f"--wrapper-kwargs takes KEY=VALUE pairs, got {item!r}")
+        wrapper_kwargs[key] = yaml.safe_load(value)
     checkpoint_freq = (
         max(round(args.checkpoint_freq / args.eval_freq), 1) * args.eval_freq if args.checkpoint_freq else 0
     )
@@ -193,7 +230,7 @@ def main() -> None:
     pending = {
         remote.remote(
             *(t, args.algo, v, k, s, args.steps, str(Path(args.out).resolve())),
-            *(args.eval_freq, args.eval_episodes, checkpoint_freq),
+            *(args.eval_freq, args.eval_episodes, checkpoint_freq, wrapper_kwargs),
         ): (t, v, k, s)
         for t, v, k, s in grid
     }

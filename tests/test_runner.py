@@ -8,6 +8,8 @@ import sys
 import time
 from pathlib import Path
 
+import pytest
+
 ROOT = Path(__file__).parents[1]
 
 
@@ -118,3 +120,16 @@ def test_killed_trial_resumes_from_its_checkpoint_and_a_finished_one_extends(tmp
     assert merged_evaluations(trial)["timesteps"].tolist() == [500, 1000, 1500, 2000]
     assert len(list(trial.rglob("replay_buffer.pkl"))) == 1  # only the final save keeps its buffer
     assert not list(trial.rglob("checkpoints/*"))
+
+
+def test_trial_config_overrides_wrapper_kwargs_and_refuses_them_without_a_planner(tmp_path):
+    sys.path.insert(0, str(ROOT / "benchmarks"))
+    from run_grid import trial_config, variant_label
+
+    config = trial_config("FetchPickAndPlace-v4", "ddpg", "planned", 0.04, tmp_path, 0, {"keep_margin": 1.5})
+    wrappers = config["FetchPickAndPlace-v4"]["env_wrapper"]
+    assert wrappers[0]["sb3_plan.wrappers.ObservationNoiseWrapper"]["kappa"] == 0.04
+    assert wrappers[1]["sb3_plan.wrappers.PlannerSubgoalWrapper"]["keep_margin"] == 1.5
+    assert variant_label("planned", {"keep_margin": 1.5}) == "planned+keep_margin=1.5"
+    with pytest.raises(ValueError, match="no PlannerSubgoalWrapper"):
+        trial_config("FetchPickAndPlace-v4", "ddpg", "plain", 0.0, tmp_path, 0, {"keep_margin": 1.5})

@@ -176,7 +176,8 @@ def test_goal_already_holding_gives_the_final_goal_as_subgoal():
     assert reward == 0.0 and info["subgoals_reached"] == 1 and info["plan_progress"] == 1
 
 
-def test_plan_progress_does_not_count_an_atom_lost_and_won_back():
+def _two_step_point_domain() -> PlanningDomain:
+    """(at_mid) at the origin, then (at_goal) at the goal, on one slot of threshold 0.05."""
     actions = [
         StripsAction("go_mid", add=("(at_mid)",)),
         StripsAction("go_goal", pre=("(at_mid)",), add=("(at_goal)",), delete=("(at_mid)",)),
@@ -187,16 +188,58 @@ def test_plan_progress_does_not_count_an_atom_lost_and_won_back():
         Predicate("(at_goal)", "point", lambda s, g: g["point"]),
     ]
     slots = [Slot("point", ("achieved_goal", 0), ("desired_goal", 0), 0.05)]
-    env = PlannerSubgoalWrapper(
-        PointGoalEnv(), PlanningDomain.from_strips(strips, slots, predicates), replan="on_change"
-    )
+    return PlanningDomain.from_strips(strips, slots, predicates)
+
+
+def _visit(env, positions) -> dict:
+    for pos in positions:
+        env.unwrapped.pos = np.asarray(pos, dtype=float)
+        *_, info = env.step(np.zeros(3, dtype=np.float32))
+    return info
+
+
+def test_plan_progress_does_not_count_an_atom_lost_and_won_back():
+    env = PlannerSubgoalWrapper(PointGoalEnv(), _two_step_point_domain(), replan="on_change")
     env.reset(seed=0)
     env.unwrapped.goal = np.full(3, 0.8)
-    for _ in range(3):  # onto the midpoint and off again, three times
-        for pos in (np.zeros(3), np.full(3, 0.4)):
-            env.unwrapped.pos = pos
-            *_, info = env.step(np.zeros(3, dtype=np.float32))
+    info = _visit(env, [np.zeros(3), np.full(3, 0.4)] * 3)  # onto the midpoint and off again, three times
     assert info["subgoals_reached"] == 3 and info["plan_progress"] == 1 and info["plan_length"] == 2
+
+
+@pytest.mark.parametrize("keep_margin, replans", [(1.0, True), (2.0, False)])
+def test_keep_margin_holds_the_next_subgoal_while_a_kept_atom_is_nearly_true(keep_margin, replans):
+    mid_then_goal = PlanningDomain.from_strips(
+        StripsDomain(
+            "point",
+            [
+                StripsAction("go_mid", add=("(at_mid)",)),
+                StripsAction("go_goal", pre=("(at_mid)",), add=("(at_goal)", "(at_mid)")),
+            ],
+            atoms=["(at_mid)", "(at_goal)"],
+        ),
+        [
+            Slot("point", ("achieved_goal", 0), ("desired_goal", 0), 0.05, dim=2),
+            Slot("pad", ("achieved_goal", 2), ("desired_goal", 2), 0.05, dim=1),
+        ],
+        [
+            Predicate("(at_mid)", "point", lambda s, g: np.zeros_like(g["point"])),
+            Predicate("(at_goal)", "pad", lambda s, g: g["pad"]),
+        ],
+    )
+    env = PlannerSubgoalWrapper(PointGoalEnv(), mid_then_goal, keep_margin=keep_margin)
+    env.reset(seed=0)
+    env.unwrapped.goal = np.full(3, 0.8)
+    info = _visit(env, [np.zeros(3)])
+    assert env.next_action == "go_goal"
+    info = _visit(env, [[0.06, 0, 0]])  # 1.2 thresholds from the midpoint
+    assert (env.next_action == "go_mid") == replans and info["subgoal_switched"] == replans
+    _visit(env, [[0.2, 0, 0]])  # 4 thresholds: lost under either margin
+    assert env.next_action == "go_mid"
+
+
+def test_keep_margin_below_one_is_refused():
+    with pytest.raises(ValueError, match="keep_margin must be >= 1"):
+        PlannerSubgoalWrapper(PointGoalEnv(), point_domain(), keep_margin=0.5)
 
 
 @pytest.mark.parametrize("vec_cls", [DummyVecEnv, SubprocVecEnv])
