@@ -64,9 +64,9 @@ class PlannerSubgoalWrapper(gym.Wrapper):
         replan: ``"monitor"`` or ``"on_change"``, see above. Under "on_change", walking away
             from a precondition (leaving a room's centre for its door) re-plans back to it.
         keep_margin: under "monitor", a kept atom counts as lost only once its predicate's
-            distance exceeds ``keep_margin`` thresholds (1: as soon as it is false). A margin
-            stops the loop of a gripper dithering at the edge of "at the block": reached, next
-            subgoal, lost, back to the block, reached again, one step each.
+            distance exceeds ``keep_margin`` thresholds (1: as soon as it is false). Meant against
+            the loop of a gripper at the edge of "at the block": reached, next subgoal, lost,
+            back to the block, one step each; its effect on learning is in docs/results.md.
     """
 
     def __init__(
