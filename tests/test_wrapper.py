@@ -269,3 +269,33 @@ def test_search_limit_falls_back_to_the_final_goal_and_is_counted():
     assert info["plan_found"] is False and info["subgoal_is_final_goal"]
     assert env.search_limit_count == 1 and env.no_plan_count == 0
     np.testing.assert_array_equal(obs["desired_goal"], env.final_goal)
+
+
+def test_a_subgoal_reached_while_its_atoms_stay_false_is_grounded_again():
+    """The subgoal 'point next to the pad' was grounded where the pad was; the pad has moved, so
+    the point can reach that stale spot without the atom holding. It must not pay 0 there."""
+    near_pad = lambda s, g: np.repeat(s["pad"], 2, axis=-1)  # noqa: E731
+    domain = PlanningDomain.from_strips(
+        StripsDomain(
+            "pad",
+            [
+                StripsAction("go_near", add=("(near)",)),
+                StripsAction("go_goal", pre=("(near)",), add=("(at_goal)",)),
+            ],
+            atoms=["(near)", "(at_goal)"],
+        ),
+        [
+            Slot("point", ("achieved_goal", 0), ("desired_goal", 0), 0.05, dim=2),
+            Slot("pad", ("achieved_goal", 2), ("desired_goal", 2), 0.05, dim=1),
+        ],
+        [Predicate("(near)", "point", near_pad), Predicate("(at_goal)", "pad", lambda s, g: g["pad"])],
+    )
+    env = PlannerSubgoalWrapper(PointGoalEnv(), domain)
+    env.reset(seed=0)
+    env.unwrapped.goal = np.full(3, 0.8)
+    _visit(env, [[0.5, 0.5, 0.0]])
+    assert env.next_action == "go_near"
+    env.unwrapped.pos = np.array([-0.03, -0.03, 0.04])  # within 0.05 of the stale subgoal, not of the pad
+    obs, reward, _, _, info = env.step(np.zeros(3, dtype=np.float32))
+    assert info["subgoal_switched"] and reward == -1.0
+    np.testing.assert_allclose(obs["desired_goal"], [0.04, 0.04, 0.04])

@@ -43,7 +43,9 @@ class PlannerSubgoalWrapper(gym.Wrapper):
     atom it should keep (true then and in G_sub) was lost; or the env's goal changed; or the
     subgoal is the final goal. ``replan="on_change"`` recomputes on every change of S. Then the
     (cached) planner is asked for a plan from S to G and G_sub is grounded from the current
-    achieved goal (Algorithm 1). Between two recomputations the subgoal stays fixed. With no plan
+    achieved goal (Algorithm 1). Between two recomputations the subgoal stays fixed, except that a
+    subgoal reached while S did not change is grounded again (the objects it was computed from
+    moved since, so reaching it means nothing for the plan). With no plan
     (unsolvable, search limit) or an empty one (G already holds) the subgoal is the final goal;
     ``info`` counts these cases.
 
@@ -146,7 +148,9 @@ class PlannerSubgoalWrapper(gym.Wrapper):
 
     def _should_replan(self, state: frozenset[str], reached: bool, obs: dict, achieved: np.ndarray) -> bool:
         if state == self._state and not self._goal_changed(obs):
-            return False
+            # A subgoal reached while S stays put is stale: the objects it was grounded on moved
+            # (a block pushed away). Ground it again, or the agent earns 0 by sitting on it.
+            return reached and self._pursuing_plan
         if self.replan == "on_change" or not self._pursuing_plan:
             return True
         # "monitor": the first action is under way until its effects hold, its continuous subgoal is
