@@ -1,0 +1,77 @@
+"""Print what a trained agent does through the planner, step by step: action pursued, reward, switches.
+
+    python benchmarks/trace_episode.py --trial runs/grid/FetchPickAndPlace-v4/ddpg-planned/kappa0/seed0 \\
+        --checkpoint 150000 --episodes 3 [--wrapper-kwargs keep_margin=3]
+
+Builds the env from the trial's config.yml (its env_wrapper list, as rl-zoo3 does) and loads a
+checkpoint of run_grid.py (model and VecNormalize statistics; ``--checkpoint final`` takes the
+trial's final save). Each step prints ``t:next_action|reward`` and ``*`` where the subgoal switched.
+"""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+import gymnasium as gym
+import yaml
+from rl_zoo3 import ALGOS
+from rl_zoo3.utils import get_wrapper_class
+from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
+
+import sb3_plan  # noqa: F401  (registers the sb3_plan/ envs)
+
+
+def checkpoint_files(trial: Path, which: str) -> tuple[Path, Path]:
+    if which == "final":
+        run = next((trial / "logs").glob("*/*_[0-9]*"))
+        env_name = run.name.rsplit("_", 1)[0]
+        return run / f"{env_name}.zip", run / env_name / "vecnormalize.pkl"
+    folder = trial / "checkpoints"
+    return folder / f"rl_model_{which}_steps.zip", folder / f"rl_model_vecnormalize_{which}_steps.pkl"
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--trial", type=Path, required=True, help="a run_grid.py trial (or segment) folder")
+    parser.add_argument("--checkpoint", default="final", help="env step of a checkpoint, or 'final'")
+    parser.add_argument("--episodes", type=int, default=3)
+    parser.add_argument("--algo", default="ddpg")
+    parser.add_argument("--wrapper-kwargs", nargs="*", default=[], metavar="KEY=VALUE")
+    args = parser.parse_args()
+
+    task, entry = next(iter(yaml.safe_load((args.trial / "config.yml").read_text()).items()))
+    for item in args.wrapper_kwargs:
+        key, _, value = item.partition("=")
+        for wrapper in entry["env_wrapper"]:
+            if isinstance(wrapper, dict) and "sb3_plan.wrappers.PlannerSubgoalWrapper" in wrapper:
+                wrapper["sb3_plan.wrappers.PlannerSubgoalWrapper"][key] = yaml.safe_load(value)
+    wrap = get_wrapper_class(entry)
+    gym.register_envs(__import__("gymnasium_robotics"))
+    model_path, stats_path = checkpoint_files(args.trial, args.checkpoint)
+    venv = VecNormalize.load(str(stats_path), DummyVecEnv([lambda: wrap(gym.make(task))]))
+    venv.training, venv.norm_reward = False, False
+    # the replay buffer is not needed to act: load without it
+    no_buffer = {"replay_buffer_class": None, "replay_buffer_kwargs": {}, "buffer_size": 1}
+    model = ALGOS[args.algo].load(model_path, env=venv, custom_objects=no_buffer)
+    planner = venv.venv.envs[0]
+    while not hasattr(planner, "next_action"):
+        planner = planner.env
+    for episode in range(args.episodes):
+        venv.seed(episode)
+        obs, steps, done = venv.reset(), [], [False]
+        while not done[0]:
+            action, _ = model.predict(obs, deterministic=True)
+            obs, reward, done, infos = venv.step(action)
+            info = infos[0]
+            switched = "*" if info["subgoal_switched"] else ""
+            steps.append(f"{len(steps)}:{planner.next_action or 'final goal'}|{int(reward[0])}{switched}")
+        print(
+            f"episode {episode}: success {info['is_success']:.0f}, subgoals reached {info['subgoals_reached']}, "
+            f"plan progress {info['plan_progress']}"
+        )
+        print("  " + " ".join(steps))
+
+
+if __name__ == "__main__":
+    main()
