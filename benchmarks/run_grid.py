@@ -40,9 +40,11 @@ def trial_dir(out: Path, task: str, algo: str, variant: str, kappa: float, seed:
     return out / task.replace("/", "_") / f"{algo}-{variant}" / f"kappa{kappa:g}" / f"seed{seed}"
 
 
-def variant_label(variant: str, wrapper_kwargs: dict) -> str:
-    """The variant's name in folders and figures: ``planned+keep_margin=1.5`` for overridden kwargs."""
-    return variant + "".join(f"+{key}={value}" for key, value in sorted(wrapper_kwargs.items()))
+def variant_label(variant: str, wrapper_kwargs: dict, tag: str = "") -> str:
+    """The variant's name in folders and figures: ``planned+keep_margin=1.5`` for overridden
+    kwargs, ``planned+TAG`` with ``--tag`` (to keep runs of changed code apart from earlier ones)."""
+    kwargs = "".join(f"+{key}={value}" for key, value in sorted(wrapper_kwargs.items()))
+    return variant + kwargs + (f"+{tag}" if tag else "")
 
 
 def trial_config(
@@ -111,9 +113,10 @@ def run_trial(
     eval_episodes: int,
     checkpoint_freq: int,
     wrapper_kwargs: dict,
+    tag: str,
 ) -> dict:
     """Run (or resume, or extend to ``steps``) one trial; its result, as done.json holds it."""
-    label = variant_label(variant, wrapper_kwargs)
+    label = variant_label(variant, wrapper_kwargs, tag)
     folder = trial_dir(Path(out), task, algo, label, kappa, seed)
     done = folder / "done.json"
     finished = json.loads(done.read_text()) if done.exists() else None
@@ -205,6 +208,7 @@ def main() -> None:
         metavar="KEY=VALUE",
         help="PlannerSubgoalWrapper arguments to override (values parsed as YAML), e.g. keep_margin=1.5",
     )
+    parser.add_argument("--tag", default="", help="appended to the variant's name: planned+TAG")
     args = parser.parse_args()
     wrapper_kwargs = {}
     for item in args.wrapper_kwargs:
@@ -230,7 +234,7 @@ def main() -> None:
     pending = {
         remote.remote(
             *(t, args.algo, v, k, s, args.steps, str(Path(args.out).resolve())),
-            *(args.eval_freq, args.eval_episodes, checkpoint_freq, wrapper_kwargs),
+            *(args.eval_freq, args.eval_episodes, checkpoint_freq, wrapper_kwargs, args.tag),
         ): (t, v, k, s)
         for t, v, k, s in grid
     }

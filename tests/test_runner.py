@@ -131,5 +131,6 @@ def test_trial_config_overrides_wrapper_kwargs_and_refuses_them_without_a_planne
     assert wrappers[0]["sb3_plan.wrappers.ObservationNoiseWrapper"]["kappa"] == 0.04
     assert wrappers[1]["sb3_plan.wrappers.PlannerSubgoalWrapper"]["keep_margin"] == 1.5
     assert variant_label("planned", {"keep_margin": 1.5}) == "planned+keep_margin=1.5"
+    assert variant_label("planned", {}, "v2") == "planned+v2"
     with pytest.raises(ValueError, match="no PlannerSubgoalWrapper"):
         trial_config("FetchPickAndPlace-v4", "ddpg", "plain", 0.0, tmp_path, 0, {"keep_margin": 1.5})
