@@ -41,7 +41,7 @@ def trial_dir(out: Path, task: str, algo: str, variant: str, kappa: float, seed:
 
 
 def variant_label(variant: str, wrapper_kwargs: dict, tag: str = "") -> str:
-    """The variant's name in folders and figures: ``planned+keep_margin=1.5`` for overridden
+    """The variant's name in folders and figures: ``planned+replan=on_change`` for overridden
     kwargs, ``planned+TAG`` with ``--tag`` (to keep runs of changed code apart from earlier ones)."""
     kwargs = "".join(f"+{key}={value}" for key, value in sorted(wrapper_kwargs.items()))
     return variant + kwargs + (f"+{tag}" if tag else "")
@@ -206,7 +206,7 @@ def main() -> None:
         nargs="*",
         default=[],
         metavar="KEY=VALUE",
-        help="PlannerSubgoalWrapper arguments to override (values parsed as YAML), e.g. keep_margin=1.5",
+        help="PlannerSubgoalWrapper arguments to override (values parsed as YAML), e.g. replan=on_change",
     )
     parser.add_argument("--tag", default="", help="appended to the variant's name: planned+TAG")
     args = parser.parse_args()

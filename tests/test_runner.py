@@ -126,11 +126,11 @@ def test_trial_config_overrides_wrapper_kwargs_and_refuses_them_without_a_planne
     sys.path.insert(0, str(ROOT / "benchmarks"))
     from run_grid import trial_config, variant_label
 
-    config = trial_config("FetchPickAndPlace-v4", "ddpg", "planned", 0.04, tmp_path, 0, {"keep_margin": 1.5})
+    config = trial_config("FetchPickAndPlace-v4", "ddpg", "planned", 0.04, tmp_path, 0, {"replan": "on_change"})
     wrappers = config["FetchPickAndPlace-v4"]["env_wrapper"]
     assert wrappers[0]["sb3_plan.wrappers.ObservationNoiseWrapper"]["kappa"] == 0.04
-    assert wrappers[1]["sb3_plan.wrappers.PlannerSubgoalWrapper"]["keep_margin"] == 1.5
-    assert variant_label("planned", {"keep_margin": 1.5}) == "planned+keep_margin=1.5"
+    assert wrappers[1]["sb3_plan.wrappers.PlannerSubgoalWrapper"]["replan"] == "on_change"
+    assert variant_label("planned", {"replan": "on_change"}) == "planned+replan=on_change"
     assert variant_label("planned", {}, "v2") == "planned+v2"
     with pytest.raises(ValueError, match="no PlannerSubgoalWrapper"):
-        trial_config("FetchPickAndPlace-v4", "ddpg", "plain", 0.0, tmp_path, 0, {"keep_margin": 1.5})
+        trial_config("FetchPickAndPlace-v4", "ddpg", "plain", 0.0, tmp_path, 0, {"replan": "on_change"})

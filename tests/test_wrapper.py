@@ -206,42 +206,6 @@ def test_plan_progress_does_not_count_an_atom_lost_and_won_back():
     assert info["subgoals_reached"] == 3 and info["plan_progress"] == 1 and info["plan_length"] == 2
 
 
-@pytest.mark.parametrize("keep_margin, replans", [(1.0, True), (2.0, False)])
-def test_keep_margin_holds_the_next_subgoal_while_a_kept_atom_is_nearly_true(keep_margin, replans):
-    mid_then_goal = PlanningDomain.from_strips(
-        StripsDomain(
-            "point",
-            [
-                StripsAction("go_mid", add=("(at_mid)",)),
-                StripsAction("go_goal", pre=("(at_mid)",), add=("(at_goal)", "(at_mid)")),
-            ],
-            atoms=["(at_mid)", "(at_goal)"],
-        ),
-        [
-            Slot("point", ("achieved_goal", 0), ("desired_goal", 0), 0.05, dim=2),
-            Slot("pad", ("achieved_goal", 2), ("desired_goal", 2), 0.05, dim=1),
-        ],
-        [
-            Predicate("(at_mid)", "point", lambda s, g: np.zeros_like(g["point"])),
-            Predicate("(at_goal)", "pad", lambda s, g: g["pad"]),
-        ],
-    )
-    env = PlannerSubgoalWrapper(PointGoalEnv(), mid_then_goal, keep_margin=keep_margin)
-    env.reset(seed=0)
-    env.unwrapped.goal = np.full(3, 0.8)
-    info = _visit(env, [np.zeros(3)])
-    assert env.next_action == "go_goal"
-    info = _visit(env, [[0.06, 0, 0]])  # 1.2 thresholds from the midpoint
-    assert (env.next_action == "go_mid") == replans and info["subgoal_switched"] == replans
-    _visit(env, [[0.2, 0, 0]])  # 4 thresholds: lost under either margin
-    assert env.next_action == "go_mid"
-
-
-def test_keep_margin_below_one_is_refused():
-    with pytest.raises(ValueError, match="keep_margin must be >= 1"):
-        PlannerSubgoalWrapper(PointGoalEnv(), point_domain(), keep_margin=0.5)
-
-
 @pytest.mark.parametrize("vec_cls", [DummyVecEnv, SubprocVecEnv])
 def test_runs_under_vec_envs(vec_cls):
     vec = vec_cls([make_pick_and_place, make_pick_and_place])

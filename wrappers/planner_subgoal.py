@@ -14,7 +14,6 @@ from sb3_plan.domain import PlanningDomain
 from sb3_plan.grounding import ground_subgoal
 from sb3_plan.planning import CachedPlanner, NoPlanError, Plan, SearchLimitReached
 from sb3_plan.planning.pyperplan_planner import SearchName
-from sb3_plan.predicates import Predicate
 from sb3_plan.slots import OBS_KEYS
 
 
@@ -65,10 +64,6 @@ class PlannerSubgoalWrapper(gym.Wrapper):
             ``"raise"`` (:class:`~sb3_plan.NoPlanError`).
         replan: ``"monitor"`` or ``"on_change"``, see above. Under "on_change", walking away
             from a precondition (leaving a room's centre for its door) re-plans back to it.
-        keep_margin: under "monitor", a kept atom counts as lost only once its predicate's
-            distance exceeds ``keep_margin`` thresholds (1: as soon as it is false). Meant against
-            the loop of a gripper at the edge of "at the block": reached, next subgoal, lost,
-            back to the block, one step each; its effect on learning is in docs/results.md.
     """
 
     def __init__(
@@ -81,7 +76,6 @@ class PlannerSubgoalWrapper(gym.Wrapper):
         time_limit: float | None = None,
         on_no_plan: Literal["final_goal", "raise"] = "final_goal",
         replan: Literal["monitor", "on_change"] = "monitor",
-        keep_margin: float = 1.0,
     ):
         super().__init__(env)
         _check_goal_env(env)
@@ -101,11 +95,6 @@ class PlannerSubgoalWrapper(gym.Wrapper):
         if replan not in ("monitor", "on_change"):
             raise ValueError(f"replan must be 'monitor' or 'on_change', got {replan!r}")
         self.replan = replan
-        if not keep_margin >= 1.0:
-            raise ValueError(
-                f"keep_margin must be >= 1 (1: an atom is lost when its predicate is false), got {keep_margin}"
-            )
-        self.keep_margin = float(keep_margin)
         goal_box = spaces.Box(-np.inf, np.inf, shape=(self.layout.dim,), dtype=np.float64)
         self.observation_space = spaces.Dict(
             {"observation": env.observation_space["observation"], "achieved_goal": goal_box, "desired_goal": goal_box}
@@ -136,7 +125,7 @@ class PlannerSubgoalWrapper(gym.Wrapper):
             self._subgoal_counted = True
         state = self._observed_state = self._abstract(obs, achieved)
         switched = False
-        if self._should_replan(state, reached, obs, achieved):
+        if self._should_replan(state, reached, obs):
             previous = self._subgoal
             self._replan(obs, achieved, state)
             switched = not np.array_equal(previous, self._subgoal)
@@ -146,7 +135,7 @@ class PlannerSubgoalWrapper(gym.Wrapper):
         reward = 0.0 if reached else -1.0  # == compute_reward(achieved, desired_goal)
         return new_obs, reward, terminated, truncated, self._info(info, achieved, switched)
 
-    def _should_replan(self, state: frozenset[str], reached: bool, obs: dict, achieved: np.ndarray) -> bool:
+    def _should_replan(self, state: frozenset[str], reached: bool, obs: dict) -> bool:
         if state == self._state and not self._goal_changed(obs):
             # A subgoal reached while S stays put is stale: the objects it was grounded on moved
             # (a block pushed away). Ground it again, or the agent earns 0 by sitting on it.
@@ -156,18 +145,7 @@ class PlannerSubgoalWrapper(gym.Wrapper):
         # "monitor": the first action is under way until its effects hold, its continuous subgoal is
         # reached, or an atom it needs to keep (true at planning time and in G_sub) is lost. Atoms
         # the action consumes (the room centre one walks away from) may vanish meanwhile.
-        return reached or self._sub_state <= state or self._lost_a_kept_atom(state, achieved) or self._goal_changed(obs)
-
-    def _lost_a_kept_atom(self, state: frozenset[str], achieved: np.ndarray) -> bool:
-        """A kept atom is lost once it is false, or, with ``keep_margin`` m > 1, once its target
-        predicate's distance exceeds m thresholds (region predicates have no margin)."""
-        for atom in self._kept - state:
-            predicate = self.domain.by_atom[atom]
-            if not isinstance(predicate, Predicate) or self.keep_margin == 1.0:
-                return True
-            if predicate.ratio(self.layout, achieved, self._final_goal) >= self.keep_margin:
-                return True
-        return False
+        return reached or self._sub_state <= state or not self._kept <= state or self._goal_changed(obs)
 
     def _abstract(self, obs: dict, achieved: np.ndarray) -> frozenset[str]:
         self._final_goal = self.layout.final_goal(obs, achieved)
