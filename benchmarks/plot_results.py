@@ -53,6 +53,9 @@ def collect(runs: Path, logs: Path = LOGS, unfinished: bool = False) -> None:
         else:
             continue
         target = logs / trial.parent.relative_to(runs) / f"{trial.name}-{meta['steps'] // 1000}k"
+        for earlier in target.parent.glob(f"{trial.name}-*k"):  # this trial collected while it still ran
+            if earlier != target and json.loads((earlier / "done.json").read_text()).get("stopped_early"):
+                shutil.rmtree(earlier)
         target.mkdir(parents=True, exist_ok=True)
         shutil.copy(config, target / "config.yml")
         write_merged(trial, target)
