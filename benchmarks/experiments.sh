@@ -12,6 +12,24 @@ $G --tasks sb3_plan/FetchStack2-v0 sb3_plan/FetchStack3-v0 --variants planned --
 $G --tasks sb3_plan/FetchStack2-v0 --variants single_subgoal --kappas 0 --seeds 0 --steps 100000 --eval-freq 20000 --eval-episodes 10 &
 $G --tasks sb3_plan/FetchStack2-v0 --variants planned --kappas 0.04 --seeds 0 --steps 100000 --eval-freq 20000 --eval-episodes 10 &
 wait
+
+# Session 2 (two streams of one trial each, --num-cpus 1 per stream; trials from here on checkpoint and resume).
+# The switch-step pair on FetchStack2, seeds 1 and 2 (seed 0 above):
+$G --num-cpus 1 --tasks sb3_plan/FetchStack2-v0 --variants single_subgoal planned --seeds 1 2 --steps 60000 --eval-freq 20000 --eval-episodes 10 &
+# FetchPickAndPlace through the planner: the single-subgoal buffer (stopped at 150k), then the default to 200k, extended to 300k
+( $G --num-cpus 1 --tasks FetchPickAndPlace-v4 --variants single_subgoal --seeds 0 --steps 200000 --eval-freq 10000 --eval-episodes 20 || true
+  $G --num-cpus 1 --tasks FetchPickAndPlace-v4 --variants planned --seeds 0 --steps 200000 --eval-freq 10000 --eval-episodes 20
+  $G --num-cpus 1 --tasks FetchPickAndPlace-v4 --variants planned --seeds 0 --steps 300000 --eval-freq 10000 --eval-episodes 20
+  $G --num-cpus 1 --tasks sb3_plan/FetchToolUse-v0 --variants planned --seeds 0 --steps 150000 --eval-freq 10000 --eval-episodes 20
+  # after the stale-subgoal fix (commit "Ground a reached subgoal again ..."):
+  $G --num-cpus 1 --tasks FetchPickAndPlace-v4 --variants planned --tag reground --seeds 0 --steps 200000 --eval-freq 10000 --eval-episodes 20 ) &
+wait
+( $G --num-cpus 1 --tasks sb3_plan/AntFourRooms-v0 --variants planned --seeds 0 --steps 70000 --eval-freq 7000 --eval-episodes 5
+  $G --num-cpus 1 --tasks FetchPickAndPlace-v4 --variants planned --tag reground --kappas 0.06 --seeds 0 --steps 200000 --eval-freq 10000 --eval-episodes 20 )
+# The traces of docs/results/traces/:
+# $PY benchmarks/trace_episode.py --trial runs/grid/FetchPickAndPlace-v4/ddpg-single_subgoal/kappa0/seed0 --checkpoint 150000 --episodes 5
+# $PY benchmarks/trace_episode.py --trial runs/grid/FetchPickAndPlace-v4/ddpg-planned/kappa0/seed0 --checkpoint final --episodes 5  (at 200k)
+
 # Not run yet (no time left in the session that made docs/results.md): the rest of the noise sweep
 # $G --tasks sb3_plan/FetchStack2-v0 --variants planned plain --kappas 0 0.01 0.04 0.06 --seeds 0 1 2 --steps 400000
 # Run alongside the above, at low priority:
