@@ -193,6 +193,7 @@ def main() -> None:
     parser.add_argument("--logs", type=Path, default=LOGS, help="where the collected logs live")
     parser.add_argument("--unfinished", action="store_true", help="also collect trials without done.json")
     args = parser.parse_args()
+    args.out.mkdir(parents=True, exist_ok=True)
     for runs in args.runs:
         collect(runs, args.logs, args.unfinished)
     trials = load_trials(args.logs)
@@ -207,8 +208,30 @@ def main() -> None:
                 print(figure)
     summary = summarise(trials)
     (args.out / "summary.json").write_text(json.dumps(summary, indent=2))
-    for row in summary:
-        print(json.dumps(row))
+    print(markdown_table(summary))
+
+
+def markdown_table(summary: list[dict]) -> str:
+    """The rows of docs/results.md's learning table, from summary.json."""
+
+    def pct(x):
+        return "-" if x is None else f"{100 * x:.0f} %"
+
+    lines = [
+        "| task | variant | kappa | seeds | env steps | wall per seed | final eval success (median, IQR) | best eval |",
+        "| --- | --- | --- | --- | --- | --- | --- | --- |",
+    ]
+    for r in summary:
+        steps = f"{r['env_steps'] // 1000}k" + (" *stopped*" if r["stopped_early"] else "")
+        wall = "-" if r["wall_s_per_seed"] is None else f"{r['wall_s_per_seed'] / 60:.0f} min"
+        iqr = r["final_success_iqr"]
+        final = pct(r["final_success_median"]) + (f" ({pct(iqr[0])}-{pct(iqr[1])})" if r["seeds"] > 1 and iqr else "")
+        task = r["task"].split("/")[-1]
+        lines.append(
+            f"| {task} | {r['variant']} | {r['kappa']:g} | {r['seeds']} | {steps} | {wall} | {final} | "
+            f"{pct(r['best_eval_success_median'])} |"
+        )
+    return "\n".join(lines)
 
 
 if __name__ == "__main__":
