@@ -23,7 +23,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
-from trial_logs import merged_evaluations, write_merged  # noqa: E402
+from trial_logs import merged_evaluations, segments, write_merged  # noqa: E402
 
 LOGS = Path("docs/results/logs")
 FULL_SOLUTION = {
@@ -75,7 +75,9 @@ def _unfinished_meta(trial: Path) -> dict:
         "kappa": float(trial.parent.name[len("kappa") :]),
         "seed": int(trial.name[len("seed") :]),
         "steps": steps,
-        "wall_s": None,
+        "wall_s": round(
+            sum((f / "train.log").stat().st_mtime - (f / "config.yml").stat().st_mtime for _, f in segments(trial)), 1
+        ),
         "stopped_early": True,
     }
 
