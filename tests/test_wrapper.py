@@ -235,9 +235,10 @@ def test_search_limit_falls_back_to_the_final_goal_and_is_counted():
     np.testing.assert_array_equal(obs["desired_goal"], env.final_goal)
 
 
-def test_a_subgoal_reached_while_its_atoms_stay_false_is_grounded_again():
+@pytest.mark.parametrize("reground", [True, False])
+def test_reground_reached_grounds_a_stale_subgoal_again(reground):
     """The subgoal 'point next to the pad' was grounded where the pad was; the pad has moved, so
-    the point can reach that stale spot without the atom holding. It must not pay 0 there."""
+    the point can reach that stale spot without the atom holding."""
     near_pad = lambda s, g: np.repeat(s["pad"], 2, axis=-1)  # noqa: E731
     domain = PlanningDomain.from_strips(
         StripsDomain(
@@ -254,12 +255,15 @@ def test_a_subgoal_reached_while_its_atoms_stay_false_is_grounded_again():
         ],
         [Predicate("(near)", "point", near_pad), Predicate("(at_goal)", "pad", lambda s, g: g["pad"])],
     )
-    env = PlannerSubgoalWrapper(PointGoalEnv(), domain)
+    env = PlannerSubgoalWrapper(PointGoalEnv(), domain, reground_reached=reground)
     env.reset(seed=0)
     env.unwrapped.goal = np.full(3, 0.8)
     _visit(env, [[0.5, 0.5, 0.0]])
     assert env.next_action == "go_near"
     env.unwrapped.pos = np.array([-0.03, -0.03, 0.04])  # within 0.05 of the stale subgoal, not of the pad
     obs, reward, _, _, info = env.step(np.zeros(3, dtype=np.float32))
-    assert info["subgoal_switched"] and reward == -1.0
-    np.testing.assert_allclose(obs["desired_goal"], [0.04, 0.04, 0.04])
+    if reground:
+        assert info["subgoal_switched"] and reward == -1.0
+        np.testing.assert_allclose(obs["desired_goal"], [0.04, 0.04, 0.04])
+    else:  # the default keeps the stale subgoal, and pays for it
+        assert not info["subgoal_switched"] and reward == 0.0

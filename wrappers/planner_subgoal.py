@@ -42,9 +42,8 @@ class PlannerSubgoalWrapper(gym.Wrapper):
     atom it should keep (true then and in G_sub) was lost; or the env's goal changed; or the
     subgoal is the final goal. ``replan="on_change"`` recomputes on every change of S. Then the
     (cached) planner is asked for a plan from S to G and G_sub is grounded from the current
-    achieved goal (Algorithm 1). Between two recomputations the subgoal stays fixed, except that a
-    subgoal reached while S did not change is grounded again (the objects it was computed from
-    moved since, so reaching it means nothing for the plan). With no plan
+    achieved goal (Algorithm 1). Between two recomputations the subgoal stays fixed (with
+    ``reground_reached``, a subgoal reached while S did not change is grounded again). With no plan
     (unsolvable, search limit) or an empty one (G already holds) the subgoal is the final goal;
     ``info`` counts these cases.
 
@@ -64,6 +63,10 @@ class PlannerSubgoalWrapper(gym.Wrapper):
             ``"raise"`` (:class:`~sb3_plan.NoPlanError`).
         replan: ``"monitor"`` or ``"on_change"``, see above. Under "on_change", walking away
             from a precondition (leaving a room's centre for its door) re-plans back to it.
+        reground_reached: ground a subgoal again when it is reached while S did not change.
+            Such a subgoal is stale (the block it was grounded on was pushed by less than its
+            threshold) and pays 0 without the plan moving on. Off by default: on
+            FetchPickAndPlace (one seed) the agent learned far slower with it (docs/results.md).
     """
 
     def __init__(
@@ -76,6 +79,7 @@ class PlannerSubgoalWrapper(gym.Wrapper):
         time_limit: float | None = None,
         on_no_plan: Literal["final_goal", "raise"] = "final_goal",
         replan: Literal["monitor", "on_change"] = "monitor",
+        reground_reached: bool = False,
     ):
         super().__init__(env)
         _check_goal_env(env)
@@ -95,6 +99,7 @@ class PlannerSubgoalWrapper(gym.Wrapper):
         if replan not in ("monitor", "on_change"):
             raise ValueError(f"replan must be 'monitor' or 'on_change', got {replan!r}")
         self.replan = replan
+        self.reground_reached = reground_reached
         goal_box = spaces.Box(-np.inf, np.inf, shape=(self.layout.dim,), dtype=np.float64)
         self.observation_space = spaces.Dict(
             {"observation": env.observation_space["observation"], "achieved_goal": goal_box, "desired_goal": goal_box}
@@ -138,8 +143,8 @@ class PlannerSubgoalWrapper(gym.Wrapper):
     def _should_replan(self, state: frozenset[str], reached: bool, obs: dict) -> bool:
         if state == self._state and not self._goal_changed(obs):
             # A subgoal reached while S stays put is stale: the objects it was grounded on moved
-            # (a block pushed away). Ground it again, or the agent earns 0 by sitting on it.
-            return reached and self._pursuing_plan
+            # (a block pushed away), and the agent earns 0 by sitting on it.
+            return self.reground_reached and reached and self._pursuing_plan
         if self.replan == "on_change" or not self._pursuing_plan:
             return True
         # "monitor": the first action is under way until its effects hold, its continuous subgoal is
