@@ -96,8 +96,10 @@ def load_trials(logs: Path = LOGS) -> list[dict]:
             rows = list(csv.DictReader(subgoals.open()))
             meta["train_steps"] = [int(r["timesteps"]) for r in rows]
             meta["train_subgoals"] = [float(r["subgoals_reached"]) for r in rows]
-            if rows and "plan_progress" in rows[0]:
-                meta["train_progress"] = [float(r["plan_progress"]) for r in rows]
+            logged = [r for r in rows if r.get("plan_progress")]  # logged since plan_progress existed
+            if logged:
+                meta["progress_steps"] = [int(r["timesteps"]) for r in logged]
+                meta["train_progress"] = [float(r["plan_progress"]) for r in logged]
         trials.append(meta)
     return trials
 
@@ -134,13 +136,16 @@ def plot_subgoals(task: str, trials: list[dict], out: Path, minimum: int | None,
     curves = [t for t in trials if t.get(key)]
     if not curves:
         return None
-    measure = {"train_subgoals": ("subgoals", "subgoals reached"), "train_progress": ("progress", "plan steps done")}
-    name, ylabel = measure[key]
+    measure = {
+        "train_subgoals": ("subgoals", "subgoals reached", "train_steps"),
+        "train_progress": ("progress", "plan steps done", "progress_steps"),
+    }
+    name, ylabel, steps = measure[key]
     fig, ax = plt.subplots(figsize=(6, 3.6))
     for t in curves:
         window = 20
         values = np.convolve(t[key], np.ones(window) / window, mode="valid")
-        ax.plot(t["train_steps"][window - 1 :], values, label=f"{label(t)}, seed {t['seed']}")
+        ax.plot(t[steps][window - 1 :], values, label=f"{label(t)}, seed {t['seed']}")
     if minimum:
         ax.axhline(minimum, color="k", ls="--", lw=0.8, label=f"steps of a full solution ({minimum})")
     ax.set(

@@ -118,6 +118,7 @@ def write_merged(trial: Path, target: Path) -> None:
     rows = merged_subgoals(trial)
     if rows:
         with (target / "subgoals.csv").open("w", newline="") as out:
-            writer = csv.DictWriter(out, fieldnames=list(rows[0]))
+            columns = list(dict.fromkeys(key for row in rows for key in row))  # segments may log more
+            writer = csv.DictWriter(out, fieldnames=columns, restval="")
             writer.writeheader()
             writer.writerows(rows)
