@@ -13,7 +13,9 @@ class SingleSubgoalHerReplayBuffer(HerReplayBuffer):
     the abstract state, so SB3 stores ``obs`` with the old subgoal and ``next_obs`` with the new
     one, rewarded for the new one. This buffer rewrites such transitions: ``next_obs`` keeps the
     old subgoal and the reward is recomputed for it, so every stored transition is about one goal.
-    Pass it as ``replay_buffer_class``; it takes HerReplayBuffer's arguments.
+    Pass it as ``replay_buffer_class``; it takes HerReplayBuffer's arguments. Measured, it does
+    worse than SB3's buffer: it pays a real 0 for every re-entry into an intermediate subgoal,
+    and the agent learns to loop on it (docs/results.md).
     """
 
     def add(self, obs, next_obs, action, reward, done, infos) -> None:  # type: ignore[override]
