@@ -20,12 +20,16 @@ $G --num-cpus 1 --tasks sb3_plan/FetchStack2-v0 --variants single_subgoal planne
 ( $G --num-cpus 1 --tasks FetchPickAndPlace-v4 --variants single_subgoal --seeds 0 --steps 200000 --eval-freq 10000 --eval-episodes 20 || true
   $G --num-cpus 1 --tasks FetchPickAndPlace-v4 --variants planned --seeds 0 --steps 200000 --eval-freq 10000 --eval-episodes 20
   $G --num-cpus 1 --tasks FetchPickAndPlace-v4 --variants planned --seeds 0 --steps 300000 --eval-freq 10000 --eval-episodes 20
-  $G --num-cpus 1 --tasks sb3_plan/FetchToolUse-v0 --variants planned --seeds 0 --steps 150000 --eval-freq 10000 --eval-episodes 20
-  # after the stale-subgoal fix (commit "Ground a reached subgoal again ..."):
-  $G --num-cpus 1 --tasks FetchPickAndPlace-v4 --variants planned --tag reground --seeds 0 --steps 200000 --eval-freq 10000 --eval-episodes 20 ) &
+  # Runs from here on were made while re-grounding was the code's default (commits 58ec2b9..410cd97);
+  # it is now the option reground_reached (off), so they carry --wrapper-kwargs reground_reached=true
+  # here; their committed logs are labelled planned+reground.
+  $G --num-cpus 1 --tasks FetchPickAndPlace-v4 --variants planned --wrapper-kwargs reground_reached=true --seeds 0 --steps 200000 --eval-freq 10000 --eval-episodes 20
+  $G --num-cpus 1 --tasks sb3_plan/FetchToolUse-v0 --variants planned --wrapper-kwargs reground_reached=true --seeds 0 --steps 150000 --eval-freq 10000 --eval-episodes 20
+  $G --num-cpus 1 --tasks sb3_plan/FetchToolUse-v0 --variants planned --wrapper-kwargs reground_reached=true --seeds 0 --steps 220000 --eval-freq 10000 --eval-episodes 20 ) &
 wait
-( $G --num-cpus 1 --tasks sb3_plan/AntFourRooms-v0 --variants planned --seeds 0 --steps 70000 --eval-freq 7000 --eval-episodes 5
-  $G --num-cpus 1 --tasks FetchPickAndPlace-v4 --variants planned --tag reground --kappas 0.06 --seeds 0 --steps 200000 --eval-freq 10000 --eval-episodes 20 )
+( $G --num-cpus 1 --tasks sb3_plan/AntFourRooms-v0 --variants planned --wrapper-kwargs reground_reached=true --seeds 0 --steps 70000 --eval-freq 7000 --eval-episodes 5
+  $G --num-cpus 1 --tasks FetchPickAndPlace-v4 --variants planned --wrapper-kwargs reground_reached=true --kappas 0.06 --seeds 0 --steps 200000 --eval-freq 10000 --eval-episodes 20
+  $G --num-cpus 1 --tasks sb3_plan/AntFourRooms-v0 --variants planned --wrapper-kwargs reground_reached=true --seeds 0 --steps 245000 --eval-freq 7000 --eval-episodes 5 )
 # The traces of docs/results/traces/:
 # $PY benchmarks/trace_episode.py --trial runs/grid/FetchPickAndPlace-v4/ddpg-single_subgoal/kappa0/seed0 --checkpoint 150000 --episodes 5
 # $PY benchmarks/trace_episode.py --trial runs/grid/FetchPickAndPlace-v4/ddpg-planned/kappa0/seed0 --checkpoint final --episodes 5  (at 200k)
