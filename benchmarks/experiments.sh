@@ -30,6 +30,10 @@ wait
 ( $G --num-cpus 1 --tasks sb3_plan/AntFourRooms-v0 --variants planned --wrapper-kwargs reground_reached=true --seeds 0 --steps 70000 --eval-freq 7000 --eval-episodes 5
   $G --num-cpus 1 --tasks FetchPickAndPlace-v4 --variants planned --wrapper-kwargs reground_reached=true --kappas 0.06 --seeds 0 --steps 200000 --eval-freq 10000 --eval-episodes 20
   $G --num-cpus 1 --tasks sb3_plan/AntFourRooms-v0 --variants planned --wrapper-kwargs reground_reached=true --seeds 0 --steps 245000 --eval-freq 7000 --eval-episodes 5 )
+# Seed 1 of the re-grounding pair, 150k steps, side by side:
+$G --num-cpus 1 --tasks FetchPickAndPlace-v4 --variants planned --seeds 1 --steps 150000 --eval-freq 10000 --eval-episodes 20 &
+$G --num-cpus 1 --tasks FetchPickAndPlace-v4 --variants planned --wrapper-kwargs reground_reached=true --seeds 1 --steps 150000 --eval-freq 10000 --eval-episodes 20 &
+wait
 # The traces of docs/results/traces/:
 # $PY benchmarks/trace_episode.py --trial runs/grid/FetchPickAndPlace-v4/ddpg-single_subgoal/kappa0/seed0 --checkpoint 150000 --episodes 5
 # $PY benchmarks/trace_episode.py --trial runs/grid/FetchPickAndPlace-v4/ddpg-planned/kappa0/seed0 --checkpoint final --episodes 5  (at 200k)
