@@ -23,7 +23,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
-from trial_logs import merged_evaluations, segments, write_merged  # noqa: E402
+from trial_logs import merged_evaluations, wall_seconds, write_merged  # noqa: E402
 
 LOGS = Path("docs/results/logs")
 FULL_SOLUTION = {
@@ -48,8 +48,8 @@ def collect(runs: Path, logs: Path = LOGS, unfinished: bool = False) -> None:
         done = trial / "done.json"
         if done.exists():
             meta = json.loads(done.read_text())
-        elif unfinished and merged_evaluations(trial) is not None:
-            meta = _unfinished_meta(trial)
+        elif unfinished and (evaluations := merged_evaluations(trial)) is not None:
+            meta = _unfinished_meta(trial, int(evaluations["timesteps"][-1]))
         else:
             continue
         target = logs / trial.parent.relative_to(runs) / f"{trial.name}-{meta['steps'] // 1000}k"
@@ -62,12 +62,11 @@ def collect(runs: Path, logs: Path = LOGS, unfinished: bool = False) -> None:
         (target / "done.json").write_text(json.dumps(meta, indent=2))
 
 
-def _unfinished_meta(trial: Path) -> dict:
+def _unfinished_meta(trial: Path, steps: int) -> dict:
     import yaml
 
     task = next(iter(yaml.safe_load((trial / "config.yml").read_text())))
     algo, variant = trial.parent.parent.name.split("-", 1)
-    steps = int(merged_evaluations(trial)["timesteps"][-1])
     return {
         "task": task,
         "algo": algo,
@@ -75,9 +74,7 @@ def _unfinished_meta(trial: Path) -> dict:
         "kappa": float(trial.parent.name[len("kappa") :]),
         "seed": int(trial.name[len("seed") :]),
         "steps": steps,
-        "wall_s": round(
-            sum((f / "train.log").stat().st_mtime - (f / "config.yml").stat().st_mtime for _, f in segments(trial)), 1
-        ),
+        "wall_s": wall_seconds(trial),
         "stopped_early": True,
     }
 

@@ -29,7 +29,7 @@ from pathlib import Path
 
 import yaml
 from huggingface_sb3 import EnvironmentName
-from trial_logs import Checkpoint, latest_checkpoint, segments
+from trial_logs import Checkpoint, latest_checkpoint, segments, wall_seconds
 
 ROOT = Path(__file__).resolve().parents[1]
 VARIANT_FILES = {"planned": "{algo}.yml", "single_subgoal": "{algo}.yml", "plain": "{algo}_plain_her.yml"}
@@ -47,6 +47,26 @@ def variant_label(variant: str, wrapper_kwargs: dict, tag: str = "") -> str:
     return variant + kwargs + (f"+{tag}" if tag else "")
 
 
+def parse_key_values(items: list[str]) -> dict:
+    """``["replan=on_change", "reground_reached=true"]`` -> kwargs, values parsed as YAML."""
+    kwargs = {}
+    for item in items:
+        key, sep, value = item.partition("=")
+        if not sep:
+            raise ValueError(f"--wrapper-kwargs takes KEY=VALUE pairs, got {item!r}")
+        kwargs[key] = yaml.safe_load(value)
+    return kwargs
+
+
+def override_planner_kwargs(entry: dict, kwargs: dict) -> bool:
+    """Set PlannerSubgoalWrapper arguments in an rl-zoo3 entry; False if it has no such wrapper."""
+    for wrapper in entry.get("env_wrapper", []):
+        if isinstance(wrapper, dict) and "sb3_plan.wrappers.PlannerSubgoalWrapper" in wrapper:
+            wrapper["sb3_plan.wrappers.PlannerSubgoalWrapper"].update(kwargs)
+            return True
+    return False
+
+
 def trial_config(
     task: str,
     algo: str,
@@ -60,14 +80,10 @@ def trial_config(
     metrics file, replay buffer and checkpoints."""
     source = ROOT / "zoo_configs" / VARIANT_FILES[variant].format(algo=algo)
     entry = yaml.safe_load(source.read_text())[task]
-    planner_wrapped = False
     for wrapper in entry.get("env_wrapper", []):
         if isinstance(wrapper, dict) and "sb3_plan.wrappers.ObservationNoiseWrapper" in wrapper:
             wrapper["sb3_plan.wrappers.ObservationNoiseWrapper"]["kappa"] = float(kappa)
-        if isinstance(wrapper, dict) and "sb3_plan.wrappers.PlannerSubgoalWrapper" in wrapper:
-            wrapper["sb3_plan.wrappers.PlannerSubgoalWrapper"].update(wrapper_kwargs or {})
-            planner_wrapped = True
-    if wrapper_kwargs and not planner_wrapped:
+    if not override_planner_kwargs(entry, wrapper_kwargs or {}) and wrapper_kwargs:
         raise ValueError(f"--wrapper-kwargs given, but {source.name} has no PlannerSubgoalWrapper for {task}")
     callbacks = []
     if "callback" in entry:
@@ -166,9 +182,7 @@ def run_trial(
     result.update(returncode=code, commit=commit)
     if code == 0:
         (segment / "segment.yml").write_text(yaml.safe_dump({"start": start, "steps": steps - start}))
-        # an interrupted segment ran from writing its config to its log's last line
-        walls = [(f / "train.log").stat().st_mtime - (f / "config.yml").stat().st_mtime for _, f in segments(folder)]
-        result.update(wall_s=round(sum(walls), 1), segments=[first for first, _ in segments(folder)])
+        result.update(wall_s=wall_seconds(folder), segments=[first for first, _ in segments(folder)])
         for _, old in segments(folder):
             shutil.rmtree(old / "checkpoints", ignore_errors=True)  # the final save below supersedes them
             if old != segment:
@@ -210,12 +224,10 @@ def main() -> None:
     )
     parser.add_argument("--tag", default="", help="appended to the variant's name: planned+TAG")
     args = parser.parse_args()
-    wrapper_kwargs = {}
-    for item in args.wrapper_kwargs:
-        key, sep, value = item.partition("=")
-        if not sep:
-            parser.error(f"--wrapper-kwargs takes KEY=VALUE pairs, got {item!r}")
-        wrapper_kwargs[key] = yaml.safe_load(value)
+    try:
+        wrapper_kwargs = parse_key_values(args.wrapper_kwargs)
+    except ValueError as error:
+        parser.error(str(error))
     checkpoint_freq = (
         max(round(args.checkpoint_freq / args.eval_freq), 1) * args.eval_freq if args.checkpoint_freq else 0
     )

@@ -17,6 +17,7 @@ import gymnasium as gym
 import yaml
 from rl_zoo3 import ALGOS
 from rl_zoo3.utils import get_wrapper_class
+from run_grid import override_planner_kwargs, parse_key_values
 from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
 
 import sb3_plan  # noqa: F401  (registers the sb3_plan/ envs)
@@ -41,11 +42,7 @@ def main() -> None:
     args = parser.parse_args()
 
     task, entry = next(iter(yaml.safe_load((args.trial / "config.yml").read_text()).items()))
-    for item in args.wrapper_kwargs:
-        key, _, value = item.partition("=")
-        for wrapper in entry["env_wrapper"]:
-            if isinstance(wrapper, dict) and "sb3_plan.wrappers.PlannerSubgoalWrapper" in wrapper:
-                wrapper["sb3_plan.wrappers.PlannerSubgoalWrapper"][key] = yaml.safe_load(value)
+    override_planner_kwargs(entry, parse_key_values(args.wrapper_kwargs))
     wrap = get_wrapper_class(entry)
     gym.register_envs(__import__("gymnasium_robotics"))
     model_path, stats_path = checkpoint_files(args.trial, args.checkpoint)

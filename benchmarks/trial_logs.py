@@ -35,6 +35,20 @@ def segments(trial: Path) -> list[tuple[int, Path]]:
     return [(0, trial), *sorted(resumed)]
 
 
+def _segment_bounds(trial: Path):
+    """(first step, the next segment's first step or inf, folder) of each segment."""
+    bounds = segments(trial)
+    for i, (start, folder) in enumerate(bounds):
+        yield start, bounds[i + 1][0] if i + 1 < len(bounds) else np.inf, folder
+
+
+def wall_seconds(trial: Path) -> float:
+    """Wall time over all segments; an interrupted one ran from writing its config to its log's last line."""
+    return round(
+        sum((f / "train.log").stat().st_mtime - (f / "config.yml").stat().st_mtime for _, f in segments(trial)), 1
+    )
+
+
 def latest_checkpoint(trial: Path) -> Checkpoint | None:
     """The furthest complete checkpoint over all segments: CheckpointCallback's or a finished segment's."""
     complete = []
@@ -81,9 +95,7 @@ def merged_evaluations(trial: Path) -> dict[str, np.ndarray] | None:
     """EvalCallback's arrays over all segments, on absolute steps; a segment's evaluations past
     the step the next one resumed from are dropped (the next segment redid those steps)."""
     parts = []
-    bounds = segments(trial)
-    for i, (start, folder) in enumerate(bounds):
-        end = bounds[i + 1][0] if i + 1 < len(bounds) else np.inf
+    for start, end, folder in _segment_bounds(trial):
         for path in sorted((folder / "logs").glob("*/*/evaluations.npz")):
             data = dict(np.load(path))
             data["timesteps"] = data["timesteps"] + start
@@ -97,9 +109,7 @@ def merged_evaluations(trial: Path) -> dict[str, np.ndarray] | None:
 def merged_subgoals(trial: Path) -> list[dict]:
     """SubgoalMetricsCallback rows over all segments, ``timesteps`` made absolute."""
     rows = []
-    bounds = segments(trial)
-    for i, (start, folder) in enumerate(bounds):
-        end = bounds[i + 1][0] if i + 1 < len(bounds) else np.inf
+    for start, end, folder in _segment_bounds(trial):
         path = folder / "subgoals.csv"
         if not path.exists():
             continue
