@@ -10,6 +10,7 @@ kappa<k>/seed<s>/: config.yml (the rl-zoo3 file it ran), train.log, the rl-zoo3 
 statistics), checkpoints/ every --checkpoint-freq steps, subgoals.csv (SubgoalMetricsCallback),
 done.json. A killed trial resumes from its latest checkpoint, a finished one asked for more
 --steps continues from its final save; each resume is a segment from<k>/ (benchmarks/trial_logs.py).
+--wrapper-kwargs and --hyperparams override PlannerSubgoalWrapper arguments and rl-zoo3 entries.
 A resumed segment draws fresh random streams (seed + k) and explores randomly for its first
 learning_starts steps again, so it is not bit-identical to an uninterrupted run.
 Variants: ``planned`` (zoo_configs/<algo>.yml), ``plain`` (zoo_configs/<algo>_plain_her.yml),
@@ -47,13 +48,13 @@ def variant_label(variant: str, wrapper_kwargs: dict, tag: str = "") -> str:
     return variant + kwargs + (f"+{tag}" if tag else "")
 
 
-def parse_key_values(items: list[str]) -> dict:
+def parse_key_values(items: list[str], option: str = "--wrapper-kwargs") -> dict:
     """``["replan=on_change", "reground_reached=true"]`` -> kwargs, values parsed as YAML."""
     kwargs = {}
     for item in items:
         key, sep, value = item.partition("=")
         if not sep:
-            raise ValueError(f"--wrapper-kwargs takes KEY=VALUE pairs, got {item!r}")
+            raise ValueError(f"{option} takes KEY=VALUE pairs, got {item!r}")
         kwargs[key] = yaml.safe_load(value)
     return kwargs
 
@@ -75,9 +76,10 @@ def trial_config(
     segment: Path,
     checkpoint_freq: int,
     wrapper_kwargs: dict | None = None,
+    hyperparams: dict | None = None,
 ) -> dict:
     """The task's rl-zoo3 entry with this trial's noise level, PlannerSubgoalWrapper kwargs,
-    metrics file, replay buffer and checkpoints."""
+    hyper-parameters, metrics file, replay buffer and checkpoints."""
     source = ROOT / "zoo_configs" / VARIANT_FILES[variant].format(algo=algo)
     entry = yaml.safe_load(source.read_text())[task]
     for wrapper in entry.get("env_wrapper", []):
@@ -103,6 +105,7 @@ def trial_config(
         entry["callback"] = callbacks
     if variant == "single_subgoal":
         entry["replay_buffer_class"] = SINGLE_SUBGOAL_BUFFER
+    entry.update(hyperparams or {})
     return {task: entry}
 
 
@@ -129,6 +132,7 @@ def run_trial(
     eval_episodes: int,
     checkpoint_freq: int,
     wrapper_kwargs: dict,
+    hyperparams: dict,
     tag: str,
 ) -> dict:
     """Run (or resume, or extend to ``steps``) one trial; its result, as done.json holds it."""
@@ -157,7 +161,7 @@ def run_trial(
     segment.mkdir(parents=True, exist_ok=True)
     config = segment / "config.yml"
     config.write_text(
-        yaml.safe_dump(trial_config(task, algo, variant, kappa, segment, checkpoint_freq, wrapper_kwargs))
+        yaml.safe_dump(trial_config(task, algo, variant, kappa, segment, checkpoint_freq, wrapper_kwargs, hyperparams))
     )
     command = [
         *(sys.executable, "-m", "rl_zoo3.train", "--algo", algo, "--env", task),
@@ -222,12 +226,23 @@ def main() -> None:
         metavar="KEY=VALUE",
         help="PlannerSubgoalWrapper arguments to override (values parsed as YAML), e.g. replan=on_change",
     )
+    parser.add_argument(
+        "--hyperparams",
+        nargs="*",
+        default=[],
+        metavar="KEY=VALUE",
+        help="rl-zoo3 entries to override (values parsed as YAML, then by rl-zoo3), e.g. "
+        "policy=sb3_plan.policies.TargetBoundedMultiInputPolicy; needs --tag to name the variant",
+    )
     parser.add_argument("--tag", default="", help="appended to the variant's name: planned+TAG")
     args = parser.parse_args()
     try:
         wrapper_kwargs = parse_key_values(args.wrapper_kwargs)
+        hyperparams = parse_key_values(args.hyperparams, "--hyperparams")
     except ValueError as error:
         parser.error(str(error))
+    if hyperparams and not args.tag:
+        parser.error("--hyperparams needs --tag: the variant's folder is named by it, so its runs stay apart")
     checkpoint_freq = (
         max(round(args.checkpoint_freq / args.eval_freq), 1) * args.eval_freq if args.checkpoint_freq else 0
     )
@@ -246,7 +261,7 @@ def main() -> None:
     pending = {
         remote.remote(
             *(t, args.algo, v, k, s, args.steps, str(Path(args.out).resolve())),
-            *(args.eval_freq, args.eval_episodes, checkpoint_freq, wrapper_kwargs, args.tag),
+            *(args.eval_freq, args.eval_episodes, checkpoint_freq, wrapper_kwargs, hyperparams, args.tag),
         ): (t, v, k, s)
         for t, v, k, s in grid
     }

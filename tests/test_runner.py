@@ -122,7 +122,7 @@ def test_killed_trial_resumes_from_its_checkpoint_and_a_finished_one_extends(tmp
     assert not list(trial.rglob("checkpoints/*"))
 
 
-def test_trial_config_overrides_wrapper_kwargs_and_refuses_them_without_a_planner(tmp_path):
+def test_trial_config_overrides_wrapper_kwargs_and_hyperparams_and_refuses_them_without_a_planner(tmp_path):
     sys.path.insert(0, str(ROOT / "benchmarks"))
     from run_grid import trial_config, variant_label
 
@@ -132,5 +132,7 @@ def test_trial_config_overrides_wrapper_kwargs_and_refuses_them_without_a_planne
     assert wrappers[1]["sb3_plan.wrappers.PlannerSubgoalWrapper"]["replan"] == "on_change"
     assert variant_label("planned", {"replan": "on_change"}) == "planned+replan=on_change"
     assert variant_label("planned", {}, "v2") == "planned+v2"
+    config = trial_config("FetchPickAndPlace-v4", "ddpg", "planned", 0.0, tmp_path, 0, {}, {"batch_size": 64})
+    assert config["FetchPickAndPlace-v4"]["batch_size"] == 64
     with pytest.raises(ValueError, match="no PlannerSubgoalWrapper"):
         trial_config("FetchPickAndPlace-v4", "ddpg", "plain", 0.0, tmp_path, 0, {"replan": "on_change"})
