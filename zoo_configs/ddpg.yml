@@ -2,7 +2,9 @@
 # 3 hidden layers of 12 x len(observation) units, lr 1e-3, batch 256, polyak 0.95 (tau 0.05),
 # gamma = 1 - 1/T, HER "future" with 4 goals, a buffer of 5000 episodes, Gaussian action noise
 # 0.2, and 15 gradient steps per 50 env steps, run once per episode. The paper's 30 % random
-# actions have no DDPG counterpart in SB3 and are left out.
+# actions have no DDPG counterpart in SB3 and are left out. As in the authors' HER code, the TD
+# target is kept inside the returns' range [-T, 0] (-1/(1-gamma)): sb3_plan.policies clamps the
+# target critic (FetchPickAndPlace, 2 seeds: >= 90 % with it, at most 85 % without; docs/results.md).
 # rl-zoo3 wraps Monitor inside env_wrapper: Monitor sees the task env's own info and reward.
 # Launch (the README's main job):
 #   python -m rl_zoo3.train --algo ddpg --env FetchPickAndPlace-v4 --gym-packages gymnasium_robotics sb3_plan \
@@ -19,13 +21,13 @@ FetchPickAndPlace-v4:
   callback:
     - sb3_plan.callbacks.SubgoalMetricsCallback
   monitor_kwargs: "dict(info_keywords=('is_success',))"
-  policy: 'MultiInputPolicy'
+  policy: 'sb3_plan.policies.TargetBoundedMultiInputPolicy'
   replay_buffer_class: HerReplayBuffer
   replay_buffer_kwargs: "dict(goal_selection_strategy='future', n_sampled_goal=4)"
   gamma: 0.98  # 1 - 1/50
   train_freq: [1, "episode"]
   n_timesteps: !!float 2e5
-  policy_kwargs: "dict(net_arch=[300, 300, 300])"  # 12 x 25 observation values
+  policy_kwargs: "dict(net_arch=[300, 300, 300], target_q_bounds=(-50, 0))"  # 12 x 25 observation values
   learning_rate: !!float 1e-3
   batch_size: 256
   tau: 0.05
@@ -46,13 +48,13 @@ sb3_plan/FetchStack1-v0:
   callback:
     - sb3_plan.callbacks.SubgoalMetricsCallback
   monitor_kwargs: "dict(info_keywords=('is_success',))"
-  policy: 'MultiInputPolicy'
+  policy: 'sb3_plan.policies.TargetBoundedMultiInputPolicy'
   replay_buffer_class: HerReplayBuffer
   replay_buffer_kwargs: "dict(goal_selection_strategy='future', n_sampled_goal=4)"
   gamma: 0.98  # 1 - 1/50
   train_freq: [1, "episode"]
   n_timesteps: !!float 2e5
-  policy_kwargs: "dict(net_arch=[300, 300, 300])"  # 12 x 25 observation values
+  policy_kwargs: "dict(net_arch=[300, 300, 300], target_q_bounds=(-50, 0))"  # 12 x 25 observation values
   learning_rate: !!float 1e-3
   batch_size: 256
   tau: 0.05
@@ -73,13 +75,13 @@ sb3_plan/FetchStack2-v0:
   callback:
     - sb3_plan.callbacks.SubgoalMetricsCallback
   monitor_kwargs: "dict(info_keywords=('is_success',))"
-  policy: 'MultiInputPolicy'
+  policy: 'sb3_plan.policies.TargetBoundedMultiInputPolicy'
   replay_buffer_class: HerReplayBuffer
   replay_buffer_kwargs: "dict(goal_selection_strategy='future', n_sampled_goal=4)"
   gamma: 0.99  # 1 - 1/100
   train_freq: [1, "episode"]
   n_timesteps: !!float 2e5
-  policy_kwargs: "dict(net_arch=[480, 480, 480])"  # 12 x 40 observation values
+  policy_kwargs: "dict(net_arch=[480, 480, 480], target_q_bounds=(-100, 0))"  # 12 x 40 observation values
   learning_rate: !!float 1e-3
   batch_size: 256
   tau: 0.05
@@ -100,13 +102,13 @@ sb3_plan/FetchStack3-v0:
   callback:
     - sb3_plan.callbacks.SubgoalMetricsCallback
   monitor_kwargs: "dict(info_keywords=('is_success',))"
-  policy: 'MultiInputPolicy'
+  policy: 'sb3_plan.policies.TargetBoundedMultiInputPolicy'
   replay_buffer_class: HerReplayBuffer
   replay_buffer_kwargs: "dict(goal_selection_strategy='future', n_sampled_goal=4)"
   gamma: 0.99333  # 1 - 1/150
   train_freq: [1, "episode"]
   n_timesteps: !!float 4e5
-  policy_kwargs: "dict(net_arch=[660, 660, 660])"  # 12 x 55 observation values
+  policy_kwargs: "dict(net_arch=[660, 660, 660], target_q_bounds=(-150, 0))"  # 12 x 55 observation values
   learning_rate: !!float 1e-3
   batch_size: 256
   tau: 0.05
@@ -127,13 +129,13 @@ sb3_plan/PointFourRooms-v0:
   callback:
     - sb3_plan.callbacks.SubgoalMetricsCallback
   monitor_kwargs: "dict(info_keywords=('is_success',))"
-  policy: 'MultiInputPolicy'
+  policy: 'sb3_plan.policies.TargetBoundedMultiInputPolicy'
   replay_buffer_class: HerReplayBuffer
   replay_buffer_kwargs: "dict(goal_selection_strategy='future', n_sampled_goal=4)"
   gamma: 0.99857  # 1 - 1/700
   train_freq: [1, "episode"]
   n_timesteps: !!float 4e5
-  policy_kwargs: "dict(net_arch=[48, 48, 48])"  # 12 x 4 observation values
+  policy_kwargs: "dict(net_arch=[48, 48, 48], target_q_bounds=(-700, 0))"  # 12 x 4 observation values
   learning_rate: !!float 1e-3
   batch_size: 256
   tau: 0.05
@@ -153,13 +155,13 @@ sb3_plan/FetchToolUse-v0:
   callback:
     - sb3_plan.callbacks.SubgoalMetricsCallback
   monitor_kwargs: "dict(info_keywords=('is_success',))"
-  policy: 'MultiInputPolicy'
+  policy: 'sb3_plan.policies.TargetBoundedMultiInputPolicy'
   replay_buffer_class: HerReplayBuffer
   replay_buffer_kwargs: "dict(goal_selection_strategy='future', n_sampled_goal=4)"
   gamma: 0.99  # 1 - 1/100
   train_freq: [1, "episode"]
   n_timesteps: !!float 2e5
-  policy_kwargs: "dict(net_arch=[336, 336, 336])"  # 12 x 28 observation values
+  policy_kwargs: "dict(net_arch=[336, 336, 336], target_q_bounds=(-100, 0))"  # 12 x 28 observation values
   learning_rate: !!float 1e-3
   batch_size: 256
   tau: 0.05
@@ -180,13 +182,13 @@ sb3_plan/AntFourRooms-v0:
   callback:
     - sb3_plan.callbacks.SubgoalMetricsCallback
   monitor_kwargs: "dict(info_keywords=('is_success',))"
-  policy: 'MultiInputPolicy'
+  policy: 'sb3_plan.policies.TargetBoundedMultiInputPolicy'
   replay_buffer_class: HerReplayBuffer
   replay_buffer_kwargs: "dict(goal_selection_strategy='future', n_sampled_goal=4)"
   gamma: 0.99857  # 1 - 1/700
   train_freq: [1, "episode"]
   n_timesteps: !!float 4e5
-  policy_kwargs: "dict(net_arch=[324, 324, 324])"  # 12 x 27 observation values
+  policy_kwargs: "dict(net_arch=[324, 324, 324], target_q_bounds=(-700, 0))"  # 12 x 27 observation values
   learning_rate: !!float 1e-3
   batch_size: 256
   tau: 0.05

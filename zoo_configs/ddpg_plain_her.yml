@@ -1,4 +1,5 @@
-# The plain-HER baselines of zoo_configs/ddpg.yml: the same algorithm, settings and budget, no planner.
+# The plain-HER baselines of zoo_configs/ddpg.yml: the same algorithm, settings (the target
+# critic clamped to [-T, 0] included) and budget, no planner.
 #   python -m rl_zoo3.train --algo ddpg --env FetchPickAndPlace-v4 --gym-packages gymnasium_robotics sb3_plan \
 #       --conf-file zoo_configs/ddpg_plain_her.yml
 
@@ -7,13 +8,13 @@ FetchPickAndPlace-v4:
     - sb3_plan.wrappers.ObservationNoiseWrapper:
         kappa: 0.0
   monitor_kwargs: "dict(info_keywords=('is_success',))"
-  policy: 'MultiInputPolicy'
+  policy: 'sb3_plan.policies.TargetBoundedMultiInputPolicy'
   replay_buffer_class: HerReplayBuffer
   replay_buffer_kwargs: "dict(goal_selection_strategy='future', n_sampled_goal=4)"
   gamma: 0.98  # 1 - 1/50
   train_freq: [1, "episode"]
   n_timesteps: !!float 2e5
-  policy_kwargs: "dict(net_arch=[300, 300, 300])"  # 12 x 25 observation values
+  policy_kwargs: "dict(net_arch=[300, 300, 300], target_q_bounds=(-50, 0))"  # 12 x 25 observation values
   learning_rate: !!float 1e-3
   batch_size: 256
   tau: 0.05
@@ -29,13 +30,13 @@ sb3_plan/FetchStack1-v0:
     - sb3_plan.wrappers.ObservationNoiseWrapper:
         kappa: 0.0
   monitor_kwargs: "dict(info_keywords=('is_success',))"
-  policy: 'MultiInputPolicy'
+  policy: 'sb3_plan.policies.TargetBoundedMultiInputPolicy'
   replay_buffer_class: HerReplayBuffer
   replay_buffer_kwargs: "dict(goal_selection_strategy='future', n_sampled_goal=4)"
   gamma: 0.98  # 1 - 1/50
   train_freq: [1, "episode"]
   n_timesteps: !!float 2e5
-  policy_kwargs: "dict(net_arch=[300, 300, 300])"  # 12 x 25 observation values
+  policy_kwargs: "dict(net_arch=[300, 300, 300], target_q_bounds=(-50, 0))"  # 12 x 25 observation values
   learning_rate: !!float 1e-3
   batch_size: 256
   tau: 0.05
@@ -51,13 +52,13 @@ sb3_plan/FetchStack2-v0:
     - sb3_plan.wrappers.ObservationNoiseWrapper:
         kappa: 0.0
   monitor_kwargs: "dict(info_keywords=('is_success',))"
-  policy: 'MultiInputPolicy'
+  policy: 'sb3_plan.policies.TargetBoundedMultiInputPolicy'
   replay_buffer_class: HerReplayBuffer
   replay_buffer_kwargs: "dict(goal_selection_strategy='future', n_sampled_goal=4)"
   gamma: 0.99  # 1 - 1/100
   train_freq: [1, "episode"]
   n_timesteps: !!float 2e5
-  policy_kwargs: "dict(net_arch=[480, 480, 480])"  # 12 x 40 observation values
+  policy_kwargs: "dict(net_arch=[480, 480, 480], target_q_bounds=(-100, 0))"  # 12 x 40 observation values
   learning_rate: !!float 1e-3
   batch_size: 256
   tau: 0.05
@@ -73,13 +74,13 @@ sb3_plan/FetchStack3-v0:
     - sb3_plan.wrappers.ObservationNoiseWrapper:
         kappa: 0.0
   monitor_kwargs: "dict(info_keywords=('is_success',))"
-  policy: 'MultiInputPolicy'
+  policy: 'sb3_plan.policies.TargetBoundedMultiInputPolicy'
   replay_buffer_class: HerReplayBuffer
   replay_buffer_kwargs: "dict(goal_selection_strategy='future', n_sampled_goal=4)"
   gamma: 0.99333  # 1 - 1/150
   train_freq: [1, "episode"]
   n_timesteps: !!float 4e5
-  policy_kwargs: "dict(net_arch=[660, 660, 660])"  # 12 x 55 observation values
+  policy_kwargs: "dict(net_arch=[660, 660, 660], target_q_bounds=(-150, 0))"  # 12 x 55 observation values
   learning_rate: !!float 1e-3
   batch_size: 256
   tau: 0.05
@@ -95,13 +96,13 @@ sb3_plan/PointFourRooms-v0:
     - sb3_plan.wrappers.ObservationNoiseWrapper:
         kappa: 0.0
   monitor_kwargs: "dict(info_keywords=('is_success',))"
-  policy: 'MultiInputPolicy'
+  policy: 'sb3_plan.policies.TargetBoundedMultiInputPolicy'
   replay_buffer_class: HerReplayBuffer
   replay_buffer_kwargs: "dict(goal_selection_strategy='future', n_sampled_goal=4)"
   gamma: 0.99857  # 1 - 1/700
   train_freq: [1, "episode"]
   n_timesteps: !!float 4e5
-  policy_kwargs: "dict(net_arch=[48, 48, 48])"  # 12 x 4 observation values
+  policy_kwargs: "dict(net_arch=[48, 48, 48], target_q_bounds=(-700, 0))"  # 12 x 4 observation values
   learning_rate: !!float 1e-3
   batch_size: 256
   tau: 0.05
@@ -117,13 +118,13 @@ sb3_plan/FetchToolUse-v0:
     - sb3_plan.wrappers.ObservationNoiseWrapper:
         kappa: 0.0
   monitor_kwargs: "dict(info_keywords=('is_success',))"
-  policy: 'MultiInputPolicy'
+  policy: 'sb3_plan.policies.TargetBoundedMultiInputPolicy'
   replay_buffer_class: HerReplayBuffer
   replay_buffer_kwargs: "dict(goal_selection_strategy='future', n_sampled_goal=4)"
   gamma: 0.99  # 1 - 1/100
   train_freq: [1, "episode"]
   n_timesteps: !!float 2e5
-  policy_kwargs: "dict(net_arch=[336, 336, 336])"  # 12 x 28 observation values
+  policy_kwargs: "dict(net_arch=[336, 336, 336], target_q_bounds=(-100, 0))"  # 12 x 28 observation values
   learning_rate: !!float 1e-3
   batch_size: 256
   tau: 0.05
@@ -139,13 +140,13 @@ sb3_plan/AntFourRooms-v0:
     - sb3_plan.wrappers.ObservationNoiseWrapper:
         kappa: 0.0
   monitor_kwargs: "dict(info_keywords=('is_success',))"
-  policy: 'MultiInputPolicy'
+  policy: 'sb3_plan.policies.TargetBoundedMultiInputPolicy'
   replay_buffer_class: HerReplayBuffer
   replay_buffer_kwargs: "dict(goal_selection_strategy='future', n_sampled_goal=4)"
   gamma: 0.99857  # 1 - 1/700
   train_freq: [1, "episode"]
   n_timesteps: !!float 4e5
-  policy_kwargs: "dict(net_arch=[324, 324, 324])"  # 12 x 27 observation values
+  policy_kwargs: "dict(net_arch=[324, 324, 324], target_q_bounds=(-700, 0))"  # 12 x 27 observation values
   learning_rate: !!float 1e-3
   batch_size: 256
   tau: 0.05
