@@ -2,6 +2,7 @@
 
     python benchmarks/plot_results.py --runs runs/grid      # collect, then plot
     python benchmarks/plot_results.py                       # plot from the committed logs alone
+    python benchmarks/plot_results.py --variants planned+clipq plain+clipq --suffix clipq  # a subset
 
 Per task: evaluation success over env steps, median and 25-75 % band over seeds, one line per
 (variant, kappa, budget); and, where SubgoalMetricsCallback logged them, the subgoals reached per
@@ -113,7 +114,7 @@ def band(curves: list[tuple[list, list]]):
     return steps, np.median(values, 0), np.percentile(values, 25, 0), np.percentile(values, 75, 0)
 
 
-def plot_success(task: str, trials: list[dict], out: Path) -> Path:
+def plot_success(task: str, trials: list[dict], out: Path, suffix: str = "") -> Path:
     groups = defaultdict(list)
     for t in trials:
         if t.get("eval_success"):
@@ -124,10 +125,12 @@ def plot_success(task: str, trials: list[dict], out: Path) -> Path:
         ax.plot(steps, med, label=f"{name} ({len(curves)} seed{'s' if len(curves) > 1 else ''})")
         ax.fill_between(steps, lo, hi, alpha=0.2)
     ax.set(title=task, xlabel="env steps", ylabel="evaluation success", ylim=(-0.02, 1.02))
-    return _save(fig, ax, out / f"success_{task.replace('/', '_')}.png")
+    return _save(fig, ax, out / f"success_{task.replace('/', '_')}{suffix}.png")
 
 
-def plot_subgoals(task: str, trials: list[dict], out: Path, minimum: int | None, key: str = "train_subgoals"):
+def plot_subgoals(
+    task: str, trials: list[dict], out: Path, minimum: int | None, key: str = "train_subgoals", suffix: str = ""
+):
     """Per training episode, mean of 20: subgoals reached (``train_subgoals``, loops counted again)
     or plan steps done (``train_progress``, the paper's Fig. 4 measure; logged since plan_progress)."""
     curves = [t for t in trials if t.get(key)]
@@ -150,7 +153,7 @@ def plot_subgoals(task: str, trials: list[dict], out: Path, minimum: int | None,
         xlabel="env steps (mean of 20 episodes)",
         ylabel=ylabel,
     )
-    return _save(fig, ax, out / f"{name}_{task.replace('/', '_')}.png")
+    return _save(fig, ax, out / f"{name}_{task.replace('/', '_')}{suffix}.png")
 
 
 def _save(fig, ax, path: Path) -> Path:
@@ -196,18 +199,22 @@ def main() -> None:
     parser.add_argument("--out", type=Path, default=Path("docs/results"))
     parser.add_argument("--logs", type=Path, default=LOGS, help="where the collected logs live")
     parser.add_argument("--unfinished", action="store_true", help="also collect trials without done.json")
+    parser.add_argument("--variants", nargs="+", default=None, help="draw only these variants (the table keeps all)")
+    parser.add_argument("--suffix", default="", help="appended to the figures' names: success_<task>_SUFFIX.png")
     args = parser.parse_args()
+    suffix = f"_{args.suffix}" if args.suffix else ""
     args.out.mkdir(parents=True, exist_ok=True)
     for runs in args.runs:
         collect(runs, args.logs, args.unfinished)
     trials = load_trials(args.logs)
     by_task = defaultdict(list)
     for t in trials:
-        by_task[t["task"]].append(t)
+        if args.variants is None or t["variant"] in args.variants:
+            by_task[t["task"]].append(t)
     for task, ts in sorted(by_task.items()):
-        print(plot_success(task, ts, args.out))
+        print(plot_success(task, ts, args.out, suffix))
         for key in ("train_subgoals", "train_progress"):
-            figure = plot_subgoals(task, ts, args.out, FULL_SOLUTION.get(task), key)
+            figure = plot_subgoals(task, ts, args.out, FULL_SOLUTION.get(task), key, suffix)
             if figure:
                 print(figure)
     summary = summarise(trials)

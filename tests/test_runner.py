@@ -47,17 +47,9 @@ def test_grid_runs_resumes_and_plots(tmp_path):
     assert again.returncode == 0
     assert json.loads((trial / "done.json").read_text())["wall_s"] == done["wall_s"]  # not rerun
 
+    plot_command = [sys.executable, str(ROOT / "benchmarks" / "plot_results.py"), "--logs", str(logs)]
     plot = subprocess.run(
-        [
-            sys.executable,
-            str(ROOT / "benchmarks" / "plot_results.py"),
-            "--runs",
-            str(out),
-            "--logs",
-            str(logs),
-            "--out",
-            str(figures),
-        ],
+        [*plot_command, "--runs", str(out), "--out", str(figures)],
         cwd=ROOT,
         capture_output=True,
         text=True,
@@ -67,6 +59,18 @@ def test_grid_runs_resumes_and_plots(tmp_path):
     assert (figures / "success_sb3_plan_FetchStack1-v0.png").exists()
     summary = json.loads((figures / "summary.json").read_text())
     assert {row["variant"] for row in summary} == {"planned", "plain"}
+
+    subset = tmp_path / "subset"
+    plot = subprocess.run(
+        [*plot_command, "--out", str(subset), "--variants", "plain", "--suffix", "plain"],
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
+    assert plot.returncode == 0, plot.stderr[-2000:]
+    assert [p.name for p in subset.glob("*.png")] == ["success_sb3_plan_FetchStack1-v0_plain.png"]
+    assert {row["variant"] for row in json.loads((subset / "summary.json").read_text())} == {"planned", "plain"}
 
 
 def _grid_command(out: Path, steps: int) -> list[str]:
