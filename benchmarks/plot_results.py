@@ -165,6 +165,11 @@ def _save(fig, ax, path: Path) -> Path:
     return path
 
 
+def first_reaching(trial: dict, level: float) -> int | None:
+    """The env step of the trial's first evaluation at or above ``level``; None if none was."""
+    return next((int(x) for x, y in zip(trial["eval_steps"], trial["eval_success"]) if y >= level - 1e-6), None)
+
+
 def summarise(trials: list[dict]) -> list[dict]:
     groups = defaultdict(list)
     for t in trials:
@@ -188,6 +193,9 @@ def summarise(trials: list[dict]) -> list[dict]:
                 if finals
                 else None,
                 "best_eval_success_median": float(np.median(best)) if best else None,
+                "steps_to_90_per_seed": [
+                    first_reaching(t, 0.9) for t in sorted(ts, key=lambda t: t["seed"]) if t.get("eval_success")
+                ],
             }
         )
     return rows
@@ -229,8 +237,9 @@ def markdown_table(summary: list[dict]) -> str:
         return "-" if x is None else f"{100 * x:.0f} %"
 
     lines = [
-        "| task | variant | kappa | seeds | env steps | wall per seed | final eval success (median, IQR) | best eval |",
-        "| --- | --- | --- | --- | --- | --- | --- | --- |",
+        "| task | variant | kappa | seeds | env steps | wall per seed | final eval success (median, IQR) | best eval "
+        "| first >= 90 % (by seed) |",
+        "| --- | --- | --- | --- | --- | --- | --- | --- | --- |",
     ]
     for r in summary:
         steps = f"{r['env_steps'] // 1000}k" + (" *stopped*" if r["stopped_early"] else "")
@@ -238,9 +247,10 @@ def markdown_table(summary: list[dict]) -> str:
         iqr = r["final_success_iqr"]
         final = pct(r["final_success_median"]) + (f" ({pct(iqr[0])}-{pct(iqr[1])})" if r["seeds"] > 1 and iqr else "")
         task = r["task"].split("/")[-1]
+        reached = ", ".join("-" if x is None else f"{x // 1000}k" for x in r["steps_to_90_per_seed"]) or "-"
         lines.append(
             f"| {task} | {r['variant']} | {r['kappa']:g} | {r['seeds']} | {steps} | {wall} | {final} | "
-            f"{pct(r['best_eval_success_median'])} |"
+            f"{pct(r['best_eval_success_median'])} | {reached} |"
         )
     return "\n".join(lines)
 
