@@ -38,6 +38,27 @@ wait
 # $PY benchmarks/trace_episode.py --trial runs/grid/FetchPickAndPlace-v4/ddpg-single_subgoal/kappa0/seed0 --checkpoint 150000 --episodes 5
 # $PY benchmarks/trace_episode.py --trial runs/grid/FetchPickAndPlace-v4/ddpg-planned/kappa0/seed0 --checkpoint final --episodes 5  (at 200k)
 
+# Session 3. Until commit 806ea5e the zoo configs' DDPG ran SB3's unclamped target critic: every
+# command above reproduces its run as it ran only with
+#   --hyperparams policy=MultiInputPolicy "policy_kwargs=dict(net_arch=[N, N, N])" --tag unclamped
+# (N as in the task's entry). From here on the target critic is clamped to [-T, 0]
+# (sb3_plan.policies.TargetBoundedMultiInputPolicy, now the configs' default); these runs name it
+# explicitly and carry the tag clipq, so their folders stay apart from the unclamped runs.
+CLIP=(--hyperparams policy=sb3_plan.policies.TargetBoundedMultiInputPolicy
+      "policy_kwargs=dict(net_arch=[300, 300, 300], target_q_bounds=(-50, 0))" --tag clipq)
+$G --num-cpus 2 --tasks FetchPickAndPlace-v4 --seeds 0 1 --steps 300000 "${CLIP[@]}"
+$G --num-cpus 1 --tasks FetchPickAndPlace-v4 --seeds 2 --steps 200000 "${CLIP[@]}" &
+$G --num-cpus 1 --tasks sb3_plan/FetchStack1-v0 --seeds 0 --steps 200000 "${CLIP[@]}" &
+wait
+$G --num-cpus 1 --tasks FetchPickAndPlace-v4 --variants plain --seeds 1 --steps 200000 "${CLIP[@]}" &
+$G --num-cpus 1 --tasks sb3_plan/FetchStack1-v0 --variants plain --seeds 0 --steps 200000 "${CLIP[@]}" &
+wait
+$G --num-cpus 1 --tasks FetchPickAndPlace-v4 --kappas 0.04 --seeds 0 --steps 150000 "${CLIP[@]}" &
+$G --num-cpus 1 --tasks FetchPickAndPlace-v4 --seeds 1 --steps 200000 --wrapper-kwargs reground_reached=true "${CLIP[@]}" &
+wait
+# The traces: trace_episode.py --trial runs/grid/FetchPickAndPlace-v4/ddpg-planned+clipq/kappa0/seed1 --checkpoint 200000
+# and --checkpoint final for seeds 0 and 1 (--episodes 5; the command heads each file).
+
 # Not run yet (no time left in the session that made docs/results.md): the rest of the noise sweep
 # $G --tasks sb3_plan/FetchStack2-v0 --variants planned plain --kappas 0 0.01 0.04 0.06 --seeds 0 1 2 --steps 400000
 # Run alongside the above, at low priority:
