@@ -14,6 +14,7 @@ import argparse
 from pathlib import Path
 
 import gymnasium as gym
+import numpy as np
 import yaml
 from rl_zoo3 import ALGOS
 from rl_zoo3.utils import get_wrapper_class
@@ -39,6 +40,7 @@ def main() -> None:
     parser.add_argument("--episodes", type=int, default=3)
     parser.add_argument("--algo", default="ddpg")
     parser.add_argument("--wrapper-kwargs", nargs="*", default=[], metavar="KEY=VALUE")
+    parser.add_argument("--actions", action="store_true", help="also print the share of saturated actions")
     args = parser.parse_args()
 
     task, entry = next(iter(yaml.safe_load((args.trial / "config.yml").read_text()).items()))
@@ -56,9 +58,10 @@ def main() -> None:
         planner = planner.env
     for episode in range(args.episodes):
         venv.seed(episode)
-        obs, steps, done = venv.reset(), [], [False]
+        obs, steps, actions, done = venv.reset(), [], [], [False]
         while not done[0]:
             action, _ = model.predict(obs, deterministic=True)
+            actions.append(action[0])
             obs, reward, done, infos = venv.step(action)
             info = infos[0]
             switched = "*" if info["subgoal_switched"] else ""
@@ -67,6 +70,9 @@ def main() -> None:
             f"episode {episode}: success {info['is_success']:.0f}, subgoals reached {info['subgoals_reached']}, "
             f"plan progress {info['plan_progress']}"
         )
+        if args.actions:  # a saturated actor (|a| at the bounds) is stuck, whatever the subgoal
+            saturated = np.mean(np.abs(np.array(actions)) > 0.99, axis=0)
+            print("  saturated share per action dimension: " + " ".join(f"{x:.2f}" for x in saturated))
         print("  " + " ".join(steps))
 
 

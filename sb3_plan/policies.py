@@ -1,9 +1,12 @@
-"""A DDPG/TD3 policy whose target critic is clamped to the range the returns can take.
+"""A DDPG/TD3 policy with the two safeguards of the HER authors' DDPG, inside SB3's own ``train``.
 
-With a sparse reward in [-1, 0] every return lies in [-1/(1-gamma), 0]. The HER authors' DDPG
-clips its TD target to that range (``clip_return``); SB3's does not, and an overestimating
-target can then feed on itself. Clamping the target network's estimate to the same range keeps
-``r + gamma * Q_target`` inside it, so SB3's own ``train`` runs unchanged.
+With a sparse reward in [-1, 0] every return lies in [-1/(1-gamma), 0]. The authors clip their TD
+target to that range (``clip_return``); SB3 does not, and an overestimating target can then feed
+on itself. Clamping the target network's estimate to the same range keeps
+``r + gamma * Q_target`` inside it. The authors also add ``action_l2 * mean(a**2)`` to the actor's
+loss, which keeps the tanh actor off its bounds; SB3's TD3/DDPG compute the actor's loss, and
+nothing else, from the critic's ``q1_forward``, so subtracting the penalty there adds exactly that
+term.
 """
 
 from __future__ import annotations
@@ -17,11 +20,13 @@ from stable_baselines3.td3.policies import MultiInputPolicy
 
 
 class BoundedCritic(ContinuousCritic):
-    """A ``ContinuousCritic`` whose Q-values are clamped to ``q_bounds`` (None: not clamped)."""
+    """A ``ContinuousCritic`` whose Q-values are clamped to ``q_bounds`` (None: not clamped) and
+    whose ``q1_forward``, the actor's objective, is less ``action_l2 * mean(actions**2)``."""
 
-    def __init__(self, *args: Any, q_bounds: tuple[float, float] | None = None, **kwargs: Any):
+    def __init__(self, *args: Any, q_bounds: tuple[float, float] | None = None, action_l2: float = 0.0, **kwargs: Any):
         super().__init__(*args, **kwargs)
         self.q_bounds = q_bounds
+        self.action_l2 = action_l2
 
     def forward(self, obs: th.Tensor, actions: th.Tensor) -> tuple[th.Tensor, ...]:
         q_values = super().forward(obs, actions)
@@ -29,21 +34,38 @@ class BoundedCritic(ContinuousCritic):
             return q_values
         return tuple(q.clamp(*self.q_bounds) for q in q_values)
 
+    def q1_forward(self, obs: th.Tensor, actions: th.Tensor) -> th.Tensor:
+        q_value = super().q1_forward(obs, actions)
+        if not self.action_l2:
+            return q_value
+        return q_value - self.action_l2 * actions.pow(2).mean(dim=1, keepdim=True)
+
 
 class TargetBoundedMultiInputPolicy(MultiInputPolicy):
-    """SB3's ``MultiInputPolicy`` for DDPG/TD3 with the target critic clamped to ``target_q_bounds``.
+    """SB3's ``MultiInputPolicy`` for DDPG/TD3 with the target critic clamped to ``target_q_bounds``
+    and, with ``action_l2`` > 0, the actor's loss raised by ``action_l2 * mean(a**2)`` (scaled actions).
 
-    For a reward in [-1, 0] and discount gamma, pass ``target_q_bounds=(-1 / (1 - gamma), 0)``.
-    The online critic is not clamped: its gradient must not vanish outside the range.
+    For a reward in [-1, 0] and discount gamma, pass ``target_q_bounds=(-1 / (1 - gamma), 0)``; the
+    authors' ``action_l2`` is 1. The online critic is not clamped: its gradient must not vanish
+    outside the range.
     """
 
-    def __init__(self, *args: Any, target_q_bounds: tuple[float, float] | None = None, **kwargs: Any):
+    def __init__(
+        self,
+        *args: Any,
+        target_q_bounds: tuple[float, float] | None = None,
+        action_l2: float = 0.0,
+        **kwargs: Any,
+    ):
         if target_q_bounds is not None:
             low, high = (float(bound) for bound in target_q_bounds)
             if not low < high:
                 raise ValueError(f"target_q_bounds must be (low, high) with low < high, got {target_q_bounds!r}")
             target_q_bounds = (low, high)
+        if not action_l2 >= 0:
+            raise ValueError(f"action_l2 must be >= 0, got {action_l2!r}")
         self.target_q_bounds = target_q_bounds  # before super().__init__, which builds the critics
+        self.action_l2 = float(action_l2)
         super().__init__(*args, **kwargs)
 
     def make_critic(self, features_extractor: BaseFeaturesExtractor | None = None) -> BoundedCritic:
@@ -53,6 +75,11 @@ class TargetBoundedMultiInputPolicy(MultiInputPolicy):
     def _build(self, lr_schedule: Any) -> None:
         super()._build(lr_schedule)
         self.critic_target.q_bounds = self.target_q_bounds
+        self.critic.action_l2 = self.action_l2
 
     def _get_constructor_parameters(self) -> dict[str, Any]:
-        return {**super()._get_constructor_parameters(), "target_q_bounds": self.target_q_bounds}
+        return {
+            **super()._get_constructor_parameters(),
+            "target_q_bounds": self.target_q_bounds,
+            "action_l2": self.action_l2,
+        }

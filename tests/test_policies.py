@@ -1,4 +1,5 @@
-"""TargetBoundedMultiInputPolicy: the target critic is clamped, the online one is not, and both survive save/load."""
+"""TargetBoundedMultiInputPolicy: the target critic is clamped, the online one is not, the actor's
+objective carries the action penalty, and all of it survives save/load."""
 
 import pytest
 import torch as th
@@ -9,7 +10,7 @@ from sb3_plan.policies import TargetBoundedMultiInputPolicy
 from conftest import make_pick_and_place
 
 
-def _model(**policy_kwargs):
+def _model(learning_rate=1e-3, **policy_kwargs):
     kwargs = dict(net_arch=[16, 16], **policy_kwargs)
     return DDPG(
         TargetBoundedMultiInputPolicy,
@@ -17,6 +18,7 @@ def _model(**policy_kwargs):
         replay_buffer_class=HerReplayBuffer,
         policy_kwargs=kwargs,
         learning_starts=100,
+        learning_rate=learning_rate,
         seed=0,
     )
 
@@ -47,17 +49,46 @@ def test_without_bounds_the_policy_is_sb3s():
     assert th.all(_q_values(model.critic_target, model) > 100)
 
 
-def test_bounds_survive_save_load_and_training(tmp_path):
-    model = _model(target_q_bounds=(-50, 0))
+def test_bounds_and_penalty_survive_save_load_and_training(tmp_path):
+    model = _model(target_q_bounds=(-50, 0), action_l2=0.5)
     model.learn(200)
     model.save(tmp_path / "model")
     loaded = DDPG.load(tmp_path / "model", env=make_pick_and_place())
     assert isinstance(loaded.policy, TargetBoundedMultiInputPolicy)
+    assert loaded.critic.action_l2 == 0.5
     assert loaded.critic_target.q_bounds == (-50.0, 0.0)
     assert loaded.critic.q_bounds is None
+
+
+def test_the_actors_objective_is_q_less_the_action_penalty():
+    model = _model(action_l2=2.0)
+    obs = {key: th.as_tensor(space.sample()[None].repeat(8, 0)) for key, space in model.observation_space.items()}
+    actions = th.rand(8, model.action_space.shape[0]) * 2 - 1
+    penalty = 2.0 * actions.pow(2).mean(dim=1, keepdim=True)
+    th.testing.assert_close(model.critic.q1_forward(obs, actions), model.critic(obs, actions)[0] - penalty)
+    assert model.critic_target.action_l2 == 0.0
+
+
+def test_a_strong_action_penalty_pulls_the_actions_in():
+    sizes = {}
+    for action_l2 in (0.0, 100.0):
+        model = _model(learning_rate=1e-2, action_l2=action_l2)
+        with th.no_grad():  # start near the bound (tanh 0.9), where the penalty still has a gradient
+            model.actor.mu[-2].bias.fill_(1.5)
+        model.actor_target.load_state_dict(model.actor.state_dict())
+        model.learn(600)
+        obs = model.replay_buffer.sample(256, env=None).observations  # states the actor was trained on
+        with th.no_grad():
+            sizes[action_l2] = model.actor(obs).abs().mean().item()
+    assert sizes[100.0] < 0.5 * sizes[0.0]
 
 
 @pytest.mark.parametrize("bounds", [(0, -50), (1, 1)])
 def test_empty_bounds_are_refused(bounds):
     with pytest.raises(ValueError, match="low < high"):
         _model(target_q_bounds=bounds)
+
+
+def test_a_negative_action_penalty_is_refused():
+    with pytest.raises(ValueError, match="action_l2 must be >= 0"):
+        _model(action_l2=-1.0)
