@@ -50,8 +50,11 @@ $G --num-cpus 2 --tasks FetchPickAndPlace-v4 --seeds 0 1 --steps 300000 "${CLIP[
 $G --num-cpus 1 --tasks FetchPickAndPlace-v4 --seeds 2 --steps 200000 "${CLIP[@]}" &
 $G --num-cpus 1 --tasks sb3_plan/FetchStack1-v0 --seeds 0 --steps 200000 "${CLIP[@]}" &
 wait
+# FetchStack1's clamped run saturated its actor (trace_episode.py --actions): the second trial here
+# adds the authors' action penalty too.
 $G --num-cpus 1 --tasks FetchPickAndPlace-v4 --variants plain --seeds 1 --steps 200000 "${CLIP[@]}" &
-$G --num-cpus 1 --tasks sb3_plan/FetchStack1-v0 --variants plain --seeds 0 --steps 200000 "${CLIP[@]}" &
+$G --num-cpus 1 --tasks sb3_plan/FetchStack1-v0 --seeds 0 --steps 200000 --hyperparams policy=sb3_plan.policies.TargetBoundedMultiInputPolicy \
+  "policy_kwargs=dict(net_arch=[300, 300, 300], target_q_bounds=(-50, 0), action_l2=1.0)" --tag clipq+l2 &
 wait
 $G --num-cpus 1 --tasks FetchPickAndPlace-v4 --kappas 0.04 --seeds 0 --steps 150000 "${CLIP[@]}" &
 $G --num-cpus 1 --tasks FetchPickAndPlace-v4 --seeds 1 --steps 200000 --wrapper-kwargs reground_reached=true "${CLIP[@]}" &
