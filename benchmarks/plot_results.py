@@ -185,6 +185,7 @@ def summarise(trials: list[dict]) -> list[dict]:
                 "variant": variant,
                 "kappa": kappa,
                 "seeds": len(ts),
+                "seed_ids": sorted(t["seed"] for t in ts),
                 "env_steps": ts[0]["steps"],
                 "wall_s_per_seed": float(np.mean([t["wall_s"] for t in ts])) if all(t["wall_s"] for t in ts) else None,
                 "stopped_early": any(t.get("stopped_early") for t in ts),
@@ -248,8 +249,9 @@ def markdown_table(summary: list[dict]) -> str:
         final = pct(r["final_success_median"]) + (f" ({pct(iqr[0])}-{pct(iqr[1])})" if r["seeds"] > 1 and iqr else "")
         task = r["task"].split("/")[-1]
         reached = ", ".join("-" if x is None else f"{x // 1000}k" for x in r["steps_to_90_per_seed"]) or "-"
+        seeds = ", ".join(map(str, r["seed_ids"]))
         lines.append(
-            f"| {task} | {r['variant']} | {r['kappa']:g} | {r['seeds']} | {steps} | {wall} | {final} | "
+            f"| {task} | {r['variant']} | {r['kappa']:g} | {seeds} | {steps} | {wall} | {final} | "
             f"{pct(r['best_eval_success_median'])} | {reached} |"
         )
     return "\n".join(lines)
