@@ -2,7 +2,7 @@
 
     python benchmarks/plot_results.py --runs runs/grid      # collect, then plot
     python benchmarks/plot_results.py                       # plot from the committed logs alone
-    python benchmarks/plot_results.py --variants planned+clipq plain+clipq --suffix clipq  # a subset
+    python benchmarks/plot_results.py --tasks FetchPickAndPlace-v4 --variants planned+clipq plain+clipq --suffix clipq
 
 Per task: evaluation success over env steps, median and 25-75 % band over seeds, one line per
 (variant, kappa, budget); and, where SubgoalMetricsCallback logged them, the subgoals reached per
@@ -119,7 +119,7 @@ def plot_success(task: str, trials: list[dict], out: Path, suffix: str = "") -> 
     for t in trials:
         if t.get("eval_success"):
             groups[label(t)].append((t["eval_steps"], t["eval_success"]))
-    fig, ax = plt.subplots(figsize=(6, 3.6))
+    fig, ax = plt.subplots(figsize=(9, 3.6))
     for name, curves in sorted(groups.items()):
         steps, med, lo, hi = band(curves)
         ax.plot(steps, med, label=f"{name} ({len(curves)} seed{'s' if len(curves) > 1 else ''})")
@@ -141,7 +141,7 @@ def plot_subgoals(
         "train_progress": ("progress", "plan steps done", "progress_steps"),
     }
     name, ylabel, steps = measure[key]
-    fig, ax = plt.subplots(figsize=(6, 3.6))
+    fig, ax = plt.subplots(figsize=(9, 3.6))
     for t in curves:
         window = 20
         values = np.convolve(t[key], np.ones(window) / window, mode="valid")
@@ -158,7 +158,7 @@ def plot_subgoals(
 
 def _save(fig, ax, path: Path) -> Path:
     ax.grid(alpha=0.3)
-    ax.legend(fontsize=7)
+    ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1))  # beside the curves, not on them
     fig.tight_layout()
     fig.savefig(path, dpi=120)
     plt.close(fig)
@@ -208,6 +208,7 @@ def main() -> None:
     parser.add_argument("--out", type=Path, default=Path("docs/results"))
     parser.add_argument("--logs", type=Path, default=LOGS, help="where the collected logs live")
     parser.add_argument("--unfinished", action="store_true", help="also collect trials without done.json")
+    parser.add_argument("--tasks", nargs="+", default=None, help="draw only these tasks (the table keeps all)")
     parser.add_argument("--variants", nargs="+", default=None, help="draw only these variants (the table keeps all)")
     parser.add_argument("--suffix", default="", help="appended to the figures' names: success_<task>_SUFFIX.png")
     args = parser.parse_args()
@@ -218,7 +219,7 @@ def main() -> None:
     trials = load_trials(args.logs)
     by_task = defaultdict(list)
     for t in trials:
-        if args.variants is None or t["variant"] in args.variants:
+        if (args.variants is None or t["variant"] in args.variants) and (args.tasks is None or t["task"] in args.tasks):
             by_task[t["task"]].append(t)
     for task, ts in sorted(by_task.items()):
         print(plot_success(task, ts, args.out, suffix))
