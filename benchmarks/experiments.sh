@@ -61,10 +61,11 @@ $G --num-cpus 1 --tasks FetchPickAndPlace-v4 --seeds 1 --steps 200000 --wrapper-
 wait
 # The traces docs/results/traces/*clipq*: trace_episode.py on these trials; each file's first line is its command.
 
-# Not run yet (no time left in the session that made docs/results.md): PointFourRooms with the clamp
-# $G --num-cpus 2 --tasks sb3_plan/PointFourRooms-v0 --variants planned plain --seeds 0 1 2 --steps 150000 --eval-freq 10000 --eval-episodes 10 \
-#   --hyperparams policy=sb3_plan.policies.TargetBoundedMultiInputPolicy "policy_kwargs=dict(net_arch=[48, 48, 48], target_q_bounds=(-700, 0))" --tag clipq
-# and the rest of the noise sweep
+# PointFourRooms with the clamp, at the 60k budget of its first, unclamped runs:
+$G --num-cpus 2 --tasks sb3_plan/PointFourRooms-v0 --variants planned plain --seeds 0 1 2 --steps 60000 --eval-freq 10000 --eval-episodes 10 \
+  --hyperparams policy=sb3_plan.policies.TargetBoundedMultiInputPolicy "policy_kwargs=dict(net_arch=[48, 48, 48], target_q_bounds=(-700, 0))" --tag clipq
+# Not run yet (no time left in the session that made docs/results.md): the same to 150k (--steps 150000,
+# extends the trials above), and the rest of the noise sweep
 # $G --tasks sb3_plan/FetchStack2-v0 --variants planned plain --kappas 0 0.01 0.04 0.06 --seeds 0 1 2 --steps 400000
 # Run alongside the above, at low priority:
 # nice -n 19 $G --out runs/grid_long --tasks sb3_plan/PointFourRooms-v0 --variants planned plain --seeds 0 --steps 200000 --eval-freq 20000 --eval-episodes 10
