@@ -176,8 +176,10 @@ def summarise(trials: list[dict]) -> list[dict]:
         groups[(t["task"], t["algo"], t["variant"], t["kappa"], t["steps"])].append(t)
     rows = []
     for (task, algo, variant, kappa, _), ts in sorted(groups.items()):
-        finals = [t["eval_success"][-1] for t in ts if t.get("eval_success")]
-        best = [max(t["eval_success"]) for t in ts if t.get("eval_success")]
+        ts = sorted(ts, key=lambda t: t["seed"])
+        evaluated = [t for t in ts if t.get("eval_success")]
+        finals = [t["eval_success"][-1] for t in evaluated]
+        best = [max(t["eval_success"]) for t in evaluated]
         rows.append(
             {
                 "task": task,
@@ -185,7 +187,7 @@ def summarise(trials: list[dict]) -> list[dict]:
                 "variant": variant,
                 "kappa": kappa,
                 "seeds": len(ts),
-                "seed_ids": sorted(t["seed"] for t in ts),
+                "seed_ids": [t["seed"] for t in ts],
                 "env_steps": ts[0]["steps"],
                 "wall_s_per_seed": float(np.mean([t["wall_s"] for t in ts])) if all(t["wall_s"] for t in ts) else None,
                 "stopped_early": any(t.get("stopped_early") for t in ts),
@@ -194,9 +196,7 @@ def summarise(trials: list[dict]) -> list[dict]:
                 if finals
                 else None,
                 "best_eval_success_median": float(np.median(best)) if best else None,
-                "steps_to_90_per_seed": [
-                    first_reaching(t, 0.9) for t in sorted(ts, key=lambda t: t["seed"]) if t.get("eval_success")
-                ],
+                "steps_to_90_per_seed": [first_reaching(t, 0.9) for t in evaluated],
             }
         )
     return rows

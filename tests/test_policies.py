@@ -23,10 +23,13 @@ def _model(learning_rate=1e-3, **policy_kwargs):
     )
 
 
-def _q_values(critic, model, n=32):
+def _observations_and_actions(model, n):
     obs = {key: th.as_tensor(space.sample()[None].repeat(n, 0)) for key, space in model.observation_space.items()}
-    actions = th.rand(n, model.action_space.shape[0]) * 2 - 1
-    return critic(obs, actions)[0]
+    return obs, th.rand(n, model.action_space.shape[0]) * 2 - 1
+
+
+def _q_values(critic, model, n=32):
+    return critic(*_observations_and_actions(model, n))[0]
 
 
 def _shift_output(critic, bias):
@@ -62,8 +65,7 @@ def test_bounds_and_penalty_survive_save_load_and_training(tmp_path):
 
 def test_the_actors_objective_is_q_less_the_action_penalty():
     model = _model(action_l2=2.0)
-    obs = {key: th.as_tensor(space.sample()[None].repeat(8, 0)) for key, space in model.observation_space.items()}
-    actions = th.rand(8, model.action_space.shape[0]) * 2 - 1
+    obs, actions = _observations_and_actions(model, 8)
     penalty = 2.0 * actions.pow(2).mean(dim=1, keepdim=True)
     th.testing.assert_close(model.critic.q1_forward(obs, actions), model.critic(obs, actions)[0] - penalty)
     assert model.critic_target.action_l2 == 0.0

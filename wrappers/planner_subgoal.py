@@ -66,7 +66,7 @@ class PlannerSubgoalWrapper(gym.Wrapper):
         reground_reached: ground a subgoal again when it is reached while S did not change.
             Such a subgoal is stale (the block it was grounded on was pushed by less than its
             threshold) and pays 0 without the plan moving on. Off by default: on
-            FetchPickAndPlace (one seed) the agent learned far slower with it (docs/results.md).
+            FetchPickAndPlace (two seeds) the agent learned far slower with it (docs/results.md).
     """
 
     def __init__(
