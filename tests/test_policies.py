@@ -1,5 +1,6 @@
 """TargetBoundedMultiInputPolicy: the target critic is clamped, the online one is not, the actor's
-objective carries the action penalty, and all of it survives save/load."""
+objective carries the action penalty, exploring actions are partly uniform, and all of it survives
+save/load."""
 
 import pytest
 import torch as th
@@ -53,7 +54,7 @@ def test_without_bounds_the_policy_is_sb3s():
 
 
 def test_bounds_and_penalty_survive_save_load_and_training(tmp_path):
-    model = _model(target_q_bounds=(-50, 0), action_l2=0.5)
+    model = _model(target_q_bounds=(-50, 0), action_l2=0.5, random_action_prob=0.3)
     model.learn(200)
     model.save(tmp_path / "model")
     loaded = DDPG.load(tmp_path / "model", env=make_pick_and_place())
@@ -61,6 +62,7 @@ def test_bounds_and_penalty_survive_save_load_and_training(tmp_path):
     assert loaded.critic.action_l2 == 0.5
     assert loaded.critic_target.q_bounds == (-50.0, 0.0)
     assert loaded.critic.q_bounds is None
+    assert loaded.policy.random_action_prob == 0.3
 
 
 def test_the_actors_objective_is_q_less_the_action_penalty():
@@ -94,3 +96,31 @@ def test_empty_bounds_are_refused(bounds):
 def test_a_negative_action_penalty_is_refused():
     with pytest.raises(ValueError, match="action_l2 must be >= 0"):
         _model(action_l2=-1.0)
+
+
+def _exploring_actions(model, n=2000):
+    obs = {key: space.sample()[None].repeat(n, 0) for key, space in model.observation_space.items()}
+    deterministic = model.policy.scale_action(model.predict(obs, deterministic=True)[0])
+    exploring = model.policy.scale_action(model.predict(obs, deterministic=False)[0])
+    return deterministic, exploring
+
+
+def test_a_share_of_exploring_actions_is_uniform_and_evaluation_is_untouched():
+    model = _model(random_action_prob=0.3)
+    deterministic, exploring = _exploring_actions(model)
+    replaced = (exploring != deterministic).any(axis=1)
+    assert 0.25 < replaced.mean() < 0.35
+    drawn = exploring[replaced]
+    assert drawn.min() >= -1 and drawn.max() <= 1 and abs(drawn.mean()) < 0.05 and 0.5 < drawn.std() / 0.577 < 1.1
+    assert (exploring[~replaced] == deterministic[~replaced]).all()
+
+
+def test_without_random_actions_exploring_equals_deterministic():
+    deterministic, exploring = _exploring_actions(_model())
+    assert (exploring == deterministic).all()
+
+
+@pytest.mark.parametrize("share", [-0.1, 1.5])
+def test_a_share_of_random_actions_outside_0_1_is_refused(share):
+    with pytest.raises(ValueError, match="random_action_prob must be in"):
+        _model(random_action_prob=share)

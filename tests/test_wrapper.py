@@ -85,6 +85,26 @@ def test_vectorised_reward_equals_per_sample_reward(achieved, desired):
         assert single == (0.0 if np.all(per_slot < 0.025) else -1.0)
 
 
+@settings(max_examples=60, deadline=None)
+@given(
+    arrays(np.float64, (8, 6), elements=st.floats(-0.05, 0.05)),
+    arrays(np.float64, (8, 6), elements=st.floats(-0.05, 0.05)),
+)
+def test_reach_requires_atoms_vectorises_and_only_takes_zeros_away(achieved, desired):
+    strict, plain = _strict_env(), _shared_env()
+    batch = strict.compute_reward(achieved, desired, None)
+    assert batch.shape == (8,)
+    assert all(batch[i] == strict.compute_reward(achieved[i], desired[i], None) for i in range(8))
+    assert np.all(batch <= plain.compute_reward(achieved, desired, None))
+
+
+def _strict_env():
+    if not _STRICT:
+        _STRICT.append(make_pick_and_place(reach_requires_atoms=True))
+    return _STRICT[0]
+
+
+_STRICT = []
 _ENV = []
 
 
@@ -235,12 +255,10 @@ def test_search_limit_falls_back_to_the_final_goal_and_is_counted():
     np.testing.assert_array_equal(obs["desired_goal"], env.final_goal)
 
 
-@pytest.mark.parametrize("reground", [True, False])
-def test_reground_reached_grounds_a_stale_subgoal_again(reground):
-    """The subgoal 'point next to the pad' was grounded where the pad was; the pad has moved, so
-    the point can reach that stale spot without the atom holding."""
+def _pad_domain() -> PlanningDomain:
+    """'Point next to the pad' (a relational atom), then 'pad at its goal'."""
     near_pad = lambda s, g: np.repeat(s["pad"], 2, axis=-1)  # noqa: E731
-    domain = PlanningDomain.from_strips(
+    return PlanningDomain.from_strips(
         StripsDomain(
             "pad",
             [
@@ -255,15 +273,37 @@ def test_reground_reached_grounds_a_stale_subgoal_again(reground):
         ],
         [Predicate("(near)", "point", near_pad), Predicate("(at_goal)", "pad", lambda s, g: g["pad"])],
     )
-    env = PlannerSubgoalWrapper(PointGoalEnv(), domain, reground_reached=reground)
+
+
+def _stale_step(**wrapper_kwargs):
+    """Ground 'near' at the pad's spot, move the pad, and put the point on the stale spot:
+    within 0.05 of the subgoal, not of the pad."""
+    env = PlannerSubgoalWrapper(PointGoalEnv(), _pad_domain(), **wrapper_kwargs)
     env.reset(seed=0)
     env.unwrapped.goal = np.full(3, 0.8)
     _visit(env, [[0.5, 0.5, 0.0]])
     assert env.next_action == "go_near"
-    env.unwrapped.pos = np.array([-0.03, -0.03, 0.04])  # within 0.05 of the stale subgoal, not of the pad
-    obs, reward, _, _, info = env.step(np.zeros(3, dtype=np.float32))
+    env.unwrapped.pos = np.array([-0.03, -0.03, 0.04])
+    return env, env.step(np.zeros(3, dtype=np.float32))
+
+
+@pytest.mark.parametrize("reground", [True, False])
+def test_reground_reached_grounds_a_stale_subgoal_again(reground):
+    env, (obs, reward, _, _, info) = _stale_step(reground_reached=reground)
     if reground:
         assert info["subgoal_switched"] and reward == -1.0
         np.testing.assert_allclose(obs["desired_goal"], [0.04, 0.04, 0.04])
     else:  # the default keeps the stale subgoal, and pays for it
         assert not info["subgoal_switched"] and reward == 0.0
+
+
+def test_reach_requires_atoms_pays_nothing_for_a_stale_subgoal_and_keeps_it():
+    env, (obs, reward, _, _, info) = _stale_step(reach_requires_atoms=True)
+    assert not info["subgoal_switched"] and reward == -1.0 and info["subgoals_reached"] == 0
+    np.testing.assert_allclose(obs["desired_goal"], [0.0, 0.0, 0.0])
+    assert env.compute_reward(obs["achieved_goal"], obs["desired_goal"], info) == reward
+    # Near the pad's new spot and still within the subgoal's thresholds: the atom holds, 0 is paid.
+    # Batched as HER calls it, and a relabelled goal (a state where 'near' is false) asks nothing more.
+    achieved = np.array([[-0.03, -0.03, 0.04], [0.02, 0.02, 0.03], [0.5, 0.5, 0.0]])
+    desired = np.array([[0.0, 0.0, 0.0], [0.0, 0.0, 0.0], [0.51, 0.5, 0.0]])
+    np.testing.assert_array_equal(env.compute_reward(achieved, desired, None), [-1.0, 0.0, 0.0])

@@ -67,6 +67,10 @@ class PlannerSubgoalWrapper(gym.Wrapper):
             Such a subgoal is stale (the block it was grounded on was pushed by less than its
             threshold) and pays 0 without the plan moving on. Off by default: on
             FetchPickAndPlace (two seeds) the agent learned far slower with it (docs/results.md).
+        reach_requires_atoms: a (sub)goal counts as reached, in the reward and for re-planning,
+            only while every atom that holds in it holds in the achieved state too. The goal stays
+            still, and a stale subgoal (``gripper_at o1`` grounded where the block was before a
+            push) no longer pays 0. A function of the two vectors, so HER relabels with it.
     """
 
     def __init__(
@@ -80,6 +84,7 @@ class PlannerSubgoalWrapper(gym.Wrapper):
         on_no_plan: Literal["final_goal", "raise"] = "final_goal",
         replan: Literal["monitor", "on_change"] = "monitor",
         reground_reached: bool = False,
+        reach_requires_atoms: bool = False,
     ):
         super().__init__(env)
         _check_goal_env(env)
@@ -100,6 +105,7 @@ class PlannerSubgoalWrapper(gym.Wrapper):
             raise ValueError(f"replan must be 'monitor' or 'on_change', got {replan!r}")
         self.replan = replan
         self.reground_reached = reground_reached
+        self.reach_requires_atoms = reach_requires_atoms
         goal_box = spaces.Box(-np.inf, np.inf, shape=(self.layout.dim,), dtype=np.float64)
         self.observation_space = spaces.Dict(
             {"observation": env.observation_space["observation"], "achieved_goal": goal_box, "desired_goal": goal_box}
@@ -124,7 +130,7 @@ class PlannerSubgoalWrapper(gym.Wrapper):
         obs, _, terminated, truncated, info = self.env.step(action)
         self._planner_time = 0.0
         achieved = self._read(obs)
-        reached = bool(self.layout.reached(achieved, self._subgoal))
+        reached = bool(self._reached(achieved, self._subgoal))
         if reached and self._pursuing_plan and not self._subgoal_counted:
             self.subgoals_reached += 1
             self._subgoal_counted = True
@@ -135,7 +141,7 @@ class PlannerSubgoalWrapper(gym.Wrapper):
             self._replan(obs, achieved, state)
             switched = not np.array_equal(previous, self._subgoal)
             if switched:
-                reached = bool(self.layout.reached(achieved, self._subgoal))
+                reached = bool(self._reached(achieved, self._subgoal))
         new_obs = self._observation(obs, achieved)
         reward = 0.0 if reached else -1.0  # == compute_reward(achieved, desired_goal)
         return new_obs, reward, terminated, truncated, self._info(info, achieved, switched)
@@ -211,8 +217,16 @@ class PlannerSubgoalWrapper(gym.Wrapper):
     # Goal env interface ------------------------------------------------------------------------
 
     def compute_reward(self, achieved_goal: np.ndarray, desired_goal: np.ndarray, info: Any = None) -> np.ndarray:
-        """Sparse reward, vectorised: 0 where every slot is within its threshold, else -1."""
-        return -(~self.layout.reached(achieved_goal, desired_goal)).astype(np.float32)[()]  # scalar for one goal
+        """Sparse reward, vectorised: 0 where the goal is reached (every slot within its threshold,
+        and with ``reach_requires_atoms`` the goal's atoms held), else -1."""
+        return -(~self._reached(achieved_goal, desired_goal)).astype(np.float32)[()]  # scalar for one goal
+
+    def _reached(self, achieved: np.ndarray, desired: np.ndarray) -> np.ndarray:
+        reached = self.layout.reached(achieved, desired)
+        if self.reach_requires_atoms:
+            kept = self.domain.abstraction.atoms_kept(achieved, desired)
+            reached = reached & (kept if np.ndim(reached) else kept[0])
+        return reached
 
     @property
     def subgoal(self) -> np.ndarray:
