@@ -11,6 +11,9 @@ statistics), checkpoints/ every --checkpoint-freq steps, subgoals.csv (SubgoalMe
 done.json. A killed trial resumes from its latest checkpoint, a finished one asked for more
 --steps continues from its final save; each resume is a segment from<k>/ (benchmarks/trial_logs.py).
 --wrapper-kwargs and --hyperparams override PlannerSubgoalWrapper arguments and rl-zoo3 entries.
+--init-from TRIAL starts each fresh trial from another trial's furthest save (model and VecNormalize
+statistics, an empty replay buffer): ``--init-from 'runs/grid/FetchPickAndPlace-v4/ddpg-planned/kappa0/seed{seed}'``
+fine-tunes each seed's pick-and-place agent on the task; its steps are not counted in the trial's.
 A resumed segment draws fresh random streams (seed + k) and explores randomly for its first
 learning_starts steps again, so it is not bit-identical to an uninterrupted run.
 Variants: ``planned`` (zoo_configs/<algo>.yml), ``plain`` (zoo_configs/<algo>_plain_her.yml),
@@ -109,12 +112,13 @@ def trial_config(
     return {task: entry}
 
 
-def resume_input(checkpoint: Checkpoint, segment: Path, task: str) -> Path:
+def resume_input(checkpoint: Checkpoint, segment: Path, task: str, replay_buffer: bool = True) -> Path:
     """Lay the checkpoint out the way ``rl_zoo3.train -i`` looks for it; returns the model path."""
     folder = segment / "resume"
     (folder / EnvironmentName(task)).mkdir(parents=True)
     (folder / "model.zip").symlink_to(checkpoint.model.resolve())
-    (folder / "replay_buffer.pkl").symlink_to(checkpoint.replay_buffer.resolve())
+    if replay_buffer:
+        (folder / "replay_buffer.pkl").symlink_to(checkpoint.replay_buffer.resolve())
     if checkpoint.vecnormalize is not None:
         (folder / EnvironmentName(task) / "vecnormalize.pkl").symlink_to(checkpoint.vecnormalize.resolve())
     return folder / "model.zip"
@@ -134,6 +138,7 @@ def run_trial(
     wrapper_kwargs: dict,
     hyperparams: dict,
     tag: str,
+    init_from: str = "",
 ) -> dict:
     """Run (or resume, or extend to ``steps``) one trial; its result, as done.json holds it."""
     label = variant_label(variant, wrapper_kwargs, tag)
@@ -148,6 +153,13 @@ def run_trial(
     if start >= steps or (finished and not checkpoint):
         problem = f"its furthest checkpoint is at step {start}" if checkpoint else "it has no checkpoint to extend"
         return {**result, "returncode": 1, "error": f"{folder} cannot run to {steps} steps: {problem}"}
+    source = None
+    if init_from:
+        source_trial = Path(init_from.format(seed=seed)).resolve()
+        source = latest_checkpoint(source_trial)
+        if source is None:
+            return {**result, "returncode": 1, "error": f"--init-from {source_trial} has no save to start from"}
+        result.update(init_from=str(source_trial), init_from_step=source.step)
     segment = folder / f"from{start}" if start else folder
     for first, old in segments(folder):
         if first >= start and first > 0:
@@ -172,6 +184,8 @@ def run_trial(
     ]
     if checkpoint:
         command += ["-i", str(resume_input(checkpoint, segment, task))]
+    elif source:
+        command += ["-i", str(resume_input(source, segment, task, replay_buffer=False))]
     env = {
         **os.environ,
         "OMP_NUM_THREADS": "1",
@@ -235,14 +249,21 @@ def main() -> None:
         "policy=sb3_plan.policies.TargetBoundedMultiInputPolicy; needs --tag to name the variant",
     )
     parser.add_argument("--tag", default="", help="appended to the variant's name: planned+TAG")
+    parser.add_argument(
+        "--init-from",
+        default="",
+        metavar="TRIAL",
+        help="start fresh trials from this trial's furthest save ({seed} is the trial's seed); needs --tag",
+    )
     args = parser.parse_args()
     try:
         wrapper_kwargs = parse_key_values(args.wrapper_kwargs)
         hyperparams = parse_key_values(args.hyperparams, "--hyperparams")
     except ValueError as error:
         parser.error(str(error))
-    if hyperparams and not args.tag:
-        parser.error("--hyperparams needs --tag: the variant's folder is named by it, so its runs stay apart")
+    for given, option in ((hyperparams, "--hyperparams"), (args.init_from, "--init-from")):
+        if given and not args.tag:
+            parser.error(f"{option} needs --tag: the variant's folder is named by it, so its runs stay apart")
     checkpoint_freq = (
         max(round(args.checkpoint_freq / args.eval_freq), 1) * args.eval_freq if args.checkpoint_freq else 0
     )
@@ -262,6 +283,7 @@ def main() -> None:
         remote.remote(
             *(t, args.algo, v, k, s, args.steps, str(Path(args.out).resolve())),
             *(args.eval_freq, args.eval_episodes, checkpoint_freq, wrapper_kwargs, hyperparams, args.tag),
+            args.init_from,
         ): (t, v, k, s)
         for t, v, k, s in grid
     }

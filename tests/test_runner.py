@@ -125,6 +125,20 @@ def test_killed_trial_resumes_from_its_checkpoint_and_a_finished_one_extends(tmp
     assert len(list(trial.rglob("replay_buffer.pkl"))) == 1  # only the final save keeps its buffer
     assert not list(trial.rglob("checkpoints/*"))
 
+    # A new variant fine-tunes the finished trial's agent: its model and statistics, not its buffer.
+    init_from = ["--init-from", str(trial.parent / "seed{seed}")]
+    refused = subprocess.run(_grid_command(out, 600) + init_from, cwd=ROOT, capture_output=True, text=True)
+    assert refused.returncode == 2 and "--init-from needs --tag" in refused.stderr
+    tuned = subprocess.run(
+        _grid_command(out, 600) + init_from + ["--tag", "tuned"], cwd=ROOT, capture_output=True, text=True, timeout=600
+    )
+    assert tuned.returncode == 0, tuned.stdout[-2000:] + tuned.stderr[-2000:]
+    tuned_trial = trial.parents[2] / "ddpg-planned+tuned" / "kappa0" / "seed0"
+    done = json.loads((tuned_trial / "done.json").read_text())
+    assert done["init_from"] == str(trial.resolve()) and done["init_from_step"] == 2000 and done["segments"] == [0]
+    log = (tuned_trial / "train.log").read_text()
+    assert "Loading pretrained agent" in log and "Loading replay buffer" not in log
+
 
 def test_trial_config_overrides_wrapper_kwargs_and_hyperparams_and_refuses_them_without_a_planner(tmp_path):
     sys.path.insert(0, str(ROOT / "benchmarks"))
