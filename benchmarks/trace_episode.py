@@ -6,6 +6,9 @@
 Builds the env from the trial's config.yml (its env_wrapper list, as rl-zoo3 does) and loads a
 checkpoint of run_grid.py (model and VecNormalize statistics; ``--checkpoint final`` takes the
 trial's final save). Each step prints ``t:next_action|reward`` and ``*`` where the subgoal switched.
+``--task-from OTHER_TRIAL`` runs the agent on that trial's task instead (same observation and goal
+layout: FetchPickAndPlace-v4 and FetchStack1-v0); ``--summary`` prints only the success rate and
+the plan progress over the episodes.
 """
 
 from __future__ import annotations
@@ -41,9 +44,12 @@ def main() -> None:
     parser.add_argument("--algo", default="ddpg")
     parser.add_argument("--wrapper-kwargs", nargs="*", default=[], metavar="KEY=VALUE")
     parser.add_argument("--actions", action="store_true", help="also print the share of saturated actions")
+    parser.add_argument("--task-from", type=Path, default=None, help="a trial whose task (env and wrappers) to run on")
+    parser.add_argument("--summary", action="store_true", help="print only success and plan progress over episodes")
     args = parser.parse_args()
 
-    task, entry = next(iter(yaml.safe_load((args.trial / "config.yml").read_text()).items()))
+    task_trial = args.task_from or args.trial
+    task, entry = next(iter(yaml.safe_load((task_trial / "config.yml").read_text()).items()))
     override_planner_kwargs(entry, parse_key_values(args.wrapper_kwargs))
     wrap = get_wrapper_class(entry)
     gym.register_envs(__import__("gymnasium_robotics"))
@@ -56,6 +62,7 @@ def main() -> None:
     planner = venv.venv.envs[0]
     while not hasattr(planner, "next_action"):
         planner = planner.env
+    successes, progress = [], []
     for episode in range(args.episodes):
         venv.seed(episode)
         obs, steps, actions, done = venv.reset(), [], [], [False]
@@ -66,6 +73,10 @@ def main() -> None:
             info = infos[0]
             switched = "*" if info["subgoal_switched"] else ""
             steps.append(f"{len(steps)}:{planner.next_action or 'final goal'}|{int(reward[0])}{switched}")
+        successes.append(info["is_success"])
+        progress.append(info["plan_progress"])
+        if args.summary:
+            continue
         print(
             f"episode {episode}: success {info['is_success']:.0f}, subgoals reached {info['subgoals_reached']}, "
             f"plan progress {info['plan_progress']}"
@@ -74,6 +85,11 @@ def main() -> None:
             saturated = np.mean(np.abs(np.array(actions)) > 0.99, axis=0)
             print("  saturated share per action dimension: " + " ".join(f"{x:.2f}" for x in saturated))
         print("  " + " ".join(steps))
+    episodes_by_progress = np.bincount(np.array(progress, dtype=int))
+    print(
+        f"{task}: success {np.mean(successes):.0%} over {args.episodes} episodes (seeds 0-{args.episodes - 1}); "
+        f"episodes by plan progress 0, 1, ...: {episodes_by_progress.tolist()}"
+    )
 
 
 if __name__ == "__main__":
