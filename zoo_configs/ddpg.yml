@@ -1,8 +1,9 @@
 # DDPG + HER through the planner, with the seed paper's settings (../shared/seed/README.md):
 # 3 hidden layers of 12 x len(observation) units, lr 1e-3, batch 256, polyak 0.95 (tau 0.05),
 # gamma = 1 - 1/T, HER "future" with 4 goals, a buffer of 5000 episodes, Gaussian action noise
-# 0.2, and 15 gradient steps per 50 env steps, run once per episode. The paper's 30 % random
-# actions have no DDPG counterpart in SB3 and are left out. As in the authors' HER code, the TD
+# 0.2, and 15 gradient steps per 50 env steps, run once per episode. The paper's 30 % uniformly
+# random actions are the policy's random_action_prob, left at 0 (FetchStack1, one seed: 0 % to
+# 150k with them as without; docs/results.md). As in the authors' HER code, the TD
 # target is kept inside the returns' range [-T, 0] (-1/(1-gamma)): sb3_plan.policies clamps the
 # target critic (FetchPickAndPlace, 2 seeds: >= 90 % with it, at most 85 % without; docs/results.md).
 # rl-zoo3 wraps Monitor inside env_wrapper: Monitor sees the task env's own info and reward.
