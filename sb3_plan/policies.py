@@ -6,9 +6,8 @@ on itself. Clamping the target network's estimate to the same range keeps
 ``r + gamma * Q_target`` inside it. The authors also add ``action_l2 * mean(a**2)`` to the actor's
 loss, which keeps the tanh actor off its bounds; SB3's TD3/DDPG compute the actor's loss, and
 nothing else, from the critic's ``q1_forward``, so subtracting the penalty there adds exactly that
-term. Their third exploration device, a share of uniformly random actions (``random_eps`` 0.3),
-lives in the policy's non-deterministic ``predict``, which SB3's off-policy algorithms call only to
-explore.
+term. Their exploration adds a share of uniformly random actions (``random_eps`` 0.3); here that
+is the policy's non-deterministic ``predict``, which SB3's off-policy algorithms call only to explore.
 """
 
 from __future__ import annotations
