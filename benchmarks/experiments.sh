@@ -69,3 +69,31 @@ $G --num-cpus 2 --tasks sb3_plan/PointFourRooms-v0 --variants planned plain --se
 # $G --tasks sb3_plan/FetchStack2-v0 --variants planned plain --kappas 0 0.01 0.04 0.06 --seeds 0 1 2 --steps 400000
 # Run alongside the above, at low priority:
 # nice -n 19 $G --out runs/grid_long --tasks sb3_plan/PointFourRooms-v0 --variants planned plain --seeds 0 --steps 200000 --eval-freq 20000 --eval-episodes 10
+
+# Session 4. reach_requires_atoms (a subgoal reached only while the atoms that hold in it hold) on
+# FetchPickAndPlace, 3 seeds; FetchStack1 with the paper's 30 % random actions (stopped at 150k), from
+# scratch with reach_requires_atoms, and fine-tuned from each seed's pick-and-place agent (--init-from,
+# the planned+clipq trials above, and the reach_requires_atoms ones); FetchPickAndPlace at kappa 0.04 with it.
+RAND=(--hyperparams policy=sb3_plan.policies.TargetBoundedMultiInputPolicy
+      "policy_kwargs=dict(net_arch=[300, 300, 300], target_q_bounds=(-50, 0), random_action_prob=0.3)" --tag clipq+rand30)
+CLIP_ONLY=("${CLIP[@]:0:3}")  # CLIP without its --tag
+( for seed in 1 0 2; do
+    $G --num-cpus 1 --tasks FetchPickAndPlace-v4 --seeds $seed --steps 200000 --wrapper-kwargs reach_requires_atoms=true "${CLIP[@]}"
+  done
+  # FetchStack1 fine-tuned, with reach_requires_atoms, from these agents at 200k (ran on the other core)
+  $G --num-cpus 1 --tasks sb3_plan/FetchStack1-v0 --seeds 1 0 2 --steps 60000 --wrapper-kwargs reach_requires_atoms=true "${CLIP_ONLY[@]}" \
+    --tag clipq+from_pnp --init-from 'runs/grid/FetchPickAndPlace-v4/ddpg-planned+reach_requires_atoms=True+clipq/kappa0/seed{seed}'
+  $G --num-cpus 1 --tasks FetchPickAndPlace-v4 --seeds 1 --steps 300000 --wrapper-kwargs reach_requires_atoms=true "${CLIP[@]}"
+  $G --num-cpus 1 --tasks FetchPickAndPlace-v4 --kappas 0.04 --seeds 0 --steps 150000 --wrapper-kwargs reach_requires_atoms=true "${CLIP[@]}" ) &
+( $G --num-cpus 1 --tasks sb3_plan/FetchStack1-v0 --seeds 0 --steps 150000 "${RAND[@]}"
+  FROM_PNP=("${CLIP_ONLY[@]}" --tag clipq+from_pnp --init-from 'runs/grid/FetchPickAndPlace-v4/ddpg-planned+clipq/kappa0/seed{seed}')
+  $G --num-cpus 1 --tasks sb3_plan/FetchStack1-v0 --seeds 0 --steps 100000 "${FROM_PNP[@]}"
+  $G --num-cpus 1 --tasks sb3_plan/FetchStack1-v0 --seeds 0 --steps 150000 --wrapper-kwargs reach_requires_atoms=true "${CLIP[@]}"  # stopped at 150k
+  $G --num-cpus 1 --tasks sb3_plan/FetchStack1-v0 --seeds 1 2 --steps 100000 "${FROM_PNP[@]}" ) &
+wait
+# Not run yet (the session's time went to the runs above): PointFourRooms with the clamp to 150k (extends the 60k trials)
+# $G --tasks sb3_plan/PointFourRooms-v0 --variants planned plain --seeds 0 1 2 --steps 150000 --eval-freq 10000 --eval-episodes 10 \
+#   --hyperparams policy=sb3_plan.policies.TargetBoundedMultiInputPolicy "policy_kwargs=dict(net_arch=[48, 48, 48], target_q_bounds=(-700, 0))" --tag clipq
+# The pick-and-place agents on FetchStack1 before any fine-tuning (docs/results/traces/FetchPickAndPlace-v4_planned+clipq_on_FetchStack1-v0.txt):
+# for s in 0 1 2; do $PY benchmarks/trace_episode.py --trial runs/grid/FetchPickAndPlace-v4/ddpg-planned+clipq/kappa0/seed$s \
+#   --task-from runs/grid/sb3_plan_FetchStack1-v0/ddpg-planned+clipq/kappa0/seed0 --episodes 50 --summary; done
