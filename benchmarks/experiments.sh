@@ -91,6 +91,9 @@ CLIP_ONLY=("${CLIP[@]:0:3}")  # CLIP without its --tag
   $G --num-cpus 1 --tasks sb3_plan/FetchStack1-v0 --seeds 0 --steps 150000 --wrapper-kwargs reach_requires_atoms=true "${CLIP[@]}"  # stopped at 150k
   $G --num-cpus 1 --tasks sb3_plan/FetchStack1-v0 --seeds 1 2 --steps 100000 "${FROM_PNP[@]}" ) &
 wait
+# After these runs the zoo configs' Fetch entries (blocks, tool use) turned reach_requires_atoms on.
+# Every command in this file without --wrapper-kwargs reach_requires_atoms=true ran without it; to
+# rerun one as it ran, add --wrapper-kwargs reach_requires_atoms=false (its folder then carries that label).
 # Not run yet (the session's time went to the runs above): PointFourRooms with the clamp to 150k (extends the 60k trials)
 # $G --tasks sb3_plan/PointFourRooms-v0 --variants planned plain --seeds 0 1 2 --steps 150000 --eval-freq 10000 --eval-episodes 10 \
 #   --hyperparams policy=sb3_plan.policies.TargetBoundedMultiInputPolicy "policy_kwargs=dict(net_arch=[48, 48, 48], target_q_bounds=(-700, 0))" --tag clipq

@@ -54,3 +54,11 @@ def test_planned_and_plain_differ_only_in_the_planner():
         assert plain["env_wrapper"] == planned["env_wrapper"][:-1], task
         differ = {key for key in planned.keys() | plain.keys() if planned.get(key) != plain.get(key)}
         assert differ <= {"env_wrapper", "callback"}, (task, differ)
+
+
+@pytest.mark.parametrize("name", ["ddpg.yml", "tqc.yml"])
+def test_planners_with_relational_atoms_require_them_for_a_reach(name):
+    for task in TASKS:
+        planner = _entry(name, task)["env_wrapper"][-1]["sb3_plan.wrappers.PlannerSubgoalWrapper"]
+        relational = planner["domain"] in ("blocks", "tool_use")  # gripper_at oX, on oA oB, rake at block
+        assert planner.get("reach_requires_atoms", False) == relational, (name, task)

@@ -6,6 +6,9 @@
 # 150k with them as without; docs/results.md). As in the authors' HER code, the TD
 # target is kept inside the returns' range [-T, 0] (-1/(1-gamma)): sb3_plan.policies clamps the
 # target critic (FetchPickAndPlace, 2 seeds: >= 90 % with it, at most 85 % without; docs/results.md).
+# The Fetch tasks' planners count a subgoal reached only while its atoms hold (reach_requires_atoms,
+# docs/wrapper.md): measured on FetchPickAndPlace, 3 seeds, 85-95 % at 200k steps against 20-100 %
+# without (docs/results.md); the four-rooms domains have no relational atoms for it to check.
 # rl-zoo3 wraps Monitor inside env_wrapper: Monitor sees the task env's own info and reward.
 # Launch (the README's main job):
 #   python -m rl_zoo3.train --algo ddpg --env FetchPickAndPlace-v4 --gym-packages gymnasium_robotics sb3_plan \
@@ -19,6 +22,7 @@ FetchPickAndPlace-v4:
     - sb3_plan.wrappers.PlannerSubgoalWrapper:
         domain: blocks
         domain_kwargs: {n_blocks: 1}
+        reach_requires_atoms: true
   callback:
     - sb3_plan.callbacks.SubgoalMetricsCallback
   monitor_kwargs: "dict(info_keywords=('is_success',))"
@@ -46,6 +50,7 @@ sb3_plan/FetchStack1-v0:
     - sb3_plan.wrappers.PlannerSubgoalWrapper:
         domain: blocks
         domain_kwargs: {n_blocks: 1, gripper_in_goal: true}
+        reach_requires_atoms: true
   callback:
     - sb3_plan.callbacks.SubgoalMetricsCallback
   monitor_kwargs: "dict(info_keywords=('is_success',))"
@@ -73,6 +78,7 @@ sb3_plan/FetchStack2-v0:
     - sb3_plan.wrappers.PlannerSubgoalWrapper:
         domain: blocks
         domain_kwargs: {n_blocks: 2, gripper_in_goal: true}
+        reach_requires_atoms: true
   callback:
     - sb3_plan.callbacks.SubgoalMetricsCallback
   monitor_kwargs: "dict(info_keywords=('is_success',))"
@@ -100,6 +106,7 @@ sb3_plan/FetchStack3-v0:
     - sb3_plan.wrappers.PlannerSubgoalWrapper:
         domain: blocks
         domain_kwargs: {n_blocks: 3, gripper_in_goal: true}
+        reach_requires_atoms: true
   callback:
     - sb3_plan.callbacks.SubgoalMetricsCallback
   monitor_kwargs: "dict(info_keywords=('is_success',))"
@@ -153,6 +160,7 @@ sb3_plan/FetchToolUse-v0:
         kappa: 0.0
     - sb3_plan.wrappers.PlannerSubgoalWrapper:
         domain: tool_use
+        reach_requires_atoms: true
   callback:
     - sb3_plan.callbacks.SubgoalMetricsCallback
   monitor_kwargs: "dict(info_keywords=('is_success',))"

@@ -1,6 +1,7 @@
 # TQC + HER through the planner: an alternative to the paper's DDPG with fewer gradient steps per
 # env step (1 per 5) than rl-zoo3's Fetch defaults, chosen for the 2-core machine. These settings
-# are reasoned, not tuned: no sweep has been run on them yet.
+# are reasoned, not tuned: no sweep has been run on them yet. The Fetch tasks' planners check the
+# subgoal's atoms (reach_requires_atoms), as in ddpg.yml.
 #   python -m rl_zoo3.train --algo tqc --env sb3_plan/FetchStack2-v0 --gym-packages sb3_plan \
 #       --conf-file zoo_configs/tqc.yml
 
@@ -11,6 +12,7 @@ FetchPickAndPlace-v4:
     - sb3_plan.wrappers.PlannerSubgoalWrapper:
         domain: blocks
         domain_kwargs: {n_blocks: 1}
+        reach_requires_atoms: true
   callback:
     - sb3_plan.callbacks.SubgoalMetricsCallback
   monitor_kwargs: "dict(info_keywords=('is_success',))"
@@ -37,6 +39,7 @@ sb3_plan/FetchStack1-v0:
     - sb3_plan.wrappers.PlannerSubgoalWrapper:
         domain: blocks
         domain_kwargs: {n_blocks: 1, gripper_in_goal: true}
+        reach_requires_atoms: true
   callback:
     - sb3_plan.callbacks.SubgoalMetricsCallback
   monitor_kwargs: "dict(info_keywords=('is_success',))"
@@ -63,6 +66,7 @@ sb3_plan/FetchStack2-v0:
     - sb3_plan.wrappers.PlannerSubgoalWrapper:
         domain: blocks
         domain_kwargs: {n_blocks: 2, gripper_in_goal: true}
+        reach_requires_atoms: true
   callback:
     - sb3_plan.callbacks.SubgoalMetricsCallback
   monitor_kwargs: "dict(info_keywords=('is_success',))"
@@ -89,6 +93,7 @@ sb3_plan/FetchStack3-v0:
     - sb3_plan.wrappers.PlannerSubgoalWrapper:
         domain: blocks
         domain_kwargs: {n_blocks: 3, gripper_in_goal: true}
+        reach_requires_atoms: true
   callback:
     - sb3_plan.callbacks.SubgoalMetricsCallback
   monitor_kwargs: "dict(info_keywords=('is_success',))"
@@ -140,6 +145,7 @@ sb3_plan/FetchToolUse-v0:
         kappa: 0.0
     - sb3_plan.wrappers.PlannerSubgoalWrapper:
         domain: tool_use
+        reach_requires_atoms: true
   callback:
     - sb3_plan.callbacks.SubgoalMetricsCallback
   monitor_kwargs: "dict(info_keywords=('is_success',))"
