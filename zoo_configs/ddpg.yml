@@ -7,8 +7,9 @@
 # target is kept inside the returns' range [-T, 0] (-1/(1-gamma)): sb3_plan.policies clamps the
 # target critic (FetchPickAndPlace, 2 seeds: >= 90 % with it, at most 85 % without; docs/results.md).
 # The Fetch tasks' planners count a subgoal reached only while its atoms hold (reach_requires_atoms,
-# docs/wrapper.md): measured on FetchPickAndPlace, 3 seeds, 85-95 % at 200k steps against 20-100 %
-# without (docs/results.md); the four-rooms domains have no relational atoms for it to check.
+# docs/wrapper.md): measured on FetchPickAndPlace, 3 seeds, mean evaluation success over 100-200k
+# steps 92-93 % against 66-88 % without (docs/results.md); the four-rooms domains have no
+# relational atoms for it to check.
 # rl-zoo3 wraps Monitor inside env_wrapper: Monitor sees the task env's own info and reward.
 # Launch (the README's main job):
 #   python -m rl_zoo3.train --algo ddpg --env FetchPickAndPlace-v4 --gym-packages gymnasium_robotics sb3_plan \
