@@ -23,13 +23,14 @@ from rl_zoo3 import ALGOS
 from rl_zoo3.utils import get_wrapper_class
 from run_grid import override_planner_kwargs, parse_key_values
 from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
+from trial_logs import segments
 
 import sb3_plan  # noqa: F401  (registers the sb3_plan/ envs)
 
 
 def checkpoint_files(trial: Path, which: str) -> tuple[Path, Path]:
-    if which == "final":
-        run = next((trial / "logs").glob("*/*_[0-9]*"))
+    if which == "final":  # the last segment's final save: an extended trial's furthest
+        run = next((segments(trial)[-1][1] / "logs").glob("*/*_[0-9]*"))
         env_name = run.name.rsplit("_", 1)[0]
         return run / f"{env_name}.zip", run / env_name / "vecnormalize.pkl"
     folder = trial / "checkpoints"

@@ -124,6 +124,10 @@ def test_killed_trial_resumes_from_its_checkpoint_and_a_finished_one_extends(tmp
     assert merged_evaluations(trial)["timesteps"].tolist() == [500, 1000, 1500, 2000]
     assert len(list(trial.rglob("replay_buffer.pkl"))) == 1  # only the final save keeps its buffer
     assert not list(trial.rglob("checkpoints/*"))
+    from trace_episode import checkpoint_files
+
+    model, stats = checkpoint_files(trial, "final")  # the furthest save, in the last segment
+    assert model.is_relative_to(trial / "from1500") and model.exists() and stats.exists()
 
     # A new variant fine-tunes the finished trial's agent: its model and statistics, not its buffer.
     init_from = ["--init-from", str(trial.parent / "seed{seed}")]
