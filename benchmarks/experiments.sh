@@ -64,8 +64,7 @@ wait
 # PointFourRooms with the clamp, at the 60k budget of its first, unclamped runs:
 $G --num-cpus 2 --tasks sb3_plan/PointFourRooms-v0 --variants planned plain --seeds 0 1 2 --steps 60000 --eval-freq 10000 --eval-episodes 10 \
   --hyperparams policy=sb3_plan.policies.TargetBoundedMultiInputPolicy "policy_kwargs=dict(net_arch=[48, 48, 48], target_q_bounds=(-700, 0))" --tag clipq
-# Not run yet (no time left in the session that made docs/results.md): the same to 150k (--steps 150000,
-# extends the trials above), and the rest of the noise sweep
+# Not run yet: the rest of the noise sweep
 # $G --tasks sb3_plan/FetchStack2-v0 --variants planned plain --kappas 0 0.01 0.04 0.06 --seeds 0 1 2 --steps 400000
 # Run alongside the above, at low priority:
 # nice -n 19 $G --out runs/grid_long --tasks sb3_plan/PointFourRooms-v0 --variants planned plain --seeds 0 --steps 200000 --eval-freq 20000 --eval-episodes 10
@@ -94,9 +93,9 @@ wait
 # After these runs the zoo configs' Fetch entries (blocks, tool use) turned reach_requires_atoms on.
 # Every command in this file without --wrapper-kwargs reach_requires_atoms=true ran without it; to
 # rerun one as it ran, add --wrapper-kwargs reach_requires_atoms=false (its folder then carries that label).
-# Not run yet (the session's time went to the runs above): PointFourRooms with the clamp to 150k (extends the 60k trials)
-# $G --tasks sb3_plan/PointFourRooms-v0 --variants planned plain --seeds 0 1 2 --steps 150000 --eval-freq 10000 --eval-episodes 10 \
-#   --hyperparams policy=sb3_plan.policies.TargetBoundedMultiInputPolicy "policy_kwargs=dict(net_arch=[48, 48, 48], target_q_bounds=(-700, 0))" --tag clipq
+# PointFourRooms with the clamp to 150k (extends the 60k trials of session 3):
+$G --num-cpus 2 --tasks sb3_plan/PointFourRooms-v0 --variants planned plain --seeds 0 1 2 --steps 150000 --eval-freq 10000 --eval-episodes 10 \
+  --hyperparams policy=sb3_plan.policies.TargetBoundedMultiInputPolicy "policy_kwargs=dict(net_arch=[48, 48, 48], target_q_bounds=(-700, 0))" --tag clipq
 # The pick-and-place agents on FetchStack1 before any fine-tuning (docs/results/traces/FetchPickAndPlace-v4_planned+clipq_on_FetchStack1-v0.txt):
 # for s in 0 1 2; do $PY benchmarks/trace_episode.py --trial runs/grid/FetchPickAndPlace-v4/ddpg-planned+clipq/kappa0/seed$s \
 #   --task-from runs/grid/sb3_plan_FetchStack1-v0/ddpg-planned+clipq/kappa0/seed0 --episodes 50 --summary; done
