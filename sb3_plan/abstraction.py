@@ -46,19 +46,18 @@ class Abstraction:
         return out
 
     def atoms_kept(self, achieved: np.ndarray, desired: np.ndarray) -> np.ndarray:
-        """``(...,)``: every groundable atom that holds in ``desired`` (read as a state) holds in ``achieved``.
+        """Shape ``(...)`` of the broadcast inputs less their last axis: every groundable atom that
+        holds in ``desired`` (read as a state) holds in ``achieved``.
 
         A function of the two vectors alone, so HER can relabel with it. Targets that read the
         final goal read ``desired`` instead: for those the test is the slot's reach test again.
         """
-        achieved = np.atleast_2d(np.asarray(achieved, dtype=np.float64))
-        desired = np.atleast_2d(np.asarray(desired, dtype=np.float64))
-        kept = np.ones(np.broadcast_shapes(achieved.shape, desired.shape)[:-1], dtype=bool)
-        for i in self._groundable:
-            predicate = self.predicates[i]
-            wanted = predicate.truth(self.layout, desired, desired)
-            kept &= ~wanted | predicate.truth(self.layout, achieved, desired)
-        return kept
+        lead = np.broadcast_shapes(np.shape(achieved), np.shape(desired))[:-1]
+        rows = (-1, self.layout.dim)
+        achieved, desired = (np.broadcast_to(v, (*lead, self.layout.dim)).reshape(rows) for v in (achieved, desired))
+        wanted = self.ratios(desired, desired)[:, self._groundable] < 1.0
+        held = self.ratios(achieved, desired)[:, self._groundable] < 1.0
+        return np.all(held | ~wanted, axis=1).reshape(lead)
 
     def truth(self, achieved: np.ndarray, final_goal: np.ndarray) -> np.ndarray:
         """Truth of every atom for a batch, ``(B, n)`` bools, one atom per slot at most."""

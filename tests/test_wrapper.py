@@ -1,3 +1,5 @@
+import functools
+
 import gymnasium as gym
 import numpy as np
 import pytest
@@ -91,27 +93,16 @@ def test_vectorised_reward_equals_per_sample_reward(achieved, desired):
     arrays(np.float64, (8, 6), elements=st.floats(-0.05, 0.05)),
 )
 def test_reach_requires_atoms_vectorises_and_only_takes_zeros_away(achieved, desired):
-    strict, plain = _strict_env(), _shared_env()
+    strict, plain = _shared_env(reach_requires_atoms=True), _shared_env()
     batch = strict.compute_reward(achieved, desired, None)
     assert batch.shape == (8,)
     assert all(batch[i] == strict.compute_reward(achieved[i], desired[i], None) for i in range(8))
     assert np.all(batch <= plain.compute_reward(achieved, desired, None))
 
 
-def _strict_env():
-    if not _STRICT:
-        _STRICT.append(make_pick_and_place(reach_requires_atoms=True))
-    return _STRICT[0]
-
-
-_STRICT = []
-_ENV = []
-
-
-def _shared_env():
-    if not _ENV:
-        _ENV.append(make_pick_and_place())
-    return _ENV[0]
+@functools.cache
+def _shared_env(**wrapper_kwargs):
+    return make_pick_and_place(**wrapper_kwargs)
 
 
 def test_reward_and_success_follow_the_subgoal_and_the_final_goal():

@@ -34,7 +34,8 @@ class PlannerSubgoalWrapper(gym.Wrapper):
     Observation: ``observation`` is the env's own; ``achieved_goal`` is the slot vector (k = 3 per
     slot); ``desired_goal`` is the grounded subgoal. The reward is the sparse reward of
     :meth:`compute_reward` on the returned ``achieved_goal`` / ``desired_goal`` (0 when every slot
-    is within its threshold, and with ``reach_requires_atoms`` the goal's atoms hold; else -1), so HER relabelling and SB3's ``check_env`` agree with it.
+    is within its threshold, and with ``reach_requires_atoms`` the goal's atoms hold; else -1), so
+    HER relabelling and SB3's ``check_env`` agree with it.
 
     When the subgoal is recomputed: at ``reset``, and after a ``step`` whose abstract state S
     differs from the S of the last plan, provided that (``replan="monitor"``, the default) the
@@ -224,8 +225,7 @@ class PlannerSubgoalWrapper(gym.Wrapper):
     def _reached(self, achieved: np.ndarray, desired: np.ndarray) -> np.ndarray:
         reached = self.layout.reached(achieved, desired)
         if self.reach_requires_atoms:
-            kept = self.domain.abstraction.atoms_kept(achieved, desired)
-            reached = reached & (kept if np.ndim(reached) else kept[0])
+            reached = reached & self.domain.abstraction.atoms_kept(achieved, desired)
         return reached
 
     @property
