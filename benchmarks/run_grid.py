@@ -14,6 +14,8 @@ done.json. A killed trial resumes from its latest checkpoint, a finished one ask
 --init-from TRIAL starts each fresh trial from another trial's furthest save (model and VecNormalize
 statistics, an empty replay buffer): ``--init-from 'runs/grid/FetchPickAndPlace-v4/ddpg-planned/kappa0/seed{seed}'``
 fine-tunes each seed's pick-and-place agent on the task; its steps are not counted in the trial's.
+The source and its step go to init_from.json and done.json; a resume continues from the trial's own
+checkpoint, with or without the flag.
 A resumed segment draws fresh random streams (seed + k) and explores randomly for its first
 learning_starts steps again, so it is not bit-identical to an uninterrupted run.
 Variants: ``planned`` (zoo_configs/<algo>.yml), ``plain`` (zoo_configs/<algo>_plain_her.yml),
@@ -153,13 +155,13 @@ def run_trial(
     if start >= steps or (finished and not checkpoint):
         problem = f"its furthest checkpoint is at step {start}" if checkpoint else "it has no checkpoint to extend"
         return {**result, "returncode": 1, "error": f"{folder} cannot run to {steps} steps: {problem}"}
+    record = folder / "init_from.json"  # where a fine-tuned trial started, kept across its resumes
     source = None
-    if init_from:
+    if init_from and not start:
         source_trial = Path(init_from.format(seed=seed)).resolve()
         source = latest_checkpoint(source_trial)
         if source is None:
             return {**result, "returncode": 1, "error": f"--init-from {source_trial} has no save to start from"}
-        result.update(init_from=str(source_trial), init_from_step=source.step)
     segment = folder / f"from{start}" if start else folder
     for first, old in segments(folder):
         if first >= start and first > 0:
@@ -167,10 +169,14 @@ def run_trial(
     if not start:  # a fresh trial: nothing of an earlier attempt without checkpoints is kept
         for name in ("logs", "checkpoints"):
             shutil.rmtree(folder / name, ignore_errors=True)
-        for name in ("subgoals.csv", "segment.yml"):
+        for name in ("subgoals.csv", "segment.yml", record.name):
             (folder / name).unlink(missing_ok=True)
     done.unlink(missing_ok=True)
     segment.mkdir(parents=True, exist_ok=True)
+    if source:
+        record.write_text(json.dumps({"init_from": str(source_trial), "init_from_step": source.step}))
+    if record.exists():
+        result.update(json.loads(record.read_text()))
     config = segment / "config.yml"
     config.write_text(
         yaml.safe_dump(trial_config(task, algo, variant, kappa, segment, checkpoint_freq, wrapper_kwargs, hyperparams))

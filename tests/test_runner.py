@@ -142,6 +142,13 @@ def test_killed_trial_resumes_from_its_checkpoint_and_a_finished_one_extends(tmp
     assert done["init_from"] == str(trial.resolve()) and done["init_from_step"] == 2000 and done["segments"] == [0]
     log = (tuned_trial / "train.log").read_text()
     assert "Loading pretrained agent" in log and "Loading replay buffer" not in log
+    extended = subprocess.run(
+        _grid_command(out, 700) + ["--tag", "tuned"], cwd=ROOT, capture_output=True, text=True, timeout=600
+    )
+    assert extended.returncode == 0, extended.stdout[-2000:] + extended.stderr[-2000:]
+    done = json.loads((tuned_trial / "done.json").read_text())  # resumed from its own save, source kept
+    assert done["init_from_step"] == 2000 and done["segments"] == [0, 600]
+    assert "Loading replay buffer" in (tuned_trial / "from600" / "train.log").read_text()
 
 
 def test_trial_config_overrides_wrapper_kwargs_and_hyperparams_and_refuses_them_without_a_planner(tmp_path):
