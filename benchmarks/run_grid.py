@@ -14,6 +14,8 @@ done.json. A killed trial resumes from its latest checkpoint, a finished one ask
 --init-from TRIAL starts each fresh trial from another trial's furthest save (model and VecNormalize
 statistics, an empty replay buffer): ``--init-from 'runs/grid/FetchPickAndPlace-v4/ddpg-planned/kappa0/seed{seed}'``
 fine-tunes each seed's pick-and-place agent on the task; its steps are not counted in the trial's.
+With --widen fetch_blocks the source may have fewer blocks (FetchStack1 -> FetchStack2): its networks
+are widened onto the task's inputs (sb3_plan.transfer.InitFromCallback, written into config.yml).
 The source and its step go to init_from.json and done.json; a resume continues from the trial's own
 checkpoint, with or without the flag.
 A resumed segment draws fresh random streams (seed + k) and explores randomly for its first
@@ -36,6 +38,8 @@ from pathlib import Path
 import yaml
 from huggingface_sb3 import EnvironmentName
 from trial_logs import Checkpoint, latest_checkpoint, segments, wall_seconds
+
+from sb3_plan.transfer import LAYOUTS
 
 ROOT = Path(__file__).resolve().parents[1]
 VARIANT_FILES = {"planned": "{algo}.yml", "single_subgoal": "{algo}.yml", "plain": "{algo}_plain_her.yml"}
@@ -141,6 +145,7 @@ def run_trial(
     hyperparams: dict,
     tag: str,
     init_from: str = "",
+    widen: str = "",
 ) -> dict:
     """Run (or resume, or extend to ``steps``) one trial; its result, as done.json holds it."""
     label = variant_label(variant, wrapper_kwargs, tag)
@@ -174,13 +179,18 @@ def run_trial(
     done.unlink(missing_ok=True)
     segment.mkdir(parents=True, exist_ok=True)
     if source:
-        record.write_text(json.dumps({"init_from": str(source_trial), "init_from_step": source.step}))
+        origin = {"init_from": str(source_trial), "init_from_step": source.step, **({"widen": widen} if widen else {})}
+        record.write_text(json.dumps(origin))
     if record.exists():
         result.update(json.loads(record.read_text()))
+    entry = trial_config(task, algo, variant, kappa, segment, checkpoint_freq, wrapper_kwargs, hyperparams)
+    if source and widen:  # another observation space: rl-zoo3's -i cannot load it, the callback widens it
+        init = {"model_path": str(source.model.resolve()), "layout": widen}
+        if source.vecnormalize is not None:
+            init["vecnormalize_path"] = str(source.vecnormalize.resolve())
+        entry[task].setdefault("callback", []).append({"sb3_plan.transfer.InitFromCallback": init})
     config = segment / "config.yml"
-    config.write_text(
-        yaml.safe_dump(trial_config(task, algo, variant, kappa, segment, checkpoint_freq, wrapper_kwargs, hyperparams))
-    )
+    config.write_text(yaml.safe_dump(entry))
     command = [
         *(sys.executable, "-m", "rl_zoo3.train", "--algo", algo, "--env", task),
         *("--gym-packages", "gymnasium_robotics", "sb3_plan", "--conf-file", str(config)),
@@ -190,7 +200,7 @@ def run_trial(
     ]
     if checkpoint:
         command += ["-i", str(resume_input(checkpoint, segment, task))]
-    elif source:
+    elif source and not widen:
         command += ["-i", str(resume_input(source, segment, task, replay_buffer=False))]
     env = {
         **os.environ,
@@ -261,12 +271,22 @@ def main() -> None:
         metavar="TRIAL",
         help="start fresh trials from this trial's furthest save ({seed} is the trial's seed); needs --tag",
     )
+    parser.add_argument(
+        "--widen",
+        default="",
+        choices=["", *LAYOUTS],
+        metavar="LAYOUT",
+        help="with --init-from, a source of another observation space (fewer blocks): its networks are widened "
+        f"onto this task's inputs by sb3_plan.transfer's LAYOUT ({', '.join(LAYOUTS)})",
+    )
     args = parser.parse_args()
     try:
         wrapper_kwargs = parse_key_values(args.wrapper_kwargs)
         hyperparams = parse_key_values(args.hyperparams, "--hyperparams")
     except ValueError as error:
         parser.error(str(error))
+    if args.widen and not args.init_from:
+        parser.error("--widen needs --init-from: it names how the source's inputs map onto this task's")
     for given, option in ((hyperparams, "--hyperparams"), (args.init_from, "--init-from")):
         if given and not args.tag:
             parser.error(f"{option} needs --tag: the variant's folder is named by it, so its runs stay apart")
@@ -289,7 +309,7 @@ def main() -> None:
         remote.remote(
             *(t, args.algo, v, k, s, args.steps, str(Path(args.out).resolve())),
             *(args.eval_freq, args.eval_episodes, checkpoint_freq, wrapper_kwargs, hyperparams, args.tag),
-            args.init_from,
+            *(args.init_from, args.widen),
         ): (t, v, k, s)
         for t, v, k, s in grid
     }

@@ -150,6 +150,20 @@ def test_killed_trial_resumes_from_its_checkpoint_and_a_finished_one_extends(tmp
     assert done["init_from_step"] == 2000 and done["segments"] == [0, 600]
     assert "Loading replay buffer" in (tuned_trial / "from600" / "train.log").read_text()
 
+    # A two-block task starts from the one-block agent, widened (rl-zoo3's -i cannot load it).
+    two_blocks = [part.replace("FetchStack1", "FetchStack2") for part in _grid_command(out, 600)]
+    refused = subprocess.run(two_blocks + ["--widen", "fetch_blocks"], cwd=ROOT, capture_output=True, text=True)
+    assert refused.returncode == 2 and "--widen needs --init-from" in refused.stderr
+    widened = subprocess.run(
+        two_blocks + init_from + ["--widen", "fetch_blocks", "--tag", "from1"], cwd=ROOT, capture_output=True, text=True
+    )
+    assert widened.returncode == 0, widened.stdout[-2000:] + widened.stderr[-2000:]
+    widened_trial = out / "sb3_plan_FetchStack2-v0" / "ddpg-planned+from1" / "kappa0" / "seed0"
+    done = json.loads((widened_trial / "done.json").read_text())
+    assert done["init_from"] == str(trial.resolve()) and done["widen"] == "fetch_blocks"
+    log = (widened_trial / "train.log").read_text()
+    assert "InitFromCallback: started from" in log and "Loading pretrained agent" not in log
+
 
 def test_trial_config_overrides_wrapper_kwargs_and_hyperparams_and_refuses_them_without_a_planner(tmp_path):
     sys.path.insert(0, str(ROOT / "benchmarks"))

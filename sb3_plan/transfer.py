@@ -1,0 +1,197 @@
+"""Start an agent from one trained on a smaller task of the same kind (one block -> two blocks).
+
+SB3 loads a saved model only into an env of the same observation space, so a FetchStack1 agent
+cannot start a FetchStack2 run as it is. :func:`widen_state_dict` copies the source's MLPs into the
+target's wider ones so that the target computes exactly the source's function of the inputs
+they share: every target input stands for a source input (``input_map``); the first target
+input of each source input carries its weights, the others (the extra block's values) start at
+weight 0, as do the hidden units the source lacks in the next layer, whose own input weights
+keep their random initialisation (Net2Net's function-preserving widening). Gradients reach all
+of them, so fine-tuning starts from what the source knew. The VecNormalize statistics of each
+input are the source's statistics of the input it stands for.
+
+With rl-zoo3: ``callback: [{sb3_plan.transfer.InitFromCallback: {model_path: ..., layout:
+fetch_blocks}}]``; ``benchmarks/run_grid.py --init-from TRIAL --widen fetch_blocks`` writes it.
+"""
+
+from __future__ import annotations
+
+import pickle
+from collections.abc import Callable, Mapping
+from pathlib import Path
+
+import numpy as np
+import torch as th
+from gymnasium import spaces
+from stable_baselines3.common.callbacks import BaseCallback
+from stable_baselines3.common.save_util import load_from_zip_file
+from torch import nn
+
+InputMap = dict[str, np.ndarray]  # per observation key: for each target dimension, the source dimension
+# A Fetch block task's observation, group by group: (values, whether the group repeats per block):
+# gripper, positions, relative positions, fingers, rotations, velocities, angular velocities,
+# gripper velocity, finger velocities
+FETCH_OBSERVATION_GROUPS = (
+    (3, False), (3, True), (3, True), (2, False), (3, True), (3, True), (3, True), (3, False), (2, False)
+)  # fmt: skip
+
+
+def identity_map(source: spaces.Dict, target: spaces.Dict) -> InputMap:
+    """Each input stands for itself; the spaces must have the same keys and shapes."""
+    if _shapes(source) != _shapes(target):
+        raise ValueError(
+            f"the source's observation space {_shapes(source)} differs from this env's {_shapes(target)}: "
+            "name a layout that maps one onto the other (e.g. layout='fetch_blocks')"
+        )
+    return {key: np.arange(space.shape[0]) for key, space in target.spaces.items()}
+
+
+def fetch_blocks_map(source: spaces.Dict, target: spaces.Dict) -> InputMap:
+    """Fetch block tasks of n -> m >= n blocks (FetchPickAndPlace, FetchStack1-3): block i < n
+    stands for itself, every further block for the source's last block.
+
+    The layouts are sb3_plan.envs.fetch_stack's: observation 10 + 15n values (gripper 3, per block
+    position 3 and relative position 3, fingers 2, per block rotation 3, velocity 3 and angular
+    velocity 3, gripper velocity 3, finger velocities 2), goals 3 + 3n (gripper, then each block).
+    """
+    n_from, n_to = _fetch_blocks(source, "source"), _fetch_blocks(target, "target")
+    if n_to < n_from:
+        raise ValueError(f"the source has {n_from} blocks and this env {n_to}: a map can only add blocks")
+    blocks = [min(i, n_from - 1) for i in range(n_to)]
+    observation, at = [], 0  # walk the source's layout, group by group
+    for width, per_block in FETCH_OBSERVATION_GROUPS:
+        if per_block:
+            observation += [at + width * b + k for b in blocks for k in range(width)]
+        else:
+            observation += list(range(at, at + width))
+        at += width * (n_from if per_block else 1)
+    goal = [0, 1, 2] + [3 + 3 * b + k for b in blocks for k in range(3)]
+    return {"observation": np.array(observation), "achieved_goal": np.array(goal), "desired_goal": np.array(goal)}
+
+
+LAYOUTS: dict[str, Callable[[spaces.Dict, spaces.Dict], InputMap]] = {
+    "identity": identity_map,
+    "fetch_blocks": fetch_blocks_map,
+}
+
+
+def _shapes(space: spaces.Dict) -> dict[str, tuple[int, ...]]:
+    return {key: sub.shape for key, sub in space.spaces.items()}
+
+
+def _fetch_blocks(space: spaces.Dict, which: str) -> int:
+    shapes = _shapes(space)
+    obs, goal = shapes.get("observation", (0,))[0], shapes.get("desired_goal", (0,))[0]
+    n = (obs - 10) // 15
+    if n < 1 or obs != 10 + 15 * n or shapes.get("achieved_goal") != (3 + 3 * n,) or goal != 3 + 3 * n:
+        raise ValueError(
+            f"the {which}'s observation space {shapes} is not a Fetch block task's "
+            "(observation 10 + 15n values, goals 3 + 3n, n >= 1 blocks)"
+        )
+    return n
+
+
+def flat_input_map(input_map: InputMap, source: spaces.Dict, target: spaces.Dict) -> np.ndarray:
+    """The map over SB3's flattened input (the Dict space's keys, in order, concatenated)."""
+    offsets, at = {}, 0
+    for key, space in source.spaces.items():
+        offsets[key], at = at, at + space.shape[0]
+    if set(input_map) != set(target.spaces) or set(source.spaces) != set(target.spaces):
+        raise ValueError(f"the map's keys {sorted(input_map)} must be the observation keys {sorted(target.spaces)}")
+    return np.concatenate([offsets[key] + np.asarray(input_map[key]) for key in target.spaces])
+
+
+def widen_linear_stack(
+    target: dict[str, th.Tensor], source: Mapping[str, th.Tensor], prefix: str, layers: list[str], columns: np.ndarray
+) -> None:
+    """Write the source's linear layers ``prefix.<layer>`` into ``target`` (a state dict, changed in place).
+
+    ``columns``: for each target input, the source input it stands for. Rows the source lacks keep
+    their initial weights; their outgoing weights, and those of repeated inputs, are set to 0.
+    """
+    first = np.zeros(len(columns), dtype=bool)
+    first[np.unique(columns, return_index=True)[1]] = True
+    for index, layer in enumerate(layers):
+        w_key, b_key = f"{prefix}.{layer}.weight", f"{prefix}.{layer}.bias"
+        if w_key not in source:
+            raise ValueError(f"the source has no {w_key}: its network is not this policy's kind")
+        w_source, w_target = source[w_key], target[w_key]
+        rows = w_source.shape[0]
+        last = index == len(layers) - 1
+        if rows > w_target.shape[0] or (last and rows != w_target.shape[0]):
+            raise ValueError(
+                f"{w_key}: the source has {rows} units and this policy {w_target.shape[0]}; the target's "
+                "hidden layers must be at least as wide as the source's and its outputs the same"
+            )
+        if columns.max() >= w_source.shape[1]:
+            raise ValueError(f"{w_key}: the map names source input {columns.max()}, the source has {w_source.shape[1]}")
+        w_target[:rows] = th.where(th.as_tensor(first), w_source[:, columns], th.zeros(()))
+        target[b_key][:rows] = source[b_key]
+        columns = np.arange(w_target.shape[0])
+        columns[rows:] = 0  # new units: their outgoing weights start at 0 (not the first of index 0)
+        first = np.zeros(len(columns), dtype=bool)
+        first[:rows] = True
+
+
+def _linear_names(module: nn.Sequential) -> list[str]:
+    return [name for name, layer in module.named_children() if isinstance(layer, nn.Linear)]
+
+
+def widen_policy(policy: nn.Module, source_params: Mapping[str, th.Tensor], columns: np.ndarray, n_inputs: int) -> None:
+    """Widen a saved TD3/DDPG policy's actor and critics (state dict ``source_params``) into ``policy``,
+    and set its target networks to the result; ``columns`` maps the flattened observation onto the
+    source's ``n_inputs`` values."""
+    state = {key: value.clone() for key, value in policy.state_dict().items()}
+    n_actions = policy.action_space.shape[0]
+    with th.no_grad():
+        widen_linear_stack(state, source_params, "actor.mu", _linear_names(policy.actor.mu), columns)
+        critic_columns = np.concatenate([columns, n_inputs + np.arange(n_actions)])
+        for i, q_net in enumerate(policy.critic.q_networks):
+            widen_linear_stack(state, source_params, f"critic.qf{i}", _linear_names(q_net), critic_columns)
+    for key in list(state):
+        for online, copy in (("actor.", "actor_target."), ("critic.", "critic_target.")):
+            if key.startswith(online) and copy + key[len(online) :] in state:
+                state[copy + key[len(online) :]] = state[key]
+    policy.load_state_dict(state)
+
+
+class InitFromCallback(BaseCallback):
+    """Before a fresh run's first step, start the policy (and VecNormalize's statistics) from another
+    agent's save, widened by ``layout`` (a name in :data:`LAYOUTS`) onto this env's inputs.
+
+    A run that starts with steps already taken (a resumed checkpoint) is left as it is.
+    """
+
+    def __init__(
+        self, model_path: str, vecnormalize_path: str | None = None, layout: str = "identity", verbose: int = 1
+    ) -> None:
+        super().__init__(verbose)
+        if layout not in LAYOUTS:
+            raise ValueError(f"unknown layout {layout!r}; known: {sorted(LAYOUTS)}")
+        for path in (model_path, vecnormalize_path):
+            if path is not None and not Path(path).exists():
+                raise FileNotFoundError(f"InitFromCallback: {path} does not exist")
+        self.model_path, self.vecnormalize_path, self.layout = model_path, vecnormalize_path, layout
+
+    def _on_training_start(self) -> None:
+        if self.model.num_timesteps > 0:
+            return
+        data, params, _ = load_from_zip_file(self.model_path, device=self.model.device)
+        source_space, target_space = data["observation_space"], self.model.observation_space
+        input_map = LAYOUTS[self.layout](source_space, target_space)
+        columns = flat_input_map(input_map, source_space, target_space)
+        n_inputs = sum(space.shape[0] for space in source_space.spaces.values())
+        widen_policy(self.model.policy, params["policy"], columns, n_inputs)
+        vec_normalize = self.model.get_vec_normalize_env()
+        if self.vecnormalize_path is not None and vec_normalize is not None:
+            with open(self.vecnormalize_path, "rb") as file:
+                source_stats = pickle.load(file).obs_rms
+            for key, rms in vec_normalize.obs_rms.items():
+                rms.mean = source_stats[key].mean[input_map[key]].copy()
+                rms.var = source_stats[key].var[input_map[key]].copy()
+                rms.count = source_stats[key].count
+        if self.verbose:
+            print(f"InitFromCallback: started from {self.model_path} ({self.layout})")
+
+    def _on_step(self) -> bool:
+        return True
