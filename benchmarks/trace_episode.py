@@ -7,13 +7,15 @@ Builds the env from the trial's config.yml (its env_wrapper list, as rl-zoo3 doe
 checkpoint of run_grid.py (model and VecNormalize statistics; ``--checkpoint final`` takes the
 trial's final save). Each step prints ``t:next_action|reward`` and ``*`` where the subgoal switched.
 ``--task-from OTHER_TRIAL`` runs the agent on that trial's task instead (same observation and goal
-layout: FetchPickAndPlace-v4 and FetchStack1-v0); ``--summary`` prints only the success rate and
-the plan progress over the episodes.
+layout: FetchPickAndPlace-v4 and FetchStack1-v0; with ``--widen fetch_blocks`` one of more blocks,
+the agent widened as ``run_grid.py --widen`` starts it, before any fine-tuning); ``--summary``
+prints only the success rate and the plan progress over the episodes.
 """
 
 from __future__ import annotations
 
 import argparse
+import pydoc
 from pathlib import Path
 
 import gymnasium as gym
@@ -26,6 +28,7 @@ from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
 from trial_logs import segments
 
 import sb3_plan  # noqa: F401  (registers the sb3_plan/ envs)
+from sb3_plan.transfer import LAYOUTS, InitFromCallback
 
 
 def checkpoint_files(trial: Path, which: str) -> tuple[Path, Path]:
@@ -35,6 +38,21 @@ def checkpoint_files(trial: Path, which: str) -> tuple[Path, Path]:
         return run / f"{env_name}.zip", run / env_name / "vecnormalize.pkl"
     folder = trial / "checkpoints"
     return folder / f"rl_model_{which}_steps.zip", folder / f"rl_model_vecnormalize_{which}_steps.pkl"
+
+
+def widened_model(algo: str, entry: dict, venv: VecNormalize, model_path: Path, stats_path: Path, layout: str):
+    """A fresh agent of the task's entry (its policy and network sizes) started from the saved one."""
+    policy_kwargs = entry.get("policy_kwargs", "dict()")
+    model = ALGOS[algo](
+        pydoc.locate(entry["policy"]) or entry["policy"],
+        venv,
+        policy_kwargs=eval(policy_kwargs) if isinstance(policy_kwargs, str) else policy_kwargs,
+        buffer_size=1,
+    )
+    start = InitFromCallback(str(model_path), str(stats_path), layout=layout, verbose=0)
+    start.init_callback(model)
+    start.on_training_start({}, {})
+    return model
 
 
 def main() -> None:
@@ -47,7 +65,10 @@ def main() -> None:
     parser.add_argument("--actions", action="store_true", help="also print the share of saturated actions")
     parser.add_argument("--task-from", type=Path, default=None, help="a trial whose task (env and wrappers) to run on")
     parser.add_argument("--summary", action="store_true", help="print only success and plan progress over episodes")
+    parser.add_argument("--widen", default="", choices=["", *LAYOUTS], help="with --task-from: widen the agent onto it")
     args = parser.parse_args()
+    if args.widen and not args.task_from:
+        parser.error("--widen needs --task-from: the task whose inputs the agent is widened onto")
 
     task_trial = args.task_from or args.trial
     task, entry = next(iter(yaml.safe_load((task_trial / "config.yml").read_text()).items()))
@@ -55,11 +76,15 @@ def main() -> None:
     wrap = get_wrapper_class(entry)
     gym.register_envs(__import__("gymnasium_robotics"))
     model_path, stats_path = checkpoint_files(args.trial, args.checkpoint)
-    venv = VecNormalize.load(str(stats_path), DummyVecEnv([lambda: wrap(gym.make(task))]))
-    venv.training, venv.norm_reward = False, False
-    # the replay buffer is not needed to act: load without it
-    no_buffer = {"replay_buffer_class": None, "replay_buffer_kwargs": {}, "buffer_size": 1}
-    model = ALGOS[args.algo].load(model_path, env=venv, custom_objects=no_buffer)
+    if args.widen:
+        venv = VecNormalize(DummyVecEnv([lambda: wrap(gym.make(task))]), training=False, norm_reward=False)
+        model = widened_model(args.algo, entry, venv, model_path, stats_path, args.widen)
+    else:
+        venv = VecNormalize.load(str(stats_path), DummyVecEnv([lambda: wrap(gym.make(task))]))
+        venv.training, venv.norm_reward = False, False
+        # the replay buffer is not needed to act: load without it
+        no_buffer = {"replay_buffer_class": None, "replay_buffer_kwargs": {}, "buffer_size": 1}
+        model = ALGOS[args.algo].load(model_path, env=venv, custom_objects=no_buffer)
     planner = venv.venv.envs[0]
     while not hasattr(planner, "next_action"):
         planner = planner.env

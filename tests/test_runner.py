@@ -163,6 +163,15 @@ def test_killed_trial_resumes_from_its_checkpoint_and_a_finished_one_extends(tmp
     assert done["init_from"] == str(trial.resolve()) and done["widen"] == "fetch_blocks"
     log = (widened_trial / "train.log").read_text()
     assert "InitFromCallback: started from" in log and "Loading pretrained agent" not in log
+    zero_shot = [sys.executable, "trace_episode.py", "--trial", str(trial), "--task-from", str(widened_trial)]
+    traced = subprocess.run(
+        zero_shot + ["--widen", "fetch_blocks", "--episodes", "1", "--summary"],
+        cwd=ROOT / "benchmarks",
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
+    assert traced.returncode == 0 and "sb3_plan/FetchStack2-v0: success" in traced.stdout, traced.stderr[-2000:]
 
 
 def test_trial_config_overrides_wrapper_kwargs_and_hyperparams_and_refuses_them_without_a_planner(tmp_path):
