@@ -65,6 +65,11 @@ def parse_key_values(items: list[str], option: str = "--wrapper-kwargs") -> dict
         if not sep:
             raise ValueError(f"{option} takes KEY=VALUE pairs, got {item!r}")
         kwargs[key] = yaml.safe_load(value)
+        if isinstance(kwargs[key], str):  # PyYAML reads 1e-4 (no dot) as a string; rl-zoo3 would take it for a schedule
+            try:
+                kwargs[key] = float(kwargs[key])
+            except ValueError:
+                pass
     return kwargs
 
 

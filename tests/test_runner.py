@@ -176,8 +176,10 @@ def test_killed_trial_resumes_from_its_checkpoint_and_a_finished_one_extends(tmp
 
 def test_trial_config_overrides_wrapper_kwargs_and_hyperparams_and_refuses_them_without_a_planner(tmp_path):
     sys.path.insert(0, str(ROOT / "benchmarks"))
-    from run_grid import trial_config, variant_label
+    from run_grid import parse_key_values, trial_config, variant_label
 
+    parsed = parse_key_values(["learning_rate=1e-4", "gamma=0.98", "lr=lin_0.001", "policy_kwargs=dict(a=1)"])
+    assert parsed == {"learning_rate": 1e-4, "gamma": 0.98, "lr": "lin_0.001", "policy_kwargs": "dict(a=1)"}
     config = trial_config("FetchPickAndPlace-v4", "ddpg", "planned", 0.04, tmp_path, 0, {"replan": "on_change"})
     wrappers = config["FetchPickAndPlace-v4"]["env_wrapper"]
     assert wrappers[0]["sb3_plan.wrappers.ObservationNoiseWrapper"]["kappa"] == 0.04
