@@ -27,13 +27,9 @@ from stable_baselines3.common.callbacks import BaseCallback
 from stable_baselines3.common.save_util import load_from_zip_file
 from torch import nn
 
+from sb3_plan.envs.fetch_layout import block_index, n_blocks_of
+
 InputMap = dict[str, np.ndarray]  # per observation key: for each target dimension, the source dimension
-# A Fetch block task's observation, group by group: (values, whether the group repeats per block):
-# gripper, positions, relative positions, fingers, rotations, velocities, angular velocities,
-# gripper velocity, finger velocities
-FETCH_OBSERVATION_GROUPS = (
-    (3, False), (3, True), (3, True), (2, False), (3, True), (3, True), (3, True), (3, False), (2, False)
-)  # fmt: skip
 
 
 def identity_map(source: spaces.Dict, target: spaces.Dict) -> InputMap:
@@ -47,26 +43,12 @@ def identity_map(source: spaces.Dict, target: spaces.Dict) -> InputMap:
 
 
 def fetch_blocks_map(source: spaces.Dict, target: spaces.Dict) -> InputMap:
-    """Fetch block tasks of n -> m >= n blocks (FetchPickAndPlace, FetchStack1-3): block i < n
-    stands for itself, every further block for the source's last block.
-
-    The layouts are sb3_plan.envs.fetch_stack's: observation 10 + 15n values (gripper 3, per block
-    position 3 and relative position 3, fingers 2, per block rotation 3, velocity 3 and angular
-    velocity 3, gripper velocity 3, finger velocities 2), goals 3 + 3n (gripper, then each block).
-    """
-    n_from, n_to = _fetch_blocks(source, "source"), _fetch_blocks(target, "target")
+    """Fetch block tasks of n -> m >= n blocks (FetchPickAndPlace, FetchStack1-3, layouts in
+    sb3_plan.envs.fetch_layout): block i < n stands for itself, every further one for the source's last."""
+    n_from, n_to = n_blocks_of(source, "the source's"), n_blocks_of(target, "this env's")
     if n_to < n_from:
         raise ValueError(f"the source has {n_from} blocks and this env {n_to}: a map can only add blocks")
-    blocks = [min(i, n_from - 1) for i in range(n_to)]
-    observation, at = [], 0  # walk the source's layout, group by group
-    for width, per_block in FETCH_OBSERVATION_GROUPS:
-        if per_block:
-            observation += [at + width * b + k for b in blocks for k in range(width)]
-        else:
-            observation += list(range(at, at + width))
-        at += width * (n_from if per_block else 1)
-    goal = [0, 1, 2] + [3 + 3 * b + k for b in blocks for k in range(3)]
-    return {"observation": np.array(observation), "achieved_goal": np.array(goal), "desired_goal": np.array(goal)}
+    return block_index(n_from, [min(i, n_from - 1) for i in range(n_to)])
 
 
 LAYOUTS: dict[str, Callable[[spaces.Dict, spaces.Dict], InputMap]] = {
@@ -77,18 +59,6 @@ LAYOUTS: dict[str, Callable[[spaces.Dict, spaces.Dict], InputMap]] = {
 
 def _shapes(space: spaces.Dict) -> dict[str, tuple[int, ...]]:
     return {key: sub.shape for key, sub in space.spaces.items()}
-
-
-def _fetch_blocks(space: spaces.Dict, which: str) -> int:
-    shapes = _shapes(space)
-    obs, goal = shapes.get("observation", (0,))[0], shapes.get("desired_goal", (0,))[0]
-    n = (obs - 10) // 15
-    if n < 1 or obs != 10 + 15 * n or shapes.get("achieved_goal") != (3 + 3 * n,) or goal != 3 + 3 * n:
-        raise ValueError(
-            f"the {which}'s observation space {shapes} is not a Fetch block task's "
-            "(observation 10 + 15n values, goals 3 + 3n, n >= 1 blocks)"
-        )
-    return n
 
 
 def flat_input_map(input_map: InputMap, source: spaces.Dict, target: spaces.Dict) -> np.ndarray:

@@ -46,3 +46,32 @@ def point_domain(reachable: bool = True) -> PlanningDomain:
     strips = StripsDomain("point", actions, atoms=["(at_goal)"])
     slots = [Slot("point", ("achieved_goal", 0), ("desired_goal", 0), 0.05)]
     return PlanningDomain.from_strips(strips, slots, [Predicate("(at_goal)", "point", lambda s, g: g["point"])])
+
+
+class FetchShapedEnv(gym.Env):
+    """Random observations with the spaces of a Fetch task of ``n_blocks`` blocks."""
+
+    def __init__(self, n_blocks: int):
+        def box(n):
+            return spaces.Box(-np.inf, np.inf, (n,), np.float64)
+
+        self.observation_space = spaces.Dict(
+            {
+                "achieved_goal": box(3 + 3 * n_blocks),
+                "desired_goal": box(3 + 3 * n_blocks),
+                "observation": box(10 + 15 * n_blocks),
+            }
+        )
+        self.action_space = spaces.Box(-1.0, 1.0, (4,), np.float32)
+
+    def reset(self, *, seed=None, options=None):
+        super().reset(seed=seed)
+        return self._obs(), {}
+
+    def step(self, action):
+        return self._obs(), -1.0, False, False, {}
+
+    def _obs(self):
+        return {
+            key: self.np_random.normal(2.0, 3.0, space.shape) for key, space in self.observation_space.spaces.items()
+        }

@@ -1,6 +1,5 @@
 """Starting an agent from one of a smaller task: the widened network computes the source's function."""
 
-import gymnasium as gym
 import numpy as np
 import pytest
 import torch as th
@@ -10,34 +9,7 @@ from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
 
 from sb3_plan.transfer import InitFromCallback, fetch_blocks_map, flat_input_map, identity_map
 
-
-class FetchShapedEnv(gym.Env):
-    """Random observations with the spaces of a Fetch task of ``n_blocks`` blocks."""
-
-    def __init__(self, n_blocks: int):
-        def box(n):
-            return spaces.Box(-np.inf, np.inf, (n,), np.float64)
-
-        self.observation_space = spaces.Dict(
-            {
-                "achieved_goal": box(3 + 3 * n_blocks),
-                "desired_goal": box(3 + 3 * n_blocks),
-                "observation": box(10 + 15 * n_blocks),
-            }
-        )
-        self.action_space = spaces.Box(-1.0, 1.0, (4,), np.float32)
-
-    def reset(self, *, seed=None, options=None):
-        super().reset(seed=seed)
-        return self._obs(), {}
-
-    def step(self, action):
-        return self._obs(), -1.0, False, False, {}
-
-    def _obs(self):
-        return {
-            key: self.np_random.normal(2.0, 3.0, space.shape) for key, space in self.observation_space.spaces.items()
-        }
+from stub_envs import FetchShapedEnv
 
 
 def spaces_of(n_blocks):
