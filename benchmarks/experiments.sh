@@ -99,3 +99,32 @@ $G --num-cpus 2 --tasks sb3_plan/PointFourRooms-v0 --variants planned plain --se
 # The pick-and-place agents on FetchStack1 before any fine-tuning (docs/results/traces/FetchPickAndPlace-v4_planned+clipq_on_FetchStack1-v0.txt):
 # for s in 0 1 2; do $PY benchmarks/trace_episode.py --trial runs/grid/FetchPickAndPlace-v4/ddpg-planned+clipq/kappa0/seed$s \
 #   --task-from runs/grid/sb3_plan_FetchStack1-v0/ddpg-planned+clipq/kappa0/seed0 --episodes 50 --summary; done
+
+# Session 5. PointFourRooms with 50 gradient steps per 700-step episode (the configs: 210), planned,
+# seeds 0 and 1 (the rest of this grid was stopped: two seeds answered it):
+$G --num-cpus 2 --tasks sb3_plan/PointFourRooms-v0 --variants planned --seeds 0 1 --steps 300000 --eval-freq 10000 --eval-episodes 10 \
+  --hyperparams policy=sb3_plan.policies.TargetBoundedMultiInputPolicy "policy_kwargs=dict(net_arch=[48, 48, 48], target_q_bounds=(-700, 0))" gradient_steps=50 --tag clipq+gs50
+# FetchStack2 started from each seed's FetchStack1 agent (the +from_pnp reach_requires_atoms trials above,
+# 60k), widened onto two blocks (--widen fetch_blocks, sb3_plan.transfer), 60k steps of fine-tuning.
+# With the task's own discount (gamma 0.99), then with the source's (0.98, clamp [-50, 0]) at three
+# learning rates (1e-3 and 3e-4 on seed 0 only; 3e-4 stopped at 35k):
+FROM_STACK1=(--tasks sb3_plan/FetchStack2-v0 --eval-freq 5000 --eval-episodes 10 --wrapper-kwargs reach_requires_atoms=true --widen fetch_blocks
+  --init-from 'runs/grid/sb3_plan_FetchStack1-v0/ddpg-planned+reach_requires_atoms=True+clipq+from_pnp/kappa0/seed{seed}')
+G98="policy_kwargs=dict(net_arch=[480, 480, 480], target_q_bounds=(-50, 0))"
+$G --num-cpus 1 --seeds 0 --steps 60000 "${FROM_STACK1[@]}" --tag clipq+from_stack1
+$G --num-cpus 1 --seeds 0 --steps 60000 "${FROM_STACK1[@]}" --hyperparams gamma=0.98 "$G98" --tag clipq+g98+from_stack1
+$G --num-cpus 1 --seeds 0 --steps 60000 "${FROM_STACK1[@]}" --hyperparams gamma=0.98 learning_rate=3e-4 "$G98" --tag clipq+g98+lr3e-4+from_stack1
+LR4=("${FROM_STACK1[@]}" --hyperparams gamma=0.98 learning_rate=1e-4 "$G98" --tag clipq+g98+lr1e-4+from_stack1)
+$G --num-cpus 2 --seeds 0 1 2 --steps 60000 "${LR4[@]}"
+# The same with the block the goal is about first in the policy's input (sb3_plan.focus.BlockFocusExtractor),
+# seeds 0-2 at kappa 0, then seed 0 at kappa 0.04, 0.06 and 0.01:
+FOCUS_KWARGS="policy_kwargs=dict(net_arch=[480, 480, 480], target_q_bounds=(-50, 0), features_extractor_class=__import__('sb3_plan.focus', fromlist=['x']).BlockFocusExtractor)"
+FOCUS=("${FROM_STACK1[@]}" --hyperparams gamma=0.98 learning_rate=1e-4 "$FOCUS_KWARGS" --tag clipq+g98+lr1e-4+focus+from_stack1)
+$G --num-cpus 2 --seeds 0 1 2 --steps 60000 "${FOCUS[@]}"
+$G --num-cpus 2 --kappas 0.04 0.06 0.01 --seeds 0 --steps 60000 "${FOCUS[@]}"
+# The FetchStack1 agents on FetchStack2 before fine-tuning (widened as above):
+# for s in 0 1 2; do $PY benchmarks/trace_episode.py --trial "runs/grid/sb3_plan_FetchStack1-v0/ddpg-planned+reach_requires_atoms=True+clipq+from_pnp/kappa0/seed$s" \
+#   --task-from "runs/grid/sb3_plan_FetchStack2-v0/ddpg-planned+reach_requires_atoms=True+clipq+g98+lr1e-4+from_stack1/kappa0/seed$s" --widen fetch_blocks --episodes 50 --summary; done
+# and with the focus extractor (the task trial names the policy):
+# for s in 0 1 2; do $PY benchmarks/trace_episode.py --trial "runs/grid/sb3_plan_FetchStack1-v0/ddpg-planned+reach_requires_atoms=True+clipq+from_pnp/kappa0/seed$s" \
+#   --task-from "runs/grid/sb3_plan_FetchStack2-v0/ddpg-planned+reach_requires_atoms=True+clipq+g98+lr1e-4+focus+from_stack1/kappa0/seed$s" --widen fetch_blocks --episodes 50 --summary; done
