@@ -117,11 +117,12 @@ $G --num-cpus 1 --seeds 0 --steps 60000 "${FROM_STACK1[@]}" --hyperparams gamma=
 LR4=("${FROM_STACK1[@]}" --hyperparams gamma=0.98 learning_rate=1e-4 "$G98" --tag clipq+g98+lr1e-4+from_stack1)
 $G --num-cpus 2 --seeds 0 1 2 --steps 60000 "${LR4[@]}"
 # The same with the block the goal is about first in the policy's input (sb3_plan.focus.BlockFocusExtractor),
-# seeds 0-2 at kappa 0, then seed 0 at kappa 0.04, 0.06 and 0.01:
+# seeds 0-2 at kappa 0, then seed 0 at kappa 0.04 and 0.06 and seed 1 at 0.04 (0.01 not run):
 FOCUS_KWARGS="policy_kwargs=dict(net_arch=[480, 480, 480], target_q_bounds=(-50, 0), features_extractor_class=__import__('sb3_plan.focus', fromlist=['x']).BlockFocusExtractor)"
 FOCUS=("${FROM_STACK1[@]}" --hyperparams gamma=0.98 learning_rate=1e-4 "$FOCUS_KWARGS" --tag clipq+g98+lr1e-4+focus+from_stack1)
 $G --num-cpus 2 --seeds 0 1 2 --steps 60000 "${FOCUS[@]}"
-$G --num-cpus 2 --kappas 0.04 0.06 0.01 --seeds 0 --steps 60000 "${FOCUS[@]}"
+$G --num-cpus 2 --kappas 0.04 0.06 --seeds 0 --steps 60000 "${FOCUS[@]}"
+$G --num-cpus 2 --kappas 0.04 --seeds 1 --steps 60000 "${FOCUS[@]}"
 # The FetchStack1 agents on FetchStack2 before fine-tuning (widened as above):
 # for s in 0 1 2; do $PY benchmarks/trace_episode.py --trial "runs/grid/sb3_plan_FetchStack1-v0/ddpg-planned+reach_requires_atoms=True+clipq+from_pnp/kappa0/seed$s" \
 #   --task-from "runs/grid/sb3_plan_FetchStack2-v0/ddpg-planned+reach_requires_atoms=True+clipq+g98+lr1e-4+from_stack1/kappa0/seed$s" --widen fetch_blocks --episodes 50 --summary; done
