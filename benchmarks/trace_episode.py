@@ -7,7 +7,7 @@ Builds the env from the trial's config.yml (its env_wrapper list, as rl-zoo3 doe
 checkpoint of run_grid.py (model and VecNormalize statistics; ``--checkpoint final`` takes the
 trial's final save). Each step prints ``t:next_action|reward`` and ``*`` where the subgoal switched.
 ``--task-from OTHER_TRIAL`` runs the agent on that trial's task instead (same observation and goal
-layout: FetchPickAndPlace-v4 and FetchStack1-v0; with ``--widen fetch_blocks`` one of more blocks,
+layout: FetchPickAndPlace-v4 and FetchStack1-v0; with ``--widen fetch_blocks`` a task of more blocks,
 the agent widened as ``run_grid.py --widen`` starts it, before any fine-tuning); ``--summary``
 prints only the success rate and the plan progress over the episodes.
 """

@@ -1,7 +1,7 @@
 """Start an agent from one trained on a smaller task of the same kind (one block -> two blocks).
 
 SB3 loads a saved model only into an env of the same observation space, so a FetchStack1 agent
-cannot start a FetchStack2 run as it is. :func:`widen_state_dict` copies the source's MLPs into the
+cannot start a FetchStack2 run as it is. :func:`widen_policy` copies the source's MLPs into the
 target's wider ones so that the target computes exactly the source's function of the inputs
 they share: every target input stands for a source input (``input_map``); the first target
 input of each source input carries its weights, the others (the extra block's values) start at
@@ -98,7 +98,7 @@ def widen_linear_stack(
         w_target[:rows] = th.where(th.as_tensor(first), w_source[:, columns], th.zeros(()))
         target[b_key][:rows] = source[b_key]
         columns = np.arange(w_target.shape[0])
-        columns[rows:] = 0  # new units: their outgoing weights start at 0 (not the first of index 0)
+        columns[rows:] = 0  # any index: ``first`` is False for the new units, so their outgoing weights start at 0
         first = np.zeros(len(columns), dtype=bool)
         first[:rows] = True
 
