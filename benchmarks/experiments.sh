@@ -129,3 +129,9 @@ $G --num-cpus 2 --kappas 0.04 --seeds 1 --steps 60000 "${FOCUS[@]}"
 # and with the focus extractor (the task trial names the policy):
 # for s in 0 1 2; do $PY benchmarks/trace_episode.py --trial "runs/grid/sb3_plan_FetchStack1-v0/ddpg-planned+reach_requires_atoms=True+clipq+from_pnp/kappa0/seed$s" \
 #   --task-from "runs/grid/sb3_plan_FetchStack2-v0/ddpg-planned+reach_requires_atoms=True+clipq+g98+lr1e-4+focus+from_stack1/kappa0/seed$s" --widen fetch_blocks --episodes 50 --summary; done
+# FetchStack2 from scratch, 60k, the configs' defaults (clamp, reach_requires_atoms), without and with the
+# focus extractor, seed 0: the same-budget baselines for the +from_stack1 rows.
+$G --num-cpus 1 --tasks sb3_plan/FetchStack2-v0 --seeds 0 --steps 60000 --eval-freq 5000 --eval-episodes 10 --wrapper-kwargs reach_requires_atoms=true --tag clipq &
+$G --num-cpus 1 --tasks sb3_plan/FetchStack2-v0 --seeds 0 --steps 60000 --eval-freq 5000 --eval-episodes 10 --wrapper-kwargs reach_requires_atoms=true \
+  --hyperparams "policy_kwargs=dict(net_arch=[480, 480, 480], target_q_bounds=(-100, 0), features_extractor_class=__import__('sb3_plan.focus', fromlist=['x']).BlockFocusExtractor)" --tag clipq+focus &
+wait
