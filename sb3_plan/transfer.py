@@ -118,11 +118,9 @@ def widen_policy(policy: nn.Module, source_params: Mapping[str, th.Tensor], colu
         critic_columns = np.concatenate([columns, n_inputs + np.arange(n_actions)])
         for i, q_net in enumerate(policy.critic.q_networks):
             widen_linear_stack(state, source_params, f"critic.qf{i}", _linear_names(q_net), critic_columns)
-    for key in list(state):
-        for online, copy in (("actor.", "actor_target."), ("critic.", "critic_target.")):
-            if key.startswith(online) and copy + key[len(online) :] in state:
-                state[copy + key[len(online) :]] = state[key]
     policy.load_state_dict(state)
+    policy.actor_target.load_state_dict(policy.actor.state_dict())
+    policy.critic_target.load_state_dict(policy.critic.state_dict())
 
 
 class InitFromCallback(BaseCallback):

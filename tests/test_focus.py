@@ -15,11 +15,7 @@ from stub_envs import FetchShapedEnv
 
 
 def fetch_space(n_blocks):
-    def box(n):
-        return spaces.Box(-np.inf, np.inf, (n,), np.float32)
-
-    goal = box(3 + 3 * n_blocks)
-    return spaces.Dict({"achieved_goal": goal, "desired_goal": goal, "observation": box(10 + 15 * n_blocks)})
+    return FetchShapedEnv(n_blocks).observation_space
 
 
 def random_obs(space, batch, seed=0):
