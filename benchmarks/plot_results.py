@@ -5,8 +5,8 @@
     python benchmarks/plot_results.py --tasks FetchPickAndPlace-v4 --variants planned+clipq plain+clipq --suffix clipq
 
 Per task: evaluation success over env steps, median and 25-75 % band over seeds, one line per
-(variant, kappa, budget); and, where SubgoalMetricsCallback logged them, the subgoals reached per
-training episode (for FetchStack3 the paper's Fig. 4).
+(variant, kappa, budget); and, where SubgoalMetricsCallback logged them, the subgoals reached and
+the plan steps done per training episode, likewise (for FetchStack3 the paper's Fig. 4).
 Also writes docs/results/summary.json, the numbers behind docs/results.md's table.
 """
 
@@ -35,6 +35,8 @@ FULL_SOLUTION = {
     "FetchPickAndPlace-v4": 2,
 }
 """Planned subgoals of a full solution (the scripted controllers' count; four rooms varies by rooms)."""
+FINAL_EPISODES = 50
+"""The training episodes whose mean plan progress is a trial's final plan progress."""
 
 
 def collect(runs: Path, logs: Path = LOGS, unfinished: bool = False) -> None:
@@ -106,12 +108,22 @@ def label(trial: dict) -> str:
     return f"{trial['variant']}, kappa={trial['kappa']:g}, {trial['steps'] // 1000}k steps"
 
 
-def band(curves: list[tuple[list, list]]):
-    """Median and quartiles of curves sampled at (possibly) different steps, on the shortest grid."""
-    n = min(len(s) for s, _ in curves)
-    steps = np.asarray(curves[0][0][:n])
-    values = np.array([v[:n] for _, v in curves])
-    return steps, np.median(values, 0), np.percentile(values, 25, 0), np.percentile(values, 75, 0)
+def band(curves: list[tuple[list, list]], points: int = 200):
+    """Median and quartiles of curves sampled at different env steps from seed to seed (episodes
+    end where they end; a resumed or shorter run has fewer evaluations): each is interpolated onto
+    one grid over the steps that all of them cover."""
+    start = max(s[0] for s, _ in curves)
+    stop = min(s[-1] for s, _ in curves)
+    grid = np.linspace(start, stop, points) if stop > start else np.asarray([stop])
+    values = np.array([np.interp(grid, s, v) for s, v in curves])
+    return grid, np.median(values, 0), np.percentile(values, 25, 0), np.percentile(values, 75, 0)
+
+
+def _draw_bands(ax, groups: dict[str, list]) -> None:
+    for name, curves in sorted(groups.items()):
+        steps, med, lo, hi = band(curves)
+        ax.plot(steps, med, label=f"{name} ({len(curves)} seed{'s' if len(curves) > 1 else ''})")
+        ax.fill_between(steps, lo, hi, alpha=0.2)
 
 
 def plot_success(task: str, trials: list[dict], out: Path, suffix: str = "") -> Path:
@@ -120,10 +132,7 @@ def plot_success(task: str, trials: list[dict], out: Path, suffix: str = "") -> 
         if t.get("eval_success"):
             groups[label(t)].append((t["eval_steps"], t["eval_success"]))
     fig, ax = plt.subplots(figsize=(9, 3.6))
-    for name, curves in sorted(groups.items()):
-        steps, med, lo, hi = band(curves)
-        ax.plot(steps, med, label=f"{name} ({len(curves)} seed{'s' if len(curves) > 1 else ''})")
-        ax.fill_between(steps, lo, hi, alpha=0.2)
+    _draw_bands(ax, groups)
     ax.set(title=task, xlabel="env steps", ylabel="evaluation success", ylim=(-0.02, 1.02))
     return _save(fig, ax, out / f"success_{task.replace('/', '_')}{suffix}.png")
 
@@ -132,20 +141,23 @@ def plot_subgoals(
     task: str, trials: list[dict], out: Path, minimum: int | None, key: str = "train_subgoals", suffix: str = ""
 ):
     """Per training episode, mean of 20: subgoals reached (``train_subgoals``, loops counted again)
-    or plan steps done (``train_progress``, the paper's Fig. 4 measure; logged since plan_progress)."""
-    curves = [t for t in trials if t.get(key)]
-    if not curves:
-        return None
+    or plan steps done (``train_progress``, the paper's Fig. 4 measure; logged since plan_progress);
+    median and 25-75 % band over seeds, one line per (variant, kappa, budget)."""
     measure = {
         "train_subgoals": ("subgoals", "subgoals reached", "train_steps"),
         "train_progress": ("progress", "plan steps done", "progress_steps"),
     }
     name, ylabel, steps = measure[key]
+    window = 20
+    groups = defaultdict(list)
+    for t in trials:
+        if len(t.get(key, [])) >= window:
+            values = np.convolve(t[key], np.ones(window) / window, mode="valid")
+            groups[label(t)].append((t[steps][window - 1 :], values))
+    if not groups:
+        return None
     fig, ax = plt.subplots(figsize=(9, 3.6))
-    for t in curves:
-        window = 20
-        values = np.convolve(t[key], np.ones(window) / window, mode="valid")
-        ax.plot(t[steps][window - 1 :], values, label=f"{label(t)}, seed {t['seed']}")
+    _draw_bands(ax, groups)
     if minimum:
         ax.axhline(minimum, color="k", ls="--", lw=0.8, label=f"steps of a full solution ({minimum})")
     ax.set(
@@ -180,6 +192,7 @@ def summarise(trials: list[dict]) -> list[dict]:
         evaluated = [t for t in ts if t.get("eval_success")]
         finals = [t["eval_success"][-1] for t in evaluated]
         best = [max(t["eval_success"]) for t in evaluated]
+        progress = [np.mean(t["train_progress"][-FINAL_EPISODES:]) for t in ts if t.get("train_progress")]
         rows.append(
             {
                 "task": task,
@@ -196,6 +209,7 @@ def summarise(trials: list[dict]) -> list[dict]:
                 if finals
                 else None,
                 "best_eval_success_median": float(np.median(best)) if best else None,
+                "final_progress_median": float(np.median(progress)) if progress else None,
                 "steps_to_90_per_seed": [first_reaching(t, 0.9) for t in evaluated],
             }
         )
@@ -240,8 +254,8 @@ def markdown_table(summary: list[dict]) -> str:
 
     lines = [
         "| task | variant | kappa | seeds | env steps | wall per seed | final eval success (median, IQR) | best eval "
-        "| first >= 90 % (by seed) |",
-        "| --- | --- | --- | --- | --- | --- | --- | --- | --- |",
+        "| first >= 90 % (by seed) | final plan steps done (median) |",
+        "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |",
     ]
     for r in summary:
         steps = f"{r['env_steps'] // 1000}k" + (" *stopped*" if r["stopped_early"] else "")
@@ -251,9 +265,10 @@ def markdown_table(summary: list[dict]) -> str:
         task = r["task"].split("/")[-1]
         reached = ", ".join("-" if x is None else f"{x // 1000}k" for x in r["steps_to_90_per_seed"]) or "-"
         seeds = ", ".join(map(str, r["seed_ids"]))
+        progress = "-" if r.get("final_progress_median") is None else f"{r['final_progress_median']:.2f}"
         lines.append(
             f"| {task} | {r['variant']} | {r['kappa']:g} | {seeds} | {steps} | {wall} | {final} | "
-            f"{pct(r['best_eval_success_median'])} | {reached} |"
+            f"{pct(r['best_eval_success_median'])} | {reached} | {progress} |"
         )
     return "\n".join(lines)
 

@@ -190,3 +190,23 @@ def test_trial_config_overrides_wrapper_kwargs_and_hyperparams_and_refuses_them_
     assert config["FetchPickAndPlace-v4"]["batch_size"] == 64
     with pytest.raises(ValueError, match="no PlannerSubgoalWrapper"):
         trial_config("FetchPickAndPlace-v4", "ddpg", "plain", 0.0, tmp_path, 0, {"replan": "on_change"})
+
+
+def test_bands_span_seeds_whose_episodes_end_at_different_steps_and_the_table_reports_plan_progress():
+    sys.path.insert(0, str(ROOT / "benchmarks"))
+    from plot_results import FINAL_EPISODES, band, markdown_table, summarise
+
+    # seed 0 logs step / 10 at steps 0, 10, 20; seed 1 logs 1 + step / 10 at steps 5, 15, 25
+    grid, median, low, high = band([([0, 10, 20], [0.0, 1.0, 2.0]), ([5, 15, 25], [1.5, 2.5, 3.5])], points=3)
+    assert grid.tolist() == [5.0, 12.5, 20.0]  # only the steps both cover
+    assert median == pytest.approx([1.0, 1.75, 2.5])  # halfway between the two: 0.5 + step / 10
+    assert (low < median).all() and (median < high).all()
+
+    def trial(seed, progress):
+        meta = {"task": "t", "algo": "ddpg", "variant": "planned", "kappa": 0.0, "steps": 100, "seed": seed}
+        return meta | {"wall_s": 60.0, "eval_steps": [100], "eval_success": [0.0], "train_progress": progress}
+
+    early = [5.0] * 10  # outside the final window: must not count
+    rows = summarise([trial(0, early + [1.0] * FINAL_EPISODES), trial(1, early + [2.0] * FINAL_EPISODES)])
+    assert rows[0]["final_progress_median"] == 1.5
+    assert markdown_table(rows).splitlines()[-1].endswith("| -, - | 1.50 |")
