@@ -15,7 +15,8 @@ done.json. A killed trial resumes from its latest checkpoint, a finished one ask
 statistics, an empty replay buffer): ``--init-from 'runs/grid/FetchPickAndPlace-v4/ddpg-planned/kappa0/seed{seed}'``
 fine-tunes each seed's pick-and-place agent on the task; its steps are not counted in the trial's.
 With --widen fetch_blocks the source may have fewer blocks (FetchStack1 -> FetchStack2): its networks
-are widened onto the task's inputs (sb3_plan.transfer.InitFromCallback, written into config.yml).
+are widened onto the task's inputs (sb3_plan.transfer.InitFromCallback, written into config.yml);
+--critic-warmup STEPS trains the critic alone for a fine-tuned trial's first STEPS steps.
 The source and its step go to init_from.json and done.json; a resume continues from the trial's own
 checkpoint, with or without the flag.
 A resumed segment draws fresh random streams (seed + k) and explores randomly for its first
@@ -151,6 +152,7 @@ def run_trial(
     tag: str,
     init_from: str = "",
     widen: str = "",
+    critic_warmup: int = 0,
 ) -> dict:
     """Run (or resume, or extend to ``steps``) one trial; its result, as done.json holds it."""
     label = variant_label(variant, wrapper_kwargs, tag)
@@ -184,7 +186,11 @@ def run_trial(
     done.unlink(missing_ok=True)
     segment.mkdir(parents=True, exist_ok=True)
     if source:
-        origin = {"init_from": str(source_trial), "init_from_step": source.step, **({"widen": widen} if widen else {})}
+        origin = {"init_from": str(source_trial), "init_from_step": source.step}
+        if widen:
+            origin["widen"] = widen
+        if critic_warmup:
+            origin["critic_warmup"] = critic_warmup
         record.write_text(json.dumps(origin))
     if record.exists():
         result.update(json.loads(record.read_text()))
@@ -194,6 +200,9 @@ def run_trial(
         if source.vecnormalize is not None:
             init["vecnormalize_path"] = str(source.vecnormalize.resolve())
         entry[task].setdefault("callback", []).append({"sb3_plan.transfer.InitFromCallback": init})
+    if source and critic_warmup:  # after the init; a resumed segment counts steps from 0 again, so not there
+        warmup = {"sb3_plan.transfer.CriticWarmupCallback": {"steps": critic_warmup}}
+        entry[task].setdefault("callback", []).append(warmup)
     config = segment / "config.yml"
     config.write_text(yaml.safe_dump(entry))
     command = [
@@ -284,6 +293,14 @@ def main() -> None:
         help="with --init-from, a source of another observation space (fewer blocks): its networks are widened "
         f"onto this task's inputs by sb3_plan.transfer's LAYOUT ({', '.join(LAYOUTS)})",
     )
+    parser.add_argument(
+        "--critic-warmup",
+        type=int,
+        default=0,
+        metavar="STEPS",
+        help="with --init-from, train the critic alone for the first STEPS env steps "
+        "(sb3_plan.transfer.CriticWarmupCallback)",
+    )
     args = parser.parse_args()
     try:
         wrapper_kwargs = parse_key_values(args.wrapper_kwargs)
@@ -292,6 +309,8 @@ def main() -> None:
         parser.error(str(error))
     if args.widen and not args.init_from:
         parser.error("--widen needs --init-from: it names how the source's inputs map onto this task's")
+    if args.critic_warmup and not args.init_from:
+        parser.error("--critic-warmup needs --init-from: from scratch the actor has nothing to keep")
     for given, option in ((hyperparams, "--hyperparams"), (args.init_from, "--init-from")):
         if given and not args.tag:
             parser.error(f"{option} needs --tag: the variant's folder is named by it, so its runs stay apart")
@@ -314,7 +333,7 @@ def main() -> None:
         remote.remote(
             *(t, args.algo, v, k, s, args.steps, str(Path(args.out).resolve())),
             *(args.eval_freq, args.eval_episodes, checkpoint_freq, wrapper_kwargs, hyperparams, args.tag),
-            *(args.init_from, args.widen),
+            *(args.init_from, args.widen, args.critic_warmup),
         ): (t, v, k, s)
         for t, v, k, s in grid
     }

@@ -163,3 +163,44 @@ class InitFromCallback(BaseCallback):
 
     def _on_step(self) -> bool:
         return True
+
+
+class CriticWarmupCallback(BaseCallback):
+    """Train the critics alone for a run's first ``steps`` env steps: the actor's weights take no
+    gradient until then (its target, averaged towards an actor that does not move, stays put).
+
+    After :class:`InitFromCallback` the critic sees the new inputs only through weights that start
+    at 0, so its gradients at first judge the new task as the source's; the actor, fine-tuned on
+    them, can unlearn what it brought. With rl-zoo3, list it after InitFromCallback;
+    ``benchmarks/run_grid.py --critic-warmup STEPS`` does. Counted in the run's env steps, so a run
+    resumed past ``steps`` trains both at once.
+    """
+
+    def __init__(self, steps: int, verbose: int = 1) -> None:
+        super().__init__(verbose)
+        if steps < 0:
+            raise ValueError(f"CriticWarmupCallback: steps must be >= 0, got {steps}")
+        self.steps = steps
+        self.frozen = False
+
+    def _set_actor_trainable(self, trainable: bool) -> None:
+        actor = getattr(self.model, "actor", None)
+        if actor is None:
+            raise TypeError(
+                f"CriticWarmupCallback needs an actor-critic with an actor; {type(self.model).__name__} has none"
+            )
+        actor.requires_grad_(trainable)
+        self.frozen = not trainable
+
+    def _on_training_start(self) -> None:
+        if self.model.num_timesteps < self.steps:
+            self._set_actor_trainable(False)
+            if self.verbose:
+                print(f"CriticWarmupCallback: the actor takes no gradient until step {self.steps}")
+
+    def _on_step(self) -> bool:
+        if self.frozen and self.num_timesteps >= self.steps:
+            self._set_actor_trainable(True)
+            if self.verbose:
+                print(f"CriticWarmupCallback: the actor trains from step {self.num_timesteps}")
+        return True

@@ -7,7 +7,7 @@ from gymnasium import spaces
 from stable_baselines3 import DDPG
 from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
 
-from sb3_plan.transfer import InitFromCallback, fetch_blocks_map, flat_input_map, identity_map
+from sb3_plan.transfer import CriticWarmupCallback, InitFromCallback, fetch_blocks_map, flat_input_map, identity_map
 
 from stub_envs import FetchShapedEnv
 
@@ -113,3 +113,20 @@ def test_a_narrower_target_is_refused(tmp_path):
     callback.init_callback(target)
     with pytest.raises(ValueError, match="at least as wide"):
         callback.on_training_start({}, {})
+
+
+def test_critic_warmup_trains_the_critic_alone_until_its_step():
+    model = DDPG(
+        "MultiInputPolicy", FetchShapedEnv(1), policy_kwargs={"net_arch": [8]}, learning_starts=5, seed=0,
+        train_freq=1, gradient_steps=1,
+    )  # fmt: skip
+    actor, critic = model.policy.actor.mu[0].weight, model.policy.critic.qf0[0].weight
+    actor_start, critic_start = actor.clone(), critic.clone()
+    warmup = CriticWarmupCallback(30, verbose=0)
+    model.learn(20, callback=warmup)
+    assert th.equal(actor, actor_start) and not th.equal(critic, critic_start)
+    model.learn(20, callback=warmup, reset_num_timesteps=False)  # resumed before its step: still warming
+    assert not warmup.frozen and actor.requires_grad
+    assert not th.equal(actor, actor_start)  # trained after step 30
+    with pytest.raises(ValueError, match="steps must be >= 0"):
+        CriticWarmupCallback(-1)
