@@ -25,19 +25,23 @@ from rl_zoo3 import ALGOS
 from rl_zoo3.utils import get_wrapper_class
 from run_grid import override_planner_kwargs, parse_key_values
 from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
-from trial_logs import segments
+from trial_logs import saves
 
 import sb3_plan  # noqa: F401  (registers the sb3_plan/ envs)
 from sb3_plan.transfer import LAYOUTS, InitFromCallback
 
 
 def checkpoint_files(trial: Path, which: str) -> tuple[Path, Path]:
-    if which == "final":  # the last segment's final save: an extended trial's furthest
-        run = next((segments(trial)[-1][1] / "logs").glob("*/*_[0-9]*"))
-        env_name = run.name.rsplit("_", 1)[0]
-        return run / f"{env_name}.zip", run / env_name / "vecnormalize.pkl"
-    folder = trial / "checkpoints"
-    return folder / f"rl_model_{which}_steps.zip", folder / f"rl_model_vecnormalize_{which}_steps.pkl"
+    """Model and VecNormalize statistics of the trial's save at env step ``which``, or its furthest
+    (``final``)."""
+    found = [c for c in saves(trial) if c.model.exists()]
+    chosen = found[-1:] if which == "final" else [c for c in found if str(c.step) == which]
+    if not chosen:
+        steps = ", ".join(str(c.step) for c in found) or "none"
+        raise SystemExit(f"{trial} has no save at step {which}; its saves: {steps} (or --checkpoint final)")
+    if chosen[-1].vecnormalize is None:
+        raise SystemExit(f"{chosen[-1].model} has no VecNormalize statistics beside it; traces need a normalised run")
+    return chosen[-1].model, chosen[-1].vecnormalize
 
 
 def widened_model(algo: str, entry: dict, venv: VecNormalize, model_path: Path, stats_path: Path, layout: str):

@@ -128,6 +128,9 @@ def test_killed_trial_resumes_from_its_checkpoint_and_a_finished_one_extends(tmp
 
     model, stats = checkpoint_files(trial, "final")  # the furthest save, in the last segment
     assert model.is_relative_to(trial / "from1500") and model.exists() and stats.exists()
+    assert checkpoint_files(trial, "1500")[0].is_relative_to(trial / "from1000")
+    with pytest.raises(SystemExit, match="no save at step 999; its saves: 1500, 2000"):
+        checkpoint_files(trial, "999")
 
     # A new variant fine-tunes the finished trial's agent: its model and statistics, not its buffer.
     init_from = ["--init-from", str(trial.parent / "seed{seed}")]
