@@ -224,6 +224,7 @@ def main() -> None:
     parser.add_argument("--unfinished", action="store_true", help="also collect trials without done.json")
     parser.add_argument("--tasks", nargs="+", default=None, help="draw only these tasks (the table keeps all)")
     parser.add_argument("--variants", nargs="+", default=None, help="draw only these variants (the table keeps all)")
+    parser.add_argument("--kappas", nargs="+", type=float, default=None, help="draw only these noise levels")
     parser.add_argument("--suffix", default="", help="appended to the figures' names: success_<task>_SUFFIX.png")
     args = parser.parse_args()
     suffix = f"_{args.suffix}" if args.suffix else ""
@@ -233,7 +234,12 @@ def main() -> None:
     trials = load_trials(args.logs)
     by_task = defaultdict(list)
     for t in trials:
-        if (args.variants is None or t["variant"] in args.variants) and (args.tasks is None or t["task"] in args.tasks):
+        drawn = (
+            (args.variants is None or t["variant"] in args.variants)
+            and (args.tasks is None or t["task"] in args.tasks)
+            and (args.kappas is None or t["kappa"] in args.kappas)
+        )
+        if drawn:
             by_task[t["task"]].append(t)
     for task, ts in sorted(by_task.items()):
         print(plot_success(task, ts, args.out, suffix))

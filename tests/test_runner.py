@@ -71,6 +71,9 @@ def test_grid_runs_resumes_and_plots(tmp_path):
     assert plot.returncode == 0, plot.stderr[-2000:]
     assert [p.name for p in subset.glob("*.png")] == ["success_sb3_plan_FetchStack1-v0_plain.png"]
     assert {row["variant"] for row in json.loads((subset / "summary.json").read_text())} == {"planned", "plain"}
+    noisy = tmp_path / "noisy"
+    plot = subprocess.run([*plot_command, "--out", str(noisy), "--kappas", "0.04"], cwd=ROOT, capture_output=True)
+    assert plot.returncode == 0 and not list(noisy.glob("*.png"))  # every trial ran at kappa 0
 
 
 def _grid_command(out: Path, steps: int) -> list[str]:
