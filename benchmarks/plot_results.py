@@ -108,13 +108,14 @@ def label(trial: dict) -> str:
     return f"{trial['variant']}, kappa={trial['kappa']:g}, {trial['steps'] // 1000}k steps"
 
 
-def band(curves: list[tuple[list, list]], points: int = 200):
+def band(curves: list[tuple[list, list]]):
     """Median and quartiles of curves sampled at different env steps from seed to seed (episodes
     end where they end; a resumed or shorter run has fewer evaluations): each is interpolated onto
-    one grid over the steps that all of them cover."""
+    the steps any of them was sampled at, over the range all of them cover."""
     start = max(s[0] for s, _ in curves)
     stop = min(s[-1] for s, _ in curves)
-    grid = np.linspace(start, stop, points) if stop > start else np.asarray([stop])
+    grid = np.unique(np.concatenate([np.asarray(s, dtype=float) for s, _ in curves]))
+    grid = grid[(grid >= start) & (grid <= stop)]
     values = np.array([np.interp(grid, s, v) for s, v in curves])
     return grid, np.median(values, 0), np.percentile(values, 25, 0), np.percentile(values, 75, 0)
 
@@ -170,9 +171,10 @@ def plot_subgoals(
 
 def _save(fig, ax, path: Path) -> Path:
     ax.grid(alpha=0.3)
-    ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1))  # beside the curves, not on them
-    fig.tight_layout()
-    fig.savefig(path, dpi=120)
+    entries = len(ax.get_legend_handles_labels()[0])
+    fig.set_size_inches(9, 3.4 + 0.17 * entries)  # the legend goes below: variant names are long
+    ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(0, -0.17))
+    fig.savefig(path, dpi=120, bbox_inches="tight")
     plt.close(fig)
     return path
 

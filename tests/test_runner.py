@@ -206,10 +206,13 @@ def test_bands_span_seeds_whose_episodes_end_at_different_steps_and_the_table_re
     from plot_results import FINAL_EPISODES, band, markdown_table, summarise
 
     # seed 0 logs step / 10 at steps 0, 10, 20; seed 1 logs 1 + step / 10 at steps 5, 15, 25
-    grid, median, low, high = band([([0, 10, 20], [0.0, 1.0, 2.0]), ([5, 15, 25], [1.5, 2.5, 3.5])], points=3)
-    assert grid.tolist() == [5.0, 12.5, 20.0]  # only the steps both cover
-    assert median == pytest.approx([1.0, 1.75, 2.5])  # halfway between the two: 0.5 + step / 10
+    grid, median, low, high = band([([0, 10, 20], [0.0, 1.0, 2.0]), ([5, 15, 25], [1.5, 2.5, 3.5])])
+    assert grid.tolist() == [5, 10, 15, 20]  # the steps logged, within the range both cover
+    assert median == pytest.approx([1.0, 1.5, 2.0, 2.5])  # halfway between the two: 0.5 + step / 10
     assert (low < median).all() and (median < high).all()
+    # curves on one grid are not interpolated between their points: no median where no seed was
+    _, median, _, _ = band([([5, 10], [1.0, 0.0]), ([5, 10], [0.0, 0.0]), ([5, 10], [0.0, 1.0])])
+    assert median.tolist() == [0.0, 0.0]
 
     def trial(seed, progress):
         meta = {"task": "t", "algo": "ddpg", "variant": "planned", "kappa": 0.0, "steps": 100, "seed": seed}
