@@ -1,6 +1,11 @@
 """Run a scripted controller through PlannerSubgoalWrapper; print success and subgoals as JSON.
 
 python benchmarks/oracle.py --env FetchPickAndPlace-v4 --episodes 50 [--replan on_change]
+    python benchmarks/oracle.py --env sb3_plan/FetchStack2-v0 --kappa 0.04 --reach-requires-atoms
+
+With --kappa the controller and the abstraction see the noisy observations an agent would
+(ObservationNoiseWrapper inside the planner, as in zoo_configs/): an upper bound of what the
+wrapper lets an agent do at that noise level.
 """
 
 from __future__ import annotations
@@ -17,15 +22,24 @@ import numpy as np
 
 import sb3_plan  # noqa: F401  (registers the sb3_plan/ envs)
 import sb3_plan.domains
-from sb3_plan.wrappers import PlannerSubgoalWrapper
+from sb3_plan.wrappers import ObservationNoiseWrapper, PlannerSubgoalWrapper
 
 sys.path.insert(0, str(Path(__file__).parent))
 from controllers import CONTROLLERS  # noqa: E402
 
 
-def run(env_id: str, episodes: int, seed: int, replan: str = "monitor") -> dict:
+def run(
+    env_id: str,
+    episodes: int,
+    seed: int,
+    replan: str = "monitor",
+    kappa: float = 0.0,
+    reach_requires_atoms: bool = False,
+) -> dict:
     gym.register_envs(gymnasium_robotics)
-    env = PlannerSubgoalWrapper(gym.make(env_id), sb3_plan.domains.for_env(env_id), replan=replan)
+    inner = ObservationNoiseWrapper(gym.make(env_id), kappa, seed=seed)
+    domain = sb3_plan.domains.for_env(env_id)
+    env = PlannerSubgoalWrapper(inner, domain, replan=replan, reach_requires_atoms=reach_requires_atoms)
     controller = CONTROLLERS[env_id]
     successes, reached, sequences = [], [], collections.Counter()
     for episode in range(episodes):
@@ -46,6 +60,8 @@ def run(env_id: str, episodes: int, seed: int, replan: str = "monitor") -> dict:
         "episodes": episodes,
         "seed": seed,
         "replan": replan,
+        "kappa": kappa,
+        "reach_requires_atoms": reach_requires_atoms,
         "success_rate": float(np.mean(successes)),
         "mean_subgoals_reached": float(np.mean(reached)),
         "min_subgoals_reached": int(np.min(reached)),
@@ -60,8 +76,11 @@ def main() -> None:
     parser.add_argument("--episodes", type=int, default=50)
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--replan", default="monitor", choices=["monitor", "on_change"])
+    parser.add_argument("--kappa", type=float, default=0.0, help="observation noise (ObservationNoiseWrapper)")
+    parser.add_argument("--reach-requires-atoms", action="store_true", help="as the Fetch configs count a reach")
     args = parser.parse_args()
-    print(json.dumps(run(args.env, args.episodes, args.seed, args.replan), indent=2))
+    result = run(args.env, args.episodes, args.seed, args.replan, args.kappa, args.reach_requires_atoms)
+    print(json.dumps(result, indent=2))
 
 
 if __name__ == "__main__":

@@ -99,3 +99,17 @@ def test_metrics_callbacks_log_subgoal_statistics(tmp_path):
     assert 0.0 <= float(train[-1]["subgoals/plan_progress"]) <= 2.0  # the one-block plan has two steps
     evals = [r for r in rows if r.get("eval_subgoals/episodes")]
     assert evals and float(evals[-1]["eval_subgoals/episodes"]) == 2
+
+
+def test_the_scripted_controller_under_noise_is_judged_on_the_noise_free_state():
+    import sys
+    from pathlib import Path
+
+    sys.path.insert(0, str(Path(__file__).parents[1] / "benchmarks"))
+    from oracle import run
+
+    clean = run("FetchPickAndPlace-v4", episodes=4, seed=0, kappa=0.0, reach_requires_atoms=True)
+    assert clean["success_rate"] == 1.0 and clean["kappa"] == 0.0 and clean["reach_requires_atoms"]
+    # noise of half the spread from the 101st observation on (episodes 3-4): the controller misses
+    noisy = run("FetchPickAndPlace-v4", episodes=4, seed=0, kappa=0.5)
+    assert noisy["success_rate"] <= 0.5
