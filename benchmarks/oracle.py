@@ -35,11 +35,14 @@ def run(
     replan: str = "monitor",
     kappa: float = 0.0,
     reach_requires_atoms: bool = False,
+    replan_patience: int = 0,
 ) -> dict:
     gym.register_envs(gymnasium_robotics)
     inner = ObservationNoiseWrapper(gym.make(env_id), kappa, seed=seed)
     domain = sb3_plan.domains.for_env(env_id)
-    env = PlannerSubgoalWrapper(inner, domain, replan=replan, reach_requires_atoms=reach_requires_atoms)
+    env = PlannerSubgoalWrapper(
+        inner, domain, replan=replan, reach_requires_atoms=reach_requires_atoms, replan_patience=replan_patience
+    )
     controller = CONTROLLERS[env_id]
     successes, reached, sequences = [], [], collections.Counter()
     for episode in range(episodes):
@@ -62,6 +65,7 @@ def run(
         "replan": replan,
         "kappa": kappa,
         "reach_requires_atoms": reach_requires_atoms,
+        "replan_patience": replan_patience,
         "success_rate": float(np.mean(successes)),
         "mean_subgoals_reached": float(np.mean(reached)),
         "min_subgoals_reached": int(np.min(reached)),
@@ -78,8 +82,11 @@ def main() -> None:
     parser.add_argument("--replan", default="monitor", choices=["monitor", "on_change"])
     parser.add_argument("--kappa", type=float, default=0.0, help="observation noise (ObservationNoiseWrapper)")
     parser.add_argument("--reach-requires-atoms", action="store_true", help="as the Fetch configs count a reach")
+    parser.add_argument("--replan-patience", type=int, default=0, help="PlannerSubgoalWrapper's replan_patience")
     args = parser.parse_args()
-    result = run(args.env, args.episodes, args.seed, args.replan, args.kappa, args.reach_requires_atoms)
+    result = run(
+        args.env, args.episodes, args.seed, args.replan, args.kappa, args.reach_requires_atoms, args.replan_patience
+    )
     print(json.dumps(result, indent=2))
 
 

@@ -217,6 +217,29 @@ def test_plan_progress_does_not_count_an_atom_lost_and_won_back():
     assert info["subgoals_reached"] == 3 and info["plan_progress"] == 1 and info["plan_length"] == 2
 
 
+def test_replan_patience_lets_an_atom_flicker_and_replans_once_the_change_lasts():
+    def env_at_the_start(patience):
+        env = PlannerSubgoalWrapper(
+            PointGoalEnv(), _two_step_point_domain(), replan="on_change", replan_patience=patience
+        )
+        env.reset(seed=0)
+        env.unwrapped.goal = np.full(3, 0.8)
+        _visit(env, [np.full(3, 0.4)])  # a new goal: re-planned at once, from S = {}
+        assert env.next_action == "go_mid"
+        return env
+
+    impatient = env_at_the_start(0)
+    assert _visit(impatient, [np.full(3, 0.8)])["subgoal_is_final_goal"]  # (at_goal) seen once: re-planned
+    patient = env_at_the_start(2)
+    infos = [_visit(patient, [pos]) for pos in [np.full(3, 0.8), np.full(3, 0.8), np.full(3, 0.4)]]
+    assert not any(i["subgoal_switched"] for i in infos) and patient.next_action == "go_mid"  # a flicker
+    infos = [_visit(patient, [np.full(3, 0.8)]) for _ in range(3)]
+    assert [i["subgoal_switched"] for i in infos] == [False, False, True]  # lasted 3 > 2 steps
+    assert infos[-1]["subgoal_is_final_goal"]
+    with pytest.raises(ValueError, match="replan_patience must be >= 0"):
+        PlannerSubgoalWrapper(PointGoalEnv(), _two_step_point_domain(), replan_patience=-1)
+
+
 @pytest.mark.parametrize("vec_cls", [DummyVecEnv, SubprocVecEnv])
 def test_runs_under_vec_envs(vec_cls):
     vec = vec_cls([make_pick_and_place, make_pick_and_place])

@@ -72,6 +72,10 @@ class PlannerSubgoalWrapper(gym.Wrapper):
             only while every atom that holds in it holds in the achieved state too. The goal stays
             still, and a stale subgoal (``gripper_at o1`` grounded where the block was before a
             push) no longer pays 0. A function of the two vectors, so HER relabels with it.
+        replan_patience: a change of S that would re-plan (see above) does so only once it has
+            lasted more than this many steps in a row; a reached subgoal or a new env goal still
+            re-plans at once. For noisy observations, whose atoms flicker near
+            their thresholds; 0 (the default) re-plans on the first step.
     """
 
     def __init__(
@@ -86,6 +90,7 @@ class PlannerSubgoalWrapper(gym.Wrapper):
         replan: Literal["monitor", "on_change"] = "monitor",
         reground_reached: bool = False,
         reach_requires_atoms: bool = False,
+        replan_patience: int = 0,
     ):
         super().__init__(env)
         _check_goal_env(env)
@@ -107,6 +112,10 @@ class PlannerSubgoalWrapper(gym.Wrapper):
         self.replan = replan
         self.reground_reached = reground_reached
         self.reach_requires_atoms = reach_requires_atoms
+        if replan_patience < 0:
+            raise ValueError(f"replan_patience must be >= 0 steps, got {replan_patience}")
+        self.replan_patience = replan_patience
+        self._unsettled_steps = 0
         goal_box = spaces.Box(-np.inf, np.inf, shape=(self.layout.dim,), dtype=np.float64)
         self.observation_space = spaces.Dict(
             {"observation": env.observation_space["observation"], "achieved_goal": goal_box, "desired_goal": goal_box}
@@ -149,15 +158,26 @@ class PlannerSubgoalWrapper(gym.Wrapper):
 
     def _should_replan(self, state: frozenset[str], reached: bool, obs: dict) -> bool:
         if state == self._state and not self._goal_changed(obs):
+            self._unsettled_steps = 0
             # A subgoal reached while S stays put is stale: the objects it was grounded on moved
             # (a block pushed away), and the agent earns 0 by sitting on it.
             return self.reground_reached and reached and self._pursuing_plan
-        if self.replan == "on_change" or not self._pursuing_plan:
+        if self._goal_changed(obs) or (reached and self._pursuing_plan):
             return True
-        # "monitor": the first action is under way until its effects hold, its continuous subgoal is
-        # reached, or an atom it needs to keep (true at planning time and in G_sub) is lost. Atoms
-        # the action consumes (the room centre one walks away from) may vanish meanwhile.
-        return reached or self._sub_state <= state or not self._kept <= state or self._goal_changed(obs)
+        if self.replan == "monitor" and self._pursuing_plan:
+            # The first action is under way until its effects hold, its continuous subgoal is
+            # reached, or an atom it needs to keep (true at planning time and in G_sub) is lost.
+            # Atoms the action consumes (the room centre one walks away from) may vanish meanwhile.
+            triggered = self._sub_state <= state or not self._kept <= state
+        else:
+            triggered = True  # "on_change", or the subgoal is the final goal: S changed
+        if not triggered:
+            self._unsettled_steps = 0
+            return False
+        # With replan_patience, only once the change has lasted: a noisy atom that flickers for a
+        # step does not throw the action over.
+        self._unsettled_steps += 1
+        return self._unsettled_steps > self.replan_patience
 
     def _abstract(self, obs: dict, achieved: np.ndarray) -> frozenset[str]:
         self._final_goal = self.layout.final_goal(obs, achieved)
@@ -168,6 +188,7 @@ class PlannerSubgoalWrapper(gym.Wrapper):
             self._env_goal = np.asarray(obs["desired_goal"]).tobytes()
             self._goal = self.domain.abstraction.goal(self._final_goal)
         self._state = state
+        self._unsettled_steps = 0
         plan = self._plan(state, self._goal)
         self._plan_found = plan is not None
         self.plan_length = len(plan) if plan is not None else -1
