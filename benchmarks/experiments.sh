@@ -139,22 +139,30 @@ wait
 # Session 6. The FetchStack2 noise sweep of the focus variant completed to 3 seeds at every kappa
 # (finished trials are skipped), two at a time:
 $G --num-cpus 2 --kappas 0.01 0.04 0.06 --seeds 0 1 2 --steps 60000 "${FOCUS[@]}"
+# The scripted controllers on noisy observations (docs/results/oracle_noise/), without and with re-planning patience:
+# for e in FetchPickAndPlace-v4 sb3_plan/FetchStack1-v0 sb3_plan/FetchStack2-v0; do for k in 0 0.01 0.04 0.06; do for p in 0 5; do
+#   $PY benchmarks/oracle.py --env $e --episodes 50 --kappa $k --reach-requires-atoms --replan-patience $p; done; done; done
 # The target networks as the paper's code moves them: baselines HER averages them once per episode (polyak
 # 0.95 after the episode's updates); tau 0.05 in the configs does it after every gradient step, 15-210x
 # faster. tau = 1 - 0.95^(1/gradient_steps) moves them as much per episode: 0.000244 for PointFourRooms'
-# 210 gradient steps, 0.00171 for FetchStack2's 30.
-$G --num-cpus 1 --tasks sb3_plan/PointFourRooms-v0 --variants planned --seeds 0 1 2 --steps 150000 --eval-freq 10000 --eval-episodes 10 \
-  --hyperparams policy=sb3_plan.policies.TargetBoundedMultiInputPolicy "policy_kwargs=dict(net_arch=[48, 48, 48], target_q_bounds=(-700, 0))" tau=0.000244 --tag clipq+tau &
-$G --num-cpus 1 --seeds 0 1 2 --steps 60000 "${FROM_STACK1[@]}" --hyperparams gamma=0.98 learning_rate=1e-4 tau=0.00171 "$FOCUS_KWARGS" --tag clipq+g98+lr1e-4+tau+focus+from_stack1 &
-wait
+# 210 gradient steps, 0.00171 for FetchStack2's 30. PointFourRooms to 150k, then on to 300k:
+for steps in 150000 300000; do
+  $G --num-cpus 2 --tasks sb3_plan/PointFourRooms-v0 --variants planned --seeds 0 1 2 --steps $steps --eval-freq 10000 --eval-episodes 10 \
+    --hyperparams policy=sb3_plan.policies.TargetBoundedMultiInputPolicy "policy_kwargs=dict(net_arch=[48, 48, 48], target_q_bounds=(-700, 0))" tau=0.000244 --tag clipq+tau
+done
+$G --num-cpus 2 --seeds 0 1 2 --steps 60000 "${FROM_STACK1[@]}" --hyperparams gamma=0.98 learning_rate=1e-4 tau=0.00171 "$FOCUS_KWARGS" --tag clipq+g98+lr1e-4+tau+focus+from_stack1
 # Is the loss of the transferred skill a matter of budget? kappa 0 seed 0 of the focus variant, copied at 60k
 # (with its replay buffer) into a "+long" variant and extended to 150k (a finished trial continues from
 # its own save, so no --init-from):
 V=runs/grid/sb3_plan_FetchStack2-v0/ddpg-planned+reach_requires_atoms=True+clipq+g98+lr1e-4+focus+from_stack1
 mkdir -p "$V+long/kappa0" && cp -a "$V/kappa0/seed0" "$V+long/kappa0/"
 $G --num-cpus 1 --tasks sb3_plan/FetchStack2-v0 --eval-freq 5000 --eval-episodes 10 --wrapper-kwargs reach_requires_atoms=true \
-  --seeds 0 --steps 150000 --hyperparams gamma=0.98 learning_rate=1e-4 "$FOCUS_KWARGS" --tag clipq+g98+lr1e-4+focus+from_stack1+long &
+  --seeds 0 --steps 150000 --hyperparams gamma=0.98 learning_rate=1e-4 "$FOCUS_KWARGS" --tag clipq+g98+lr1e-4+focus+from_stack1+long
 # Does training the critic alone first keep it? The focus variant with the actor held still for 15k steps, seed 0:
 $G --num-cpus 1 --seeds 0 --steps 60000 "${FROM_STACK1[@]}" --critic-warmup 15000 \
-  --hyperparams gamma=0.98 learning_rate=1e-4 "$FOCUS_KWARGS" --tag clipq+g98+lr1e-4+focus+warm15k+from_stack1 &
-wait
+  --hyperparams gamma=0.98 learning_rate=1e-4 "$FOCUS_KWARGS" --tag clipq+g98+lr1e-4+focus+warm15k+from_stack1
+# kappa 0.04 with re-planning patience (5 steps), seeds 0-2:
+$G --num-cpus 2 --kappas 0.04 --seeds 0 1 2 --tasks sb3_plan/FetchStack2-v0 --steps 60000 --eval-freq 5000 --eval-episodes 10 \
+  --wrapper-kwargs reach_requires_atoms=true replan_patience=5 --widen fetch_blocks \
+  --init-from 'runs/grid/sb3_plan_FetchStack1-v0/ddpg-planned+reach_requires_atoms=True+clipq+from_pnp/kappa0/seed{seed}' \
+  --hyperparams gamma=0.98 learning_rate=1e-4 "$FOCUS_KWARGS" --tag clipq+g98+lr1e-4+focus+from_stack1
