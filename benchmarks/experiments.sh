@@ -158,8 +158,8 @@ V=runs/grid/sb3_plan_FetchStack2-v0/ddpg-planned+reach_requires_atoms=True+clipq
 mkdir -p "$V+long/kappa0" && cp -a "$V/kappa0/seed0" "$V+long/kappa0/"
 $G --num-cpus 1 --tasks sb3_plan/FetchStack2-v0 --eval-freq 5000 --eval-episodes 10 --wrapper-kwargs reach_requires_atoms=true \
   --seeds 0 --steps 150000 --hyperparams gamma=0.98 learning_rate=1e-4 "$FOCUS_KWARGS" --tag clipq+g98+lr1e-4+focus+from_stack1+long
-# Does training the critic alone first keep it? The focus variant with the actor held still for 15k steps, seed 0:
-$G --num-cpus 1 --seeds 0 --steps 60000 "${FROM_STACK1[@]}" --critic-warmup 15000 \
+# Does training the critic alone first keep it? The focus variant with the actor held still for 15k steps, seeds 0-2:
+$G --num-cpus 2 --seeds 0 1 2 --steps 60000 "${FROM_STACK1[@]}" --critic-warmup 15000 \
   --hyperparams gamma=0.98 learning_rate=1e-4 "$FOCUS_KWARGS" --tag clipq+g98+lr1e-4+focus+warm15k+from_stack1
 # kappa 0.04 with re-planning patience (5 steps), seeds 0-2:
 $G --num-cpus 2 --kappas 0.04 --seeds 0 1 2 --tasks sb3_plan/FetchStack2-v0 --steps 60000 --eval-freq 5000 --eval-episodes 10 \

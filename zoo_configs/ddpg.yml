@@ -1,5 +1,6 @@
 # DDPG + HER through the planner, with the seed paper's settings (../shared/seed/README.md):
-# 3 hidden layers of 12 x len(observation) units, lr 1e-3, batch 256, polyak 0.95 (tau 0.05),
+# 3 hidden layers of 12 x len(observation) units, lr 1e-3, batch 256, polyak 0.95 (tau 0.05; SB3
+# applies it per gradient step, the authors' code once per episode: docs/results.md, last bullet),
 # gamma = 1 - 1/T, HER "future" with 4 goals, a buffer of 5000 episodes, Gaussian action noise
 # 0.2, and 15 gradient steps per 50 env steps, run once per episode. The paper's 30 % uniformly
 # random actions are the policy's random_action_prob, left at 0 (FetchStack1, one seed: 0 % to
