@@ -4,8 +4,9 @@ python benchmarks/oracle.py --env FetchPickAndPlace-v4 --episodes 50 [--replan o
     python benchmarks/oracle.py --env sb3_plan/FetchStack2-v0 --kappa 0.04 --reach-requires-atoms
 
 With --kappa the controller and the abstraction see the noisy observations an agent would
-(ObservationNoiseWrapper inside the planner, as in zoo_configs/): an upper bound of what the
-wrapper lets an agent do at that noise level.
+(ObservationNoiseWrapper inside the planner, as in zoo_configs/), and success is judged on the
+noise-free state: how well the wrapper's subgoals hold up at that noise for a controller that
+does not learn (its own hard thresholds suffer from the noise too).
 """
 
 from __future__ import annotations

@@ -74,8 +74,8 @@ class PlannerSubgoalWrapper(gym.Wrapper):
             push) no longer pays 0. A function of the two vectors, so HER relabels with it.
         replan_patience: a change of S that would re-plan (see above) does so only once it has
             lasted more than this many steps in a row; a reached subgoal or a new env goal still
-            re-plans at once. For noisy observations, whose atoms flicker near
-            their thresholds; 0 (the default) re-plans on the first step.
+            re-plans at once. For noisy observations, whose atoms flicker near their thresholds;
+            0 (the default) re-plans on the first step.
     """
 
     def __init__(
