@@ -157,12 +157,13 @@ class PlannerSubgoalWrapper(gym.Wrapper):
         return new_obs, reward, terminated, truncated, self._info(info, achieved, switched)
 
     def _should_replan(self, state: frozenset[str], reached: bool, obs: dict) -> bool:
-        if state == self._state and not self._goal_changed(obs):
+        goal_changed = self._goal_changed(obs)
+        if state == self._state and not goal_changed:
             self._unsettled_steps = 0
             # A subgoal reached while S stays put is stale: the objects it was grounded on moved
             # (a block pushed away), and the agent earns 0 by sitting on it.
             return self.reground_reached and reached and self._pursuing_plan
-        if self._goal_changed(obs) or (reached and self._pursuing_plan):
+        if goal_changed or (reached and self._pursuing_plan):
             return True
         if self.replan == "monitor" and self._pursuing_plan:
             # The first action is under way until its effects hold, its continuous subgoal is
