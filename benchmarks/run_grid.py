@@ -153,6 +153,8 @@ def run_trial(
     init_from: str = "",
     widen: str = "",
     critic_warmup: int = 0,
+    entities: str = "",
+    advance_at: float = 0.0,
 ) -> dict:
     """Run (or resume, or extend to ``steps``) one trial; its result, as done.json holds it."""
     label = variant_label(variant, wrapper_kwargs, tag)
@@ -189,6 +191,11 @@ def run_trial(
         origin = {"init_from": str(source_trial), "init_from_step": source.step}
         if widen:
             origin["widen"] = widen
+        if entities:
+            origin["entities"] = entities
+            source_done = source_trial / "done.json"  # a curriculum counts every stage's steps
+            if source_done.exists():
+                origin["init_from_env_steps"] = json.loads(source_done.read_text()).get("env_steps_total", source.step)
         if critic_warmup:
             origin["critic_warmup"] = critic_warmup
         record.write_text(json.dumps(origin))
@@ -200,6 +207,15 @@ def run_trial(
         if source.vecnormalize is not None:
             init["vecnormalize_path"] = str(source.vecnormalize.resolve())
         entry[task].setdefault("callback", []).append({"sb3_plan.transfer.InitFromCallback": init})
+    if source and entities:  # the same object-centric weights on another object count
+        carry = {"model_path": str(source.model.resolve()), "entities": entities}
+        if source.vecnormalize is not None:
+            carry["vecnormalize_path"] = str(source.vecnormalize.resolve())
+        entry[task].setdefault("callback", []).append({"sb3_plan.curriculum.CarryAgentCallback": carry})
+    stopped = segment / "stopped.json"
+    if advance_at:
+        stop = {"threshold": advance_at, "record_path": str(stopped)}
+        entry[task].setdefault("callback", []).append({"sb3_plan.curriculum.StopOnSuccessCallback": stop})
     if source and critic_warmup:  # after the init; a resumed segment counts steps from 0 again, so not there
         warmup = {"sb3_plan.transfer.CriticWarmupCallback": {"steps": critic_warmup}}
         entry[task].setdefault("callback", []).append(warmup)
@@ -214,7 +230,7 @@ def run_trial(
     ]
     if checkpoint:
         command += ["-i", str(resume_input(checkpoint, segment, task))]
-    elif source and not widen:
+    elif source and not widen and not entities:
         command += ["-i", str(resume_input(source, segment, task, replay_buffer=False))]
     env = {
         **os.environ,
@@ -229,7 +245,11 @@ def run_trial(
         code = subprocess.call(command, cwd=ROOT, stdout=log, stderr=subprocess.STDOUT, env=env)
     result.update(returncode=code, commit=commit)
     if code == 0:
-        (segment / "segment.yml").write_text(yaml.safe_dump({"start": start, "steps": steps - start}))
+        trained = json.loads(stopped.read_text())["stopped_at"] if stopped.exists() else steps - start
+        (segment / "segment.yml").write_text(yaml.safe_dump({"start": start, "steps": trained}))
+        if stopped.exists():
+            result["stopped_at"] = start + trained
+        result["env_steps_total"] = result.get("init_from_env_steps", 0) + start + trained
         result.update(wall_s=wall_seconds(folder), segments=[first for first, _ in segments(folder)])
         for _, old in segments(folder):
             shutil.rmtree(old / "checkpoints", ignore_errors=True)  # the final save below supersedes them
@@ -240,6 +260,33 @@ def run_trial(
     return result
 
 
+def run_curriculum(
+    stages: list[tuple[str, int]],
+    algo: str,
+    variant: str,
+    kappa: float,
+    seed: int,
+    out: str,
+    *trial_args,
+    tag: str,
+    entities: str,
+    advance_at: float,
+) -> dict:
+    """Run the stages (task, steps) in order as trials of one seed, each fresh stage started from the
+    last one's final save (CarryAgentCallback); every stage but the last ends at ``advance_at``."""
+    result: dict = {}
+    for k, (task, steps) in enumerate(stages):
+        previous = trial_dir(Path(out), stages[k - 1][0], algo, variant_label(variant, trial_args[3], tag), kappa, seed)
+        result = run_trial(
+            task, algo, variant, kappa, seed, steps, out, *trial_args, tag,
+            init_from=str(previous) if k else "", entities=entities if k else "",
+            advance_at=advance_at if k < len(stages) - 1 else 0.0,
+        )  # fmt: skip
+        if result["returncode"] != 0:
+            break
+    return result
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--tasks", nargs="+", required=True)
@@ -247,7 +294,7 @@ def main() -> None:
     parser.add_argument("--variants", nargs="+", default=["planned"], choices=sorted(VARIANT_FILES))
     parser.add_argument("--kappas", nargs="+", type=float, default=[0.0])
     parser.add_argument("--seeds", nargs="+", type=int, default=[0])
-    parser.add_argument("--steps", type=int, required=True)
+    parser.add_argument("--steps", type=int, nargs="+", required=True, help="one; with --curriculum, one per task")
     parser.add_argument("--eval-freq", type=int, default=5000)
     parser.add_argument("--eval-episodes", type=int, default=20)
     parser.add_argument("--out", default="runs/grid")
@@ -301,7 +348,24 @@ def main() -> None:
         help="with --init-from, train the critic alone for the first STEPS env steps "
         "(sb3_plan.transfer.CriticWarmupCallback)",
     )
+    parser.add_argument(
+        "--curriculum",
+        action="store_true",
+        help="the tasks are stages, run in order per seed: each starts from the last one's save with the "
+        "same object-centric weights (--entities), moving on at --advance-at",
+    )
+    parser.add_argument("--entities", default="", metavar="SPEC", help="an sb3_plan.entities spec name (fetch_blocks)")
+    parser.add_argument("--advance-at", type=float, default=0.9, help="--curriculum: the success to move on at")
     args = parser.parse_args()
+    if args.curriculum:
+        if not args.entities or not args.tag:
+            parser.error("--curriculum needs --entities (how a save carries to more objects) and --tag")
+        if len(args.steps) not in (1, len(args.tasks)):
+            parser.error("--curriculum takes one --steps value, or one per task")
+    elif len(args.steps) != 1:
+        parser.error("--steps takes one value (one per task only with --curriculum)")
+    if args.entities and not (args.init_from or args.curriculum):
+        parser.error("--entities needs --init-from or --curriculum: it says how a save carries to this task")
     try:
         wrapper_kwargs = parse_key_values(args.wrapper_kwargs)
         hyperparams = parse_key_values(args.hyperparams, "--hyperparams")
@@ -327,16 +391,29 @@ def main() -> None:
         log_to_driver=False,
         runtime_env=None if args.address is None else {"working_dir": str(ROOT)},
     )
-    remote = ray.remote(num_cpus=args.cpus_per_trial)(run_trial)
-    grid = list(itertools.product(args.tasks, args.variants, args.kappas, args.seeds))
-    pending = {
-        remote.remote(
-            *(t, args.algo, v, k, s, args.steps, str(Path(args.out).resolve())),
-            *(args.eval_freq, args.eval_episodes, checkpoint_freq, wrapper_kwargs, hyperparams, args.tag),
-            *(args.init_from, args.widen, args.critic_warmup),
-        ): (t, v, k, s)
-        for t, v, k, s in grid
-    }
+    out = str(Path(args.out).resolve())
+    trial_args = (args.eval_freq, args.eval_episodes, checkpoint_freq, wrapper_kwargs, hyperparams)
+    if args.curriculum:
+        stages = list(zip(args.tasks, args.steps * len(args.tasks) if len(args.steps) == 1 else args.steps))
+        remote = ray.remote(num_cpus=args.cpus_per_trial)(run_curriculum)
+        grid = list(itertools.product(["->".join(args.tasks)], args.variants, args.kappas, args.seeds))
+        pending = {
+            remote.remote(
+                stages, args.algo, v, k, s, out, *trial_args,
+                tag=args.tag, entities=args.entities, advance_at=args.advance_at,
+            ): (t, v, k, s)
+            for t, v, k, s in grid
+        }  # fmt: skip
+    else:
+        remote = ray.remote(num_cpus=args.cpus_per_trial)(run_trial)
+        grid = list(itertools.product(args.tasks, args.variants, args.kappas, args.seeds))
+        pending = {
+            remote.remote(
+                *(t, args.algo, v, k, s, args.steps[0], out), *trial_args, args.tag,
+                *(args.init_from, args.widen, args.critic_warmup, args.entities),
+            ): (t, v, k, s)
+            for t, v, k, s in grid
+        }  # fmt: skip
     print(f"{len(grid)} trials; results in {args.out}", flush=True)
     failed = 0
     while pending:

@@ -1,0 +1,164 @@
+"""Which values of a goal env's observation and goal vectors belong to which entity.
+
+An object-centric policy (:class:`sb3_plan.extractors.EntityAttentionExtractor`) reads one token
+per entity: the robot, and each object. An :class:`EntitySpec` declares where an entity's values
+lie, once for any number of objects:
+
+- ``observation``: the observation as consecutive groups ``(width, owner)``. ``owner`` is an
+  entity's name (``"robot"``, ``"rake"``) or ``"*"``: the group repeats once per object, object
+  after object (FetchPickAndPlace's block positions, then the relative positions, ...).
+- ``goal``: the owner of each 3-d slot of the goal vectors, ``"*"`` for one slot per object.
+
+The number of objects follows from the observation's size. A Fetch block task (FetchStack1-3,
+FetchPickAndPlace) is ``FETCH_BLOCKS``: the same spec serves 1, 2 or 3 blocks.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from gymnasium import spaces
+
+REPEATED = "*"
+SLOT = 3  # the goal vectors are xyz slots
+
+
+@dataclass(frozen=True)
+class EntityLayout:
+    """An :class:`EntitySpec` resolved for one observation space: per entity (named entities
+    first, in order of appearance, then the repeated objects), its observation and goal indices."""
+
+    names: tuple[str, ...]
+    kinds: tuple[str, ...]  # the entity's name, or "*" for every repeated object (they share a kind)
+    observation: tuple[np.ndarray, ...]
+    goal: tuple[np.ndarray, ...]
+
+    @property
+    def n_objects(self) -> int:
+        return sum(kind == REPEATED for kind in self.kinds)
+
+
+@dataclass(frozen=True)
+class EntitySpec:
+    """Where each entity's values lie in the observation and goal vectors (module docstring)."""
+
+    observation: tuple[tuple[int, str], ...]
+    goal: tuple[str, ...]
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "observation", tuple((int(w), str(o)) for w, o in self.observation))
+        object.__setattr__(self, "goal", tuple(str(o) for o in self.goal))
+        if any(width <= 0 for width, _ in self.observation):
+            raise ValueError(f"EntitySpec: every observation group needs a width > 0, got {self.observation}")
+        if not any(owner == REPEATED for _, owner in self.observation):
+            raise ValueError("EntitySpec: no observation group is per object ('*'); an object-centric spec needs one")
+
+    @classmethod
+    def from_kwargs(cls, spec: EntitySpec | dict | str) -> EntitySpec:
+        """An EntitySpec, a dict of its fields (as a YAML file writes it), or a name in :data:`SPECS`."""
+        if isinstance(spec, EntitySpec):
+            return spec
+        if isinstance(spec, str):
+            if spec not in SPECS:
+                raise ValueError(f"unknown entity spec {spec!r}; known: {sorted(SPECS)}, or give the fields")
+            return SPECS[spec]
+        return cls(observation=tuple(tuple(group) for group in spec["observation"]), goal=tuple(spec["goal"]))
+
+    def n_objects(self, observation_size: int) -> int:
+        fixed = sum(width for width, owner in self.observation if owner != REPEATED)
+        per_object = sum(width for width, owner in self.observation if owner == REPEATED)
+        n, rest = divmod(observation_size - fixed, per_object)
+        if n < 1 or rest:
+            raise ValueError(
+                f"an observation of {observation_size} values does not fit this entity spec: it needs "
+                f"{fixed} + {per_object} x n values (n >= 1 objects). Check the env against the spec's groups"
+            )
+        return n
+
+    def resolve(self, space: spaces.Dict) -> EntityLayout:
+        """The layout of this spec in ``space`` (a goal env's Dict observation space)."""
+        sizes = {key: int(np.prod(space[key].shape)) for key in ("observation", "achieved_goal", "desired_goal")}
+        n = self.n_objects(sizes["observation"])
+        named = list(dict.fromkeys(owner for _, owner in self.observation if owner != REPEATED))
+        names = named + [f"object{i}" for i in range(n)]
+        kinds = named + [REPEATED] * n
+        obs: dict[str, list[int]] = {name: [] for name in names}
+        at = 0
+        for width, owner in self.observation:
+            owners = [owner] if owner != REPEATED else [f"object{i}" for i in range(n)]
+            for name in owners:
+                obs[name] += range(at, at + width)
+                at += width
+        slots = [owner for owner in self.goal if owner != REPEATED]
+        slot_owners = [s for owner in self.goal for s in ([owner] if owner != REPEATED else names[len(named) :])]
+        if SLOT * len(slot_owners) != sizes["achieved_goal"] or sizes["achieved_goal"] != sizes["desired_goal"]:
+            raise ValueError(
+                f"goals of {sizes['achieved_goal']} / {sizes['desired_goal']} values do not fit this entity spec: "
+                f"with {n} objects its goal slots {list(self.goal)} take {SLOT * len(slot_owners)}"
+            )
+        unknown = sorted(set(slots) - set(named))
+        if unknown:
+            raise ValueError(f"goal slots owned by {unknown}, which own no observation group; owners are {named}")
+        goal: dict[str, list[int]] = {name: [] for name in names}
+        for index, owner in enumerate(slot_owners):
+            goal[owner] += range(SLOT * index, SLOT * index + SLOT)
+        return EntityLayout(
+            names=tuple(names),
+            kinds=tuple(kinds),
+            observation=tuple(np.array(obs[name], dtype=np.int64) for name in names),
+            goal=tuple(np.array(goal[name], dtype=np.int64) for name in names),
+        )
+
+
+def _groups(*groups: tuple[int, str]) -> tuple[tuple[int, str], ...]:
+    return tuple(groups)
+
+
+SPECS: dict[str, EntitySpec] = {
+    # FetchPickAndPlace and sb3_plan's FetchStack1-3: gripper position, block positions, positions
+    # relative to the gripper, fingers, block rotations, velocities, angular velocities, gripper
+    # velocity, finger velocities; goals: gripper xyz, then each block's.
+    "fetch_blocks": EntitySpec(
+        observation=_groups(
+            (3, "robot"),
+            (3, REPEATED),
+            (3, REPEATED),
+            (2, "robot"),
+            (3, REPEATED),
+            (3, REPEATED),
+            (3, REPEATED),
+            (3, "robot"),
+            (2, "robot"),
+        ),  # fmt: skip
+        goal=("robot", REPEATED),
+    ),
+}
+FETCH_BLOCKS = SPECS["fetch_blocks"]
+
+
+def map_per_entity(source: EntityLayout, target: EntityLayout, key: str) -> np.ndarray:
+    """For each value of ``key`` (``"observation"`` or a goal key) in ``target``, the index of the value
+    it stands for in ``source``: named entities map to themselves, object i to the source's object
+    i, or its last one where the target has more. For carrying VecNormalize statistics across counts."""
+    field = "observation" if key == "observation" else "goal"
+    source_by_name = dict(zip(source.names, getattr(source, field)))
+    size = sum(len(ix) for ix in getattr(target, field))
+    mapped = np.full(size, -1, dtype=np.int64)
+    last_object = f"object{source.n_objects - 1}"
+    for name, kind, indices in zip(target.names, target.kinds, getattr(target, field)):
+        stands_for = name if name in source_by_name else last_object if kind == REPEATED else None
+        if stands_for is None or len(source_by_name[stands_for]) != len(indices):
+            raise ValueError(f"the source layout has no entity {name!r} of the same size: entities {source.names}")
+        mapped[indices] = source_by_name[stands_for]
+    return mapped
+
+
+def check_spec(spec: EntitySpec, space: spaces.Space) -> EntityLayout:
+    """Resolve ``spec`` in a policy's observation space, with an error that names what is missing."""
+    if not isinstance(space, spaces.Dict) or not {"observation", "achieved_goal", "desired_goal"} <= set(space.spaces):
+        raise TypeError(
+            "an entity layout needs a goal env's Dict observation (observation, achieved_goal, "
+            f"desired_goal); got {space}"
+        )
+    return spec.resolve(space)

@@ -1,0 +1,118 @@
+"""An object-centric features extractor: one token per entity, self-attention, pooled.
+
+The flat MLP over a fixed vector sees every block count as a new input layout. Here each entity
+(the robot, each object) is one token built from its own values: its part of the observation, its
+achieved and desired goal slots and their difference, and a one-hot of its kind (robot, rake, ...;
+all repeated objects share one kind). A linear embedding, ``n_layers`` self-attention layers and a
+pooling (the first token, the mean and the max over tokens) give the features, with weights that
+do not depend on the number of objects: an agent saved on FetchStack1 loads unchanged into
+FetchStack2 or FetchStack3. ``n_layers=0`` is a deep set (embedding and pooling only).
+
+Which values belong to which entity comes from an :class:`sb3_plan.entities.EntitySpec` (by name
+or as fields), not from the env's class. Use it for DDPG, TD3, SAC or TQC::
+
+    policy_kwargs=dict(features_extractor_class=EntityAttentionExtractor,
+                       features_extractor_kwargs=dict(entities="fetch_blocks"))
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import torch as th
+from gymnasium import spaces
+from stable_baselines3.common.torch_layers import BaseFeaturesExtractor
+from torch import nn
+
+from sb3_plan.entities import REPEATED, EntitySpec, check_spec
+
+
+def _padded_index(indices: tuple[np.ndarray, ...], width: int, pad: int) -> th.Tensor:
+    """(entities, width) indices; a shorter entity's rest points at ``pad`` (a zero column)."""
+    rows = np.full((len(indices), width), pad, dtype=np.int64)
+    for row, ix in zip(rows, indices):
+        row[: len(ix)] = ix
+    return th.as_tensor(rows)
+
+
+class SelfAttentionBlock(nn.Module):
+    """A pre-norm transformer encoder layer without dropout, written out: on a handful of tokens
+    torch's ``TransformerEncoderLayer`` took twice as long per gradient step on this CPU."""
+
+    def __init__(self, dim: int, n_heads: int):
+        super().__init__()
+        self.n_heads = n_heads
+        self.norm1, self.norm2 = nn.LayerNorm(dim), nn.LayerNorm(dim)
+        self.qkv, self.out = nn.Linear(dim, 3 * dim), nn.Linear(dim, dim)
+        self.feed_forward = nn.Sequential(nn.Linear(dim, 2 * dim), nn.ReLU(), nn.Linear(2 * dim, dim))
+
+    def forward(self, x: th.Tensor) -> th.Tensor:
+        batch, n, dim = x.shape
+        q, k, v = self.qkv(self.norm1(x)).view(batch, n, 3, self.n_heads, dim // self.n_heads).unbind(2)
+        weights = (th.einsum("bihd,bjhd->bhij", q, k) * q.shape[-1] ** -0.5).softmax(dim=-1)
+        x = x + self.out(th.einsum("bhij,bjhd->bihd", weights, v).reshape(batch, n, dim))
+        return x + self.feed_forward(self.norm2(x))
+
+
+class EntityAttentionExtractor(BaseFeaturesExtractor):
+    """Tokens per entity -> embedding -> ``n_layers`` of self-attention -> pooled features (module docstring).
+
+    Args:
+        observation_space: a goal env's Dict space (observation, achieved_goal, desired_goal).
+        entities: an :class:`~sb3_plan.entities.EntitySpec`, its fields as a dict, or a name in
+            :data:`sb3_plan.entities.SPECS` (``"fetch_blocks"``).
+        embed_dim, n_layers, n_heads: the width of a token, the number of attention layers
+            (pre-norm transformer encoder layers with a feed-forward of twice the width), their heads.
+    """
+
+    def __init__(
+        self,
+        observation_space: spaces.Dict,
+        entities: EntitySpec | dict | str = "fetch_blocks",
+        embed_dim: int = 64,
+        n_layers: int = 1,
+        n_heads: int = 4,
+    ):
+        spec = EntitySpec.from_kwargs(entities)
+        layout = check_spec(spec, observation_space)
+        if embed_dim <= 0 or n_layers < 0 or n_heads <= 0 or embed_dim % n_heads:
+            raise ValueError(
+                f"embed_dim ({embed_dim}) must be > 0 and divisible by n_heads ({n_heads}), n_layers ({n_layers}) >= 0"
+            )
+        super().__init__(observation_space, features_dim=3 * embed_dim)
+        self.spec = spec
+        kinds = list(dict.fromkeys(k for k in (o for _, o in spec.observation)))  # named first, then "*"
+        kinds = [k for k in kinds if k != REPEATED] + [REPEATED]
+        # Token widths come from the spec's kinds, not from the number of objects.
+        obs_width = max(sum(w for w, o in spec.observation if o == kind) for kind in kinds)
+        goal_width = 3 * max(sum(1 for o in spec.goal if o == kind) for kind in kinds)
+        n_obs = int(np.prod(observation_space["observation"].shape))
+        n_goal = int(np.prod(observation_space["achieved_goal"].shape))
+        self.register_buffer("obs_index", _padded_index(layout.observation, obs_width, n_obs), persistent=False)
+        self.register_buffer("goal_index", _padded_index(layout.goal, goal_width, n_goal), persistent=False)
+        one_hot = th.zeros(len(layout.names), len(kinds))
+        for row, kind in enumerate(layout.kinds):
+            one_hot[row, kinds.index(kind)] = 1.0
+        self.register_buffer("kind", one_hot, persistent=False)
+        self.embed = nn.Linear(obs_width + 3 * goal_width + len(kinds), embed_dim)
+        self.attention = nn.ModuleList(SelfAttentionBlock(embed_dim, n_heads) for _ in range(n_layers))
+        self.norm = nn.LayerNorm(embed_dim)
+
+    def tokens(self, observations: dict[str, th.Tensor]) -> th.Tensor:
+        """(batch, entities, token width): each entity's values, zero where its kind has fewer."""
+
+        def gather(values: th.Tensor, index: th.Tensor) -> th.Tensor:
+            values = th.cat([values.flatten(1), values.new_zeros(values.shape[0], 1)], dim=1)
+            return values[:, index]
+
+        achieved = gather(observations["achieved_goal"], self.goal_index)
+        desired = gather(observations["desired_goal"], self.goal_index)
+        obs = gather(observations["observation"], self.obs_index)
+        kind = self.kind.expand(obs.shape[0], -1, -1)
+        return th.cat([obs, achieved, desired, desired - achieved, kind], dim=2)
+
+    def forward(self, observations: dict[str, th.Tensor]) -> th.Tensor:
+        x = th.relu(self.embed(self.tokens(observations)))
+        for layer in self.attention:
+            x = layer(x)
+        x = self.norm(x)
+        return th.cat([x[:, 0], x.mean(dim=1), x.max(dim=1).values], dim=1)

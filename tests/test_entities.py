@@ -1,0 +1,171 @@
+"""The object-centric agent: entity layouts, the attention extractor, carrying an agent across counts."""
+
+import json
+
+import numpy as np
+import pytest
+import torch as th
+from gymnasium import spaces
+from stable_baselines3 import DDPG, SAC, TD3
+from stable_baselines3.common.callbacks import BaseCallback
+from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
+
+from sb3_plan.curriculum import CarryAgentCallback, StopOnSuccessCallback, carry_normalization, load_agent
+from sb3_plan.entities import FETCH_BLOCKS, EntitySpec, map_per_entity
+from sb3_plan.envs.fetch_layout import block_index
+from sb3_plan.extractors import EntityAttentionExtractor
+
+from stub_envs import FetchShapedEnv
+
+
+def fetch_space(n_blocks):
+    return FetchShapedEnv(n_blocks).observation_space
+
+
+def batch(space, size=5, seed=0):
+    rng = np.random.default_rng(seed)
+    return {key: th.as_tensor(rng.normal(size=(size, *sub.shape)), dtype=th.float32) for key, sub in space.items()}
+
+
+def test_fetch_blocks_layout_puts_each_block_value_in_its_token():
+    layout = FETCH_BLOCKS.resolve(fetch_space(2))
+    assert layout.names == ("robot", "object0", "object1") and layout.n_objects == 2
+    assert layout.observation[0].tolist() == [0, 1, 2, 15, 16, 35, 36, 37, 38, 39]  # gripper, fingers, velocities
+    # block 2's values, as the flat-MLP tables of fetch_layout have them
+    block2 = block_index(2, [1])["observation"]
+    assert layout.observation[2].tolist() == sorted(set(block2) - set(layout.observation[0].tolist()))
+    assert [ix.tolist() for ix in layout.goal] == [[0, 1, 2], [3, 4, 5], [6, 7, 8]]
+
+
+def test_entity_spec_names_what_does_not_fit():
+    with pytest.raises(ValueError, match=r"10 \+ 15 x n values"):
+        FETCH_BLOCKS.resolve(
+            spaces.Dict({k: spaces.Box(-1, 1, (7,)) for k in ("observation", "achieved_goal", "desired_goal")})
+        )
+    wrong_goal = spaces.Dict({"observation": spaces.Box(-1, 1, (40,)), "achieved_goal": spaces.Box(-1, 1, (6,)),
+                              "desired_goal": spaces.Box(-1, 1, (6,))})  # fmt: skip
+    with pytest.raises(ValueError, match="goal slots"):
+        FETCH_BLOCKS.resolve(wrong_goal)
+    with pytest.raises(ValueError, match="own no observation group"):
+        EntitySpec(observation=((3, "robot"), (3, "*")), goal=("rake", "*")).resolve(
+            spaces.Dict({k: spaces.Box(-1, 1, (6,)) for k in ("observation", "achieved_goal", "desired_goal")})
+        )
+    with pytest.raises(ValueError, match="per object"):
+        EntitySpec(observation=((3, "robot"),), goal=("robot",))
+    with pytest.raises(ValueError, match="unknown entity spec"):
+        EntitySpec.from_kwargs("fetch_cubes")
+    with pytest.raises(TypeError, match="goal env's Dict"):
+        EntityAttentionExtractor(spaces.Box(-1, 1, (3,)))
+
+
+def test_spec_from_yaml_fields_equals_the_named_one():
+    fields = {"observation": [list(g) for g in FETCH_BLOCKS.observation], "goal": list(FETCH_BLOCKS.goal)}
+    assert EntitySpec.from_kwargs(fields) == FETCH_BLOCKS
+
+
+def test_heterogeneous_entities_each_get_their_kind():
+    spec = EntitySpec(observation=((3, "robot"), (3, "rake"), (3, "*"), (2, "robot")), goal=("robot", "rake", "*"))
+    space = spaces.Dict({"observation": spaces.Box(-1, 1, (11,)), "achieved_goal": spaces.Box(-1, 1, (9,)),
+                         "desired_goal": spaces.Box(-1, 1, (9,))})  # fmt: skip
+    layout = spec.resolve(space)
+    assert layout.names == ("robot", "rake", "object0") and layout.kinds == ("robot", "rake", "*")
+    assert layout.observation[0].tolist() == [0, 1, 2, 9, 10]
+    extractor = EntityAttentionExtractor(space, entities=spec)
+    assert extractor(batch(space)).shape == (5, extractor.features_dim)
+
+
+def test_features_ignore_the_order_of_the_objects():
+    space = fetch_space(3)
+    extractor = EntityAttentionExtractor(space)
+    obs = batch(space)
+    order = [2, 0, 1]
+    permuted = {key: value[:, block_index(3, order)[key]] for key, value in obs.items()}
+    assert th.allclose(extractor(obs), extractor(permuted), atol=1e-5)
+    moved = {**obs, "desired_goal": obs["desired_goal"] + 1.0}
+    assert not th.allclose(extractor(obs), extractor(moved))
+
+
+@pytest.mark.parametrize("n_layers", [0, 1, 2])
+def test_the_same_weights_serve_every_object_count(n_layers):
+    one = EntityAttentionExtractor(fetch_space(1), n_layers=n_layers)
+    three = EntityAttentionExtractor(fetch_space(3), n_layers=n_layers)
+    three.load_state_dict(one.state_dict())  # strict: the same parameters, whatever the count
+    assert one(batch(fetch_space(1))).shape == three(batch(fetch_space(3))).shape
+
+
+def test_map_per_entity_repeats_the_last_object_for_new_ones():
+    one, two = FETCH_BLOCKS.resolve(fetch_space(1)), FETCH_BLOCKS.resolve(fetch_space(2))
+    assert map_per_entity(one, two, "desired_goal").tolist() == [0, 1, 2, 3, 4, 5, 3, 4, 5]
+    assert map_per_entity(one, two, "observation").tolist() == block_index(1, [0, 0])["observation"].tolist()
+    assert map_per_entity(two, two, "observation").tolist() == list(range(40))
+
+
+def entity_model(algo, n_blocks, seed=0, **kwargs):
+    venv = VecNormalize(DummyVecEnv([lambda: FetchShapedEnv(n_blocks)]), norm_reward=False)
+    policy_kwargs = {"net_arch": [16], "features_extractor_class": EntityAttentionExtractor,
+                     "features_extractor_kwargs": {"embed_dim": 8, "n_heads": 2}}  # fmt: skip
+    return algo("MultiInputPolicy", venv, policy_kwargs=policy_kwargs, learning_starts=10, seed=seed, **kwargs), venv
+
+
+@pytest.mark.parametrize("algo", [DDPG, TD3, SAC])
+def test_an_agent_saved_on_one_block_loads_unchanged_on_three(tmp_path, algo):
+    source, source_venv = entity_model(algo, 1)
+    source.learn(30)
+    source.save(tmp_path / "one.zip")
+    source_venv.save(tmp_path / "one.pkl")
+    target_venv = VecNormalize(DummyVecEnv([lambda: FetchShapedEnv(3)]), norm_reward=False, training=False)
+    carry_normalization(VecNormalize.load(str(tmp_path / "one.pkl"), DummyVecEnv([lambda: FetchShapedEnv(1)])),
+                        target_venv, "fetch_blocks")  # fmt: skip
+    assert np.allclose(target_venv.obs_rms["desired_goal"].mean[6:9], source_venv.obs_rms["desired_goal"].mean[3:6])
+    loaded = load_agent(algo, str(tmp_path / "one.zip"), target_venv)
+    for (name, a), b in zip(source.policy.state_dict().items(), loaded.policy.state_dict().values()):
+        assert th.equal(a, b), name
+    action, _ = loaded.predict(target_venv.reset(), deterministic=True)
+    assert action.shape == (1, 4)
+
+
+def test_carry_agent_callback_starts_a_fresh_run_from_the_source(tmp_path):
+    source, source_venv = entity_model(DDPG, 1)
+    source.learn(30)
+    source.save(tmp_path / "one.zip")
+    source_venv.save(tmp_path / "one.pkl")
+    target, target_venv = entity_model(DDPG, 2, seed=1)
+    callback = CarryAgentCallback(str(tmp_path / "one.zip"), str(tmp_path / "one.pkl"), verbose=0)
+    callback.init_callback(target)
+    callback.on_training_start({}, {})
+    assert all(th.equal(a, b) for a, b in zip(source.policy.parameters(), target.policy.parameters()))
+    assert np.allclose(target_venv.obs_rms["observation"].mean[:3], source_venv.obs_rms["observation"].mean[:3])
+    mlp = DDPG("MultiInputPolicy", DummyVecEnv([lambda: FetchShapedEnv(2)]), policy_kwargs={"net_arch": [16]})
+    into_mlp = CarryAgentCallback(str(tmp_path / "one.zip"), verbose=0)
+    into_mlp.init_callback(mlp)
+    with pytest.raises(ValueError, match="does not load into this policy unchanged"):
+        into_mlp.on_training_start({}, {})
+    with pytest.raises(FileNotFoundError, match="does not exist"):
+        CarryAgentCallback(str(tmp_path / "missing.zip"))
+
+
+class FakeEvaluations(BaseCallback):
+    """Logs an eval/success_rate and dumps, as EvalCallback does, every 10 steps."""
+
+    def __init__(self, rates):
+        super().__init__()
+        self.rates = list(rates)
+
+    def _on_step(self):
+        if self.n_calls % 10 == 0 and self.rates:
+            self.logger.record("eval/success_rate", self.rates.pop(0))
+            self.logger.dump(self.num_timesteps)
+        return True
+
+
+def test_stop_on_success_ends_a_stage_at_the_threshold(tmp_path):
+    model, _ = entity_model(DDPG, 1)
+    stop = StopOnSuccessCallback(threshold=0.9, evaluations=2, record_path=str(tmp_path / "stopped.json"), verbose=0)
+    model.learn(200, callback=[stop, FakeEvaluations([0.5, 1.0, 0.7, 0.95, 0.9, 1.0])])
+    assert stop.stopped_at == model.num_timesteps == 51  # the step after the 5th evaluation (0.95, 0.9)
+    assert json.loads((tmp_path / "stopped.json").read_text()) == {
+        "stopped_at": stop.stopped_at,
+        "evaluations": [0.95, 0.9],
+    }
+    with pytest.raises(ValueError, match="threshold"):
+        StopOnSuccessCallback(threshold=0)
