@@ -222,3 +222,30 @@ def test_bands_span_seeds_whose_episodes_end_at_different_steps_and_the_table_re
     rows = summarise([trial(0, early + [1.0] * FINAL_EPISODES), trial(1, early + [2.0] * FINAL_EPISODES)])
     assert rows[0]["final_progress_median"] == 1.5
     assert markdown_table(rows).splitlines()[-1].endswith("| -, - | 1.50 |")
+
+
+def test_curriculum_carries_each_stage_to_the_next_and_counts_every_stage(tmp_path):
+    out = tmp_path / "grid"
+    extractor = "__import__('sb3_plan.extractors', fromlist=['x']).EntityAttentionExtractor"
+    policy_kwargs = (
+        f"dict(net_arch=[16], features_extractor_class={extractor}, features_extractor_kwargs=dict(embed_dim=8))"
+    )
+    command = [
+        *(sys.executable, str(ROOT / "benchmarks" / "run_grid.py"), "--curriculum", "--entities", "fetch_blocks"),
+        *("--tasks", "sb3_plan/FetchStack1-v0", "sb3_plan/FetchStack2-v0", "--steps", "1100", "1200"),
+        *("--eval-freq", "1000", "--eval-episodes", "1", "--out", str(out), "--tag", "entities"),
+        *("--hyperparams", f"policy_kwargs={policy_kwargs}", "learning_starts=100", "gradient_steps=1"),
+    ]  # fmt: skip
+    run = subprocess.run(command, cwd=ROOT, capture_output=True, text=True, timeout=600)
+    assert run.returncode == 0, run.stdout[-2000:] + run.stderr[-2000:]
+    first, second = (out / f"sb3_plan_FetchStack{n}-v0" / "ddpg-planned+entities" / "kappa0" / "seed0" for n in (1, 2))
+    stage_one = (first / "config.yml").read_text()
+    assert "StopOnSuccessCallback" in stage_one and "CarryAgentCallback" not in stage_one
+    stage_two = (second / "config.yml").read_text()
+    assert "CarryAgentCallback" in stage_two and "StopOnSuccessCallback" not in stage_two  # the last stage runs on
+    assert "CarryAgentCallback: started from" in (second / "train.log").read_text()
+    done = json.loads((second / "done.json").read_text())
+    assert done["init_from"] == str(first) and done["entities"] == "fetch_blocks"
+    assert done["env_steps_total"] == 1100 + 1200
+    rerun = subprocess.run(command, cwd=ROOT, capture_output=True, text=True, timeout=600)
+    assert rerun.returncode == 0 and json.loads((second / "done.json").read_text()) == done  # finished: skipped
