@@ -10,7 +10,8 @@ lie, once for any number of objects:
 - ``goal``: the owner of each 3-d slot of the goal vectors, ``"*"`` for one slot per object.
 
 The number of objects follows from the observation's size. A Fetch block task (FetchStack1-3,
-FetchPickAndPlace) is ``FETCH_BLOCKS``: the same spec serves 1, 2 or 3 blocks.
+FetchPickAndPlace) is ``"fetch_blocks"``: the same spec serves 1, 2 or 3 blocks; FetchToolUse
+(robot, rake and block) is ``"fetch_tool_use"``.
 """
 
 from __future__ import annotations
@@ -132,6 +133,23 @@ SPECS: dict[str, EntitySpec] = {
             (2, "robot"),
         ),  # fmt: skip
         goal=("robot", REPEATED),
+    ),
+    # sb3_plan's FetchToolUse: gripper, rake tip, block, block relative to the gripper, fingers, block
+    # rotation, velocities of gripper, rake tip and block, finger velocities; goals: gripper, rake tip, block.
+    "fetch_tool_use": EntitySpec(
+        observation=_groups(
+            (3, "robot"),
+            (3, "rake"),
+            (3, REPEATED),
+            (3, REPEATED),
+            (2, "robot"),
+            (3, REPEATED),
+            (3, "robot"),
+            (3, "rake"),
+            (3, REPEATED),
+            (2, "robot"),
+        ),  # fmt: skip
+        goal=("robot", "rake", REPEATED),
     ),
 }
 FETCH_BLOCKS = SPECS["fetch_blocks"]

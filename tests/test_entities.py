@@ -169,3 +169,17 @@ def test_stop_on_success_ends_a_stage_at_the_threshold(tmp_path):
     }
     with pytest.raises(ValueError, match="threshold"):
         StopOnSuccessCallback(threshold=0)
+
+
+def test_the_tool_use_spec_fits_the_tool_use_env():
+    import gymnasium as gym
+
+    import sb3_plan  # noqa: F401  (registers the env)
+
+    env = gym.make("sb3_plan/FetchToolUse-v0")
+    layout = EntitySpec.from_kwargs("fetch_tool_use").resolve(env.observation_space)
+    obs, _ = env.reset(seed=0)
+    rake, block = layout.names.index("rake"), layout.names.index("object0")
+    assert np.allclose(obs["observation"][layout.observation[rake][:3]], obs["achieved_goal"][3:6])  # the tip
+    assert np.allclose(obs["observation"][layout.observation[block][:3]], obs["achieved_goal"][layout.goal[block]])
+    env.close()
