@@ -6,6 +6,7 @@ work under any VecEnv and with rl-zoo3 (``callback: sb3_plan.callbacks.SubgoalMe
 
 from __future__ import annotations
 
+from collections import deque
 from typing import Any
 
 import numpy as np
@@ -13,10 +14,12 @@ from stable_baselines3.common.callbacks import BaseCallback, EvalCallback
 
 
 class _EpisodeStats:
-    """Per-env accumulators of one episode's subgoal statistics, and the finished episodes."""
+    """Per-env accumulators of one episode's subgoal statistics, the episodes finished since the last
+    record, and (with ``window``) the last ``window`` finished episodes."""
 
-    def __init__(self) -> None:
+    def __init__(self, window: int | None = None) -> None:
         self.finished: list[dict[str, float]] = []
+        self.recent: deque[dict[str, float]] = deque(maxlen=window)
         self._running: dict[int, dict[str, float]] = {}
 
     def add(self, env_index: int, info: dict[str, Any], done: bool) -> None:
@@ -39,23 +42,30 @@ class _EpisodeStats:
                     "cache_hit_rate": ep["hits"] / max(ep["hits"] + ep["misses"], 1.0),
                 }
             )
+            self.recent.append(self.finished[-1])
             del self._running[env_index]
 
     def record(self, logger, prefix: str, timesteps: int = 0, csv_path: str | None = None) -> None:
+        """The CSV row: the episodes finished since the last record; the logger: those, or with a
+        window the last ``window`` episodes, as SB3's ``rollout/`` statistics are."""
         if not self.finished:
             return
-        mean = {k: float(np.mean([e[k] for e in self.finished])) for k in self.finished[0]}
         if csv_path is not None:
-            _append_csv(csv_path, {"timesteps": timesteps, "episodes": len(self.finished), **mean})
-        logger.record(f"{prefix}/success_rate", mean["success"])
+            _append_csv(csv_path, {"timesteps": timesteps, "episodes": len(self.finished), **_mean(self.finished)})
+        episodes = list(self.recent) if self.recent.maxlen else self.finished
+        mean = _mean(episodes)
         logger.record(f"{prefix}/subgoals_reached", mean["subgoals_reached"])
         logger.record(f"{prefix}/plan_progress", mean["plan_progress"])
         logger.record(f"{prefix}/plan_length", mean["plan_length"])
         logger.record(f"{prefix}/cache_hit_rate", mean["cache_hit_rate"])
         logger.record(f"{prefix}/planner_time_per_step", mean["planner_time_per_step"])
         logger.record(f"{prefix}/episodes_without_plan", mean["no_plan"])
-        logger.record(f"{prefix}/episodes", len(self.finished))
+        logger.record(f"{prefix}/episodes", len(episodes))
         self.finished.clear()
+
+
+def _mean(episodes: list[dict[str, float]]) -> dict[str, float]:
+    return {k: float(np.mean([e[k] for e in episodes])) for k in episodes[0]}
 
 
 def _append_csv(path: str, row: dict[str, float]) -> None:
@@ -71,16 +81,20 @@ def _append_csv(path: str, row: dict[str, float]) -> None:
 
 
 class SubgoalMetricsCallback(BaseCallback):
-    """Log, per rollout, the final-goal success rate, mean subgoals reached and plan steps done
-    (``plan_progress``) per episode, plan length,
-    plan-cache hit rate, planner time per step and the share of episodes without a plan, under
-    ``subgoals/`` in SB3's logger (stdout, CSV, TensorBoard), and, with ``log_path``, as rows of a
-    CSV file of their own (rl-zoo3 configures no CSV logger)."""
+    """Log the mean subgoals reached and plan steps done (``plan_progress``) per episode, plan
+    length, plan-cache hit rate, planner time per step and the share of episodes without a plan,
+    over the last ``stats_window_size`` episodes (the model's, 100 by default, as SB3's
+    ``rollout/`` statistics), under ``subgoals/`` in SB3's logger (stdout, CSV, TensorBoard). The
+    final goal's success is SB3's ``rollout/success_rate``. With ``log_path``, each rollout's
+    finished episodes are also a row of a CSV file of their own (rl-zoo3 configures no CSV logger)."""
 
     def __init__(self, log_path: str | None = None, verbose: int = 0):
         super().__init__(verbose)
         self.log_path = log_path
         self._stats = _EpisodeStats()
+
+    def _init_callback(self) -> None:
+        self._stats = _EpisodeStats(window=self.model._stats_window_size)
 
     def _on_step(self) -> bool:
         for i, (info, done) in enumerate(zip(self.locals["infos"], self.locals["dones"])):

@@ -113,3 +113,21 @@ def test_the_scripted_controller_under_noise_is_judged_on_the_noise_free_state()
     # noise of half the spread from the 101st observation on (episodes 3-4): the controller misses
     noisy = run("FetchPickAndPlace-v4", episodes=4, seed=0, kappa=0.5)
     assert noisy["success_rate"] <= 0.5
+
+
+def test_subgoal_metrics_average_the_last_episodes_as_sb3s_rollout_statistics_do():
+    env = PlannerSubgoalWrapper(PointGoalEnv(), point_domain())
+    model = DDPG("MultiInputPolicy", env)
+    model._stats_window_size = 4  # what SAC and PPO take as stats_window_size; DDPG does not pass it on
+    model.set_logger(configure(None, []))
+    callback = SubgoalMetricsCallback()
+    callback.init_callback(model)
+    info = {"planner_time": 0.0, "plan_length": 1, "planner_cache_hits": 1, "planner_cache_misses": 1,
+            "is_success": 0.0, "plan_progress": 0, "episode_no_plan": 0}  # fmt: skip
+    for episode, reached in enumerate([1, 2, 3, 4, 5, 6]):  # six one-step episodes, one rollout each
+        callback.update_locals({"infos": [{**info, "subgoals_reached": reached}], "dones": [True]})
+        callback.on_step()
+        callback.on_rollout_end()
+    logged = model.logger.name_to_value
+    assert logged["subgoals/subgoals_reached"] == np.mean([3, 4, 5, 6]) and logged["subgoals/episodes"] == 4
+    assert "subgoals/success_rate" not in logged  # SB3's rollout/success_rate is the one
