@@ -34,13 +34,25 @@ class Predicate:
     target: TargetFn
     threshold: float | None = None
 
+    def __post_init__(self) -> None:
+        if self.threshold is not None and not self.threshold > 0:  # NaN fails this too
+            raise ValueError(f"predicate {self.atom!r}: threshold must be > 0 metres, got {self.threshold!r}")
+
     def resolved_threshold(self, layout: SlotLayout) -> float:
         if self.threshold is not None:
             return float(self.threshold)
         return float(layout.slot(self.slot).threshold)
 
     def target_of(self, layout: SlotLayout, subgoal: np.ndarray, final_goal: np.ndarray) -> np.ndarray:
-        return np.asarray(self.target(SlotView(layout, subgoal), SlotView(layout, final_goal)), dtype=np.float64)
+        try:
+            return np.asarray(self.target(SlotView(layout, subgoal), SlotView(layout, final_goal)), dtype=np.float64)
+        except KeyError:
+            raise
+        except Exception as err:
+            raise ValueError(
+                f"predicate {self.atom!r}: its target function failed on (B, {layout.dim}) batches: "
+                f"{type(err).__name__}: {err}. A target takes two SlotViews and returns (B, slot dim)"
+            ) from err
 
     def ratio(self, layout: SlotLayout, achieved: np.ndarray, final_goal: np.ndarray) -> np.ndarray:
         """Distance of the slot from its target over the threshold: the atom holds where < 1."""

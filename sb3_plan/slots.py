@@ -95,7 +95,8 @@ class SlotLayout:
         return self._index[name]
 
     def validate_against(self, observation_space: spaces.Dict) -> None:
-        """Raise if a slot reads past the end of (or from a missing key of) the env's space."""
+        """Raise if a slot reads past the end of (or from a missing key of) the env's space, or if
+        the env's desired goal has values that no slot reads (a domain of fewer objects than the env)."""
         for slot in self.slots:
             for what, where in (("read_from", slot.read_from), ("goal_from", slot.goal_from)):
                 if where is None:
@@ -109,6 +110,16 @@ class SlotLayout:
                         f"slot {slot.name!r}: {what}={where} needs {key}[{start}:{start + slot.dim}] "
                         f"but {key} has only {size} values; fix the slot's start index"
                     )
+        read = {i for s in self.slots if s.goal_from and s.goal_from[0] == "desired_goal"
+                for i in range(s.goal_from[1], s.goal_from[1] + s.dim)}  # fmt: skip
+        if read and "desired_goal" in observation_space.spaces:
+            unread = sorted(set(range(int(np.prod(observation_space["desired_goal"].shape)))) - read)
+            if unread:
+                raise ValueError(
+                    f"no slot reads the env's desired_goal values {unread} (slots {list(self.names)}): the domain "
+                    "has fewer objects than the env, or a slot's goal_from is off. Build the domain for this env "
+                    "(e.g. blocks.domain(n_blocks=2, gripper_in_goal=True) on FetchStack2)"
+                )
 
     def read(self, obs: Mapping[str, np.ndarray]) -> np.ndarray:
         """The achieved slot vector of one env observation."""

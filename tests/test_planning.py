@@ -162,9 +162,15 @@ def test_file_domain_with_parameters_plans(tmp_path: Path):
 
 
 def test_time_limit_stops_search():
-    planner = blocks.domain(n_blocks=3).make_planner(time_limit=0.0)
+    planner = blocks.domain(n_blocks=3).make_planner(time_limit=1e-9)
     with pytest.raises(SearchLimitReached, match="time limit"):
         planner.plan(frozenset(), tower_goal(3))
+
+
+@pytest.mark.parametrize("limits", [{"max_nodes": 0}, {"max_nodes": 2.5}, {"time_limit": 0.0}, {"time_limit": -1}])
+def test_search_limits_must_be_positive(limits):
+    with pytest.raises(ValueError, match="max_nodes must be an int > 0|time_limit must be > 0"):
+        blocks.domain(n_blocks=1).make_planner(**limits)
 
 
 def test_search_limits_are_not_cached():

@@ -61,7 +61,7 @@ class PlannerSubgoalWrapper(gym.Wrapper):
         search, max_nodes, time_limit: the planner's search (see
             :class:`~sb3_plan.planning.PyperplanPlanner`).
         on_no_plan: ``"final_goal"`` (fall back to the final goal and count it; warns once) or
-            ``"raise"`` (:class:`~sb3_plan.NoPlanError`).
+            ``"raise"`` (:class:`~sb3_plan.NoPlanError`, also when the search hits its limits).
         replan: ``"monitor"`` or ``"on_change"``, see above. Under "on_change", walking away
             from a precondition (leaving a room's centre for its door) re-plans back to it.
         reground_reached: ground a subgoal again when it is reached while S did not change.
@@ -76,6 +76,10 @@ class PlannerSubgoalWrapper(gym.Wrapper):
             lasted more than this many steps in a row; a reached subgoal or a new env goal still
             re-plans at once. For noisy observations, whose atoms flicker near their thresholds;
             0 (the default) re-plans on the first step.
+        success_key: the env's ``info`` entry that says whether the final goal is reached;
+            ``info["is_success"]`` is set from it. None reads ``is_success``, or ``success`` (as
+            gymnasium-robotics' mazes report it); an env with neither is judged by the slots
+            (every slot within its threshold of the final goal), with a warning once.
     """
 
     def __init__(
@@ -91,9 +95,15 @@ class PlannerSubgoalWrapper(gym.Wrapper):
         reground_reached: bool = False,
         reach_requires_atoms: bool = False,
         replan_patience: int = 0,
+        success_key: str | None = None,
     ):
         super().__init__(env)
         _check_goal_env(env)
+        if not isinstance(domain, (PlanningDomain, str)):
+            raise TypeError(
+                f"domain must be a PlanningDomain or the name of one in sb3_plan.domains, got {domain!r}; "
+                "e.g. sb3_plan.domains.blocks.domain(n_blocks=1), or 'blocks' with domain_kwargs"
+            )
         if isinstance(domain, str):
             from sb3_plan.domains import make
 
@@ -112,9 +122,15 @@ class PlannerSubgoalWrapper(gym.Wrapper):
         self.replan = replan
         self.reground_reached = reground_reached
         self.reach_requires_atoms = reach_requires_atoms
-        if replan_patience < 0:
-            raise ValueError(f"replan_patience must be >= 0 steps, got {replan_patience}")
+        if (
+            isinstance(replan_patience, bool)
+            or not isinstance(replan_patience, (int, np.integer))
+            or replan_patience < 0
+        ):
+            raise ValueError(f"replan_patience must be >= 0 and a whole number of steps, got {replan_patience!r}")
         self.replan_patience = replan_patience
+        self.success_key = success_key
+        self._warned_success = False
         self._unsettled_steps = 0
         goal_box = spaces.Box(-np.inf, np.inf, shape=(self.layout.dim,), dtype=np.float64)
         self.observation_space = spaces.Dict(
@@ -134,7 +150,7 @@ class PlannerSubgoalWrapper(gym.Wrapper):
         achieved = self._read(obs)
         self._observed_state = self._abstract(obs, achieved)
         self._replan(obs, achieved, self._observed_state)
-        return self._observation(obs, achieved), self._info(info, achieved, switched=False)
+        return self._observation(obs, achieved), self._info(info, achieved, switched=None)
 
     def step(self, action):
         obs, _, terminated, truncated, info = self.env.step(action)
@@ -220,9 +236,15 @@ class PlannerSubgoalWrapper(gym.Wrapper):
         start = time.perf_counter()
         try:
             plan = self.planner.plan(state, goal)
-        except SearchLimitReached:
+        except SearchLimitReached as limit:
             self.search_limit_count += 1
             self.episode_no_plan += 1
+            message = f"no plan from S={sorted(state)} to G={sorted(goal)}: {limit}"
+            if self.on_no_plan == "raise":
+                raise NoPlanError(message + "; raise max_nodes or time_limit, or try search='gbfs_ff'") from limit
+            if not self._warned_no_plan:
+                warnings.warn(message + "; the subgoal falls back to the final goal (counted in info)", stacklevel=3)
+                self._warned_no_plan = True
             return None
         finally:
             self._planner_time += time.perf_counter() - start
@@ -242,6 +264,14 @@ class PlannerSubgoalWrapper(gym.Wrapper):
     def compute_reward(self, achieved_goal: np.ndarray, desired_goal: np.ndarray, info: Any = None) -> np.ndarray:
         """Sparse reward, vectorised: 0 where the goal is reached (every slot within its threshold,
         and with ``reach_requires_atoms`` the goal's atoms held), else -1."""
+        for name, goal in (("achieved_goal", achieved_goal), ("desired_goal", desired_goal)):
+            if np.shape(goal)[-1:] != (self.layout.dim,):
+                raise ValueError(
+                    f"compute_reward: {name} has shape {np.shape(goal)}, the wrapper's goals have {self.layout.dim} "
+                    f"values ({', '.join(self.layout.names)}); pass the wrapper's own goal vectors"
+                )
+            if not np.isfinite(goal).all():
+                raise ValueError(f"compute_reward: {name} holds NaN or inf; check the env or the noise wrapper")
         return -(~self._reached(achieved_goal, desired_goal)).astype(np.float32)[()]  # scalar for one goal
 
     def _reached(self, achieved: np.ndarray, desired: np.ndarray) -> np.ndarray:
@@ -304,9 +334,22 @@ class PlannerSubgoalWrapper(gym.Wrapper):
         self._planner_time = 0.0
         self._env_goal = b""
 
-    def _info(self, info: dict, achieved: np.ndarray, switched: bool) -> dict:
+    def _info(self, info: dict, achieved: np.ndarray, switched: bool | None) -> dict:
+        """The env's info with the final goal's success and the episode's planner statistics;
+        ``switched`` is None at reset."""
         info = dict(info)
-        if "is_success" not in info:  # the env's own success judges the final goal; else the slots do
+        keys = (self.success_key,) if self.success_key is not None else ("is_success", "success")
+        key = next((k for k in keys if k in info), None)
+        if key is not None:  # the env's own success judges the final goal; else the slots do
+            info["is_success"] = float(info[key])
+        else:
+            if switched is not None and not self._warned_success:  # reset infos seldom report success
+                warnings.warn(
+                    f"the env's info has no {' or '.join(map(repr, keys))}: is_success is judged by the slots "
+                    "(each within its threshold of the final goal); pass success_key= if it has another name",
+                    stacklevel=3,
+                )
+                self._warned_success = True
             info["is_success"] = float(self.layout.reached(achieved, self._final_goal))
         info.update(
             plan_length=self.plan_length,
@@ -314,7 +357,7 @@ class PlannerSubgoalWrapper(gym.Wrapper):
             subgoal_is_final_goal=not self._pursuing_plan,
             subgoals_reached=self.subgoals_reached,
             plan_progress=self.plan_progress,
-            subgoal_switched=switched,
+            subgoal_switched=bool(switched),
             episode_no_plan=self.episode_no_plan,
             planner_time=self._planner_time,
             planner_cache_hits=self.planner.hits,

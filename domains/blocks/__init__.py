@@ -89,8 +89,8 @@ def domain(n_blocks: int = 1, gripper_in_goal: bool = False, table_z: float | No
             (FetchPickAndPlace puts half its targets in the air); with two or more blocks it
             defaults to the Fetch table, so only the tower's base block is ``at_target``.
     """
-    if n_blocks < 1:
-        raise ValueError(f"n_blocks must be >= 1, got {n_blocks}")
+    if isinstance(n_blocks, bool) or not isinstance(n_blocks, int) or n_blocks < 1:
+        raise ValueError(f"n_blocks must be an int >= 1, got {n_blocks!r}")
     if table_z is None and n_blocks > 1:
         table_z = FETCH_TABLE_Z
     objs = block_names(n_blocks)

@@ -7,6 +7,7 @@ import time
 from collections.abc import Mapping
 from typing import Literal
 
+import numpy as np
 from pyperplan import grounding
 from pyperplan.heuristics.relaxation import hFFHeuristic
 from pyperplan.pddl.errors import ParseError
@@ -58,6 +59,16 @@ def _ground_without_statics(problem) -> Task:
     return Task(problem.name, frozenset(grounding._collect_facts(operators)), frozenset(), frozenset(), operators)
 
 
+def _checked_limits(max_nodes: int, time_limit: float | None) -> tuple[int, float | None]:
+    if isinstance(max_nodes, bool) or not isinstance(max_nodes, (int, np.integer)) or max_nodes <= 0:
+        raise ValueError(
+            f"max_nodes must be an int > 0 (node expansions before the search gives up), got {max_nodes!r}"
+        )
+    if time_limit is not None and not (isinstance(time_limit, (int, float)) and time_limit > 0):
+        raise ValueError(f"time_limit must be > 0 seconds, or None for no limit; got {time_limit!r}")
+    return int(max_nodes), time_limit
+
+
 class PyperplanPlanner:
     """Plans over a STRIPS PDDL domain with pyperplan.
 
@@ -83,8 +94,7 @@ class PyperplanPlanner:
     ):
         self.source = source
         self.search = _checked(search)
-        self.max_nodes = max_nodes
-        self.time_limit = time_limit
+        self.max_nodes, self.time_limit = _checked_limits(max_nodes, time_limit)
         self.complements = dict(complements or {})
         self.task, domain = self._parse_and_ground(domain_pddl, source)
         self.predicates = {p.name: len(p.signature) for p in domain.predicates.values()}
@@ -96,7 +106,8 @@ class PyperplanPlanner:
     ) -> PyperplanPlanner:
         """A planner with other search settings over the same parsed and grounded task."""
         planner = copy.copy(self)
-        planner.search, planner.max_nodes, planner.time_limit = _checked(search), max_nodes, time_limit
+        planner.search = _checked(search)
+        planner.max_nodes, planner.time_limit = _checked_limits(max_nodes, time_limit)
         planner.nodes_expanded = 0
         return planner
 
