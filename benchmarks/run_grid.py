@@ -22,7 +22,11 @@ checkpoint, with or without the flag.
 A resumed segment draws fresh random streams (seed + k) and explores randomly for its first
 learning_starts steps again, so it is not bit-identical to an uninterrupted run.
 Variants: ``planned`` (zoo_configs/<algo>.yml), ``plain`` (zoo_configs/<algo>_plain_her.yml),
-``single_subgoal`` (planned with sb3_plan.her.SingleSubgoalHerReplayBuffer).
+``single_subgoal`` (planned with sb3_plan.her.SingleSubgoalHerReplayBuffer), ``entities`` and
+``plain_entities`` (planned and plain with the object-centric EntityAttentionExtractor in place of the MLP).
+--curriculum runs the --tasks as stages per seed: each fresh stage starts from the last one's
+final save (sb3_plan.curriculum.CarryAgentCallback, --entities SPEC), and each stage but the last
+ends once its last 3 evaluations average --advance-at.
 """
 
 from __future__ import annotations
@@ -31,6 +35,7 @@ import argparse
 import itertools
 import json
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -43,8 +48,22 @@ from trial_logs import Checkpoint, latest_checkpoint, segments, wall_seconds
 from sb3_plan.transfer import LAYOUTS
 
 ROOT = Path(__file__).resolve().parents[1]
-VARIANT_FILES = {"planned": "{algo}.yml", "single_subgoal": "{algo}.yml", "plain": "{algo}_plain_her.yml"}
+VARIANT_FILES = {
+    "planned": "{algo}.yml",
+    "single_subgoal": "{algo}.yml",
+    "plain": "{algo}_plain_her.yml",
+    "entities": "{algo}.yml",
+    "plain_entities": "{algo}_plain_her.yml",
+}
 SINGLE_SUBGOAL_BUFFER = "__import__('sb3_plan.her', fromlist=['x']).SingleSubgoalHerReplayBuffer"
+EXTRACTOR = "__import__('sb3_plan.extractors', fromlist=['x']).EntityAttentionExtractor"
+
+
+def entity_policy_kwargs(mlp_kwargs: str, net_arch: str = "[256, 256]") -> str:
+    """An entry's policy_kwargs with the EntityAttentionExtractor (its default "fetch_blocks" spec)
+    and a smaller head in place of the entry's MLP; the rest (the target clamp) kept."""
+    kwargs = re.sub(r"net_arch=\[[^\]]*\]", f"net_arch={net_arch}", mlp_kwargs)
+    return kwargs[:-1] + f", features_extractor_class={EXTRACTOR})"
 
 
 def trial_dir(out: Path, task: str, algo: str, variant: str, kappa: float, seed: int) -> Path:
@@ -120,6 +139,8 @@ def trial_config(
         entry["callback"] = callbacks
     if variant == "single_subgoal":
         entry["replay_buffer_class"] = SINGLE_SUBGOAL_BUFFER
+    if variant.endswith("entities"):
+        entry["policy_kwargs"] = entity_policy_kwargs(entry["policy_kwargs"])
     entry.update(hyperparams or {})
     return {task: entry}
 

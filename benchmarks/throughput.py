@@ -21,15 +21,9 @@ import tempfile
 from pathlib import Path
 
 import yaml
+from run_grid import entity_policy_kwargs
 
 ROOT = Path(__file__).resolve().parents[1]
-EXTRACTOR = "__import__('sb3_plan.extractors', fromlist=['x']).EntityAttentionExtractor"
-
-
-def entity_policy_kwargs(mlp_kwargs: str, net_arch: str = "[256, 256]") -> str:
-    """The entry's policy_kwargs with the entity extractor and a smaller head in place of its MLP."""
-    kwargs = re.sub(r"net_arch=\[[^\]]*\]", f"net_arch={net_arch}", mlp_kwargs)
-    return kwargs[:-1] + f", features_extractor_class={EXTRACTOR})"
 
 
 def measure(env_id: str, algo: str, config: Path, steps: int, policy_kwargs: str | None) -> float:

@@ -6,8 +6,9 @@ block's position relative to the gripper, the two finger joints, each block's ro
 linear and angular velocity (block velocities relative to the gripper), the gripper's velocity,
 the finger velocities. For n = 1 the layout equals FetchPickAndPlace's 25 values.
 
-Each episode shuffles the tower order, samples the tower position and a gripper goal at least
-0.1 m from the tower (in xy) and above it. Success: every slot within 0.025 m of its goal.
+Each episode shuffles the tower order, samples the tower position (at least ``target_min_distance``,
+0.1 m by default, from every block's start, in xy) and a gripper goal at least 0.1 m from the
+tower (in xy) and above it. Success: every slot within 0.025 m of its goal.
 """
 
 from __future__ import annotations
@@ -41,10 +42,15 @@ def block_xml(n_blocks: int) -> str:
 class FetchStackEnv(FetchSlotsEnv, EzPickle):
     """Fetch with ``n_blocks`` blocks to stack; see the module docstring for spaces and success."""
 
-    def __init__(self, n_blocks: int = 2, reward_type: str = "sparse", **kwargs):
+    def __init__(
+        self, n_blocks: int = 2, reward_type: str = "sparse", target_min_distance: float = MIN_SEPARATION, **kwargs
+    ):
         if not 1 <= n_blocks <= 5:
             raise ValueError(f"n_blocks must be between 1 and 5, got {n_blocks}")
+        if not 0.0 <= target_min_distance <= 0.2:
+            raise ValueError(f"target_min_distance must be in [0, 0.2] m, got {target_min_distance!r}")
         self.n_blocks = n_blocks
+        self.target_min_distance = float(target_min_distance)
         self.slot_names = ["gripper"] + [f"o{i + 1}" for i in range(n_blocks)]
         self.thresholds = np.full(1 + n_blocks, THRESHOLD)
         body = (
@@ -56,7 +62,9 @@ class FetchStackEnv(FetchSlotsEnv, EzPickle):
         )
         objects_qpos = {f"object{i}:joint": [1.25, 0.53 + 0.1 * i, 0.4, 1.0, 0.0, 0.0, 0.0] for i in range(n_blocks)}
         FetchSlotsEnv.__init__(self, model_file(body, f"fetch_stack{n_blocks}"), objects_qpos, reward_type, **kwargs)
-        EzPickle.__init__(self, n_blocks=n_blocks, reward_type=reward_type, **kwargs)
+        EzPickle.__init__(
+            self, n_blocks=n_blocks, reward_type=reward_type, target_min_distance=target_min_distance, **kwargs
+        )
 
     # Simulation --------------------------------------------------------------------------------
 
@@ -112,18 +120,18 @@ class FetchStackEnv(FetchSlotsEnv, EzPickle):
         self._mujoco.mj_forward(self.model, self.data)
         return True
 
-    def _sample_xy(self, origin: np.ndarray, avoid: list[np.ndarray]) -> np.ndarray:
-        """A point within obj_range of ``origin`` at least MIN_SEPARATION from every point of ``avoid``."""
+    def _sample_xy(self, origin: np.ndarray, avoid: list[np.ndarray], separation: float = MIN_SEPARATION) -> np.ndarray:
+        """A point within obj_range of ``origin`` at least ``separation`` from every point of ``avoid``."""
         for _ in range(1000):
             xy = origin + self.np_random.uniform(-self.obj_range, self.obj_range, size=2)
-            if all(np.linalg.norm(xy - a) >= MIN_SEPARATION for a in avoid):
+            if all(np.linalg.norm(xy - a) >= separation for a in avoid):
                 return xy
         raise RuntimeError("could not place the blocks 0.1 m apart; lower n_blocks")
 
     def _sample_goal(self):
         origin = self.initial_gripper_xpos[:2]
         blocks = list(self._block_positions()[:, :2])
-        base = self._sample_xy(origin, avoid=blocks)
+        base = self._sample_xy(origin, avoid=blocks, separation=self.target_min_distance)
         order = self.np_random.permutation(self.n_blocks)
         goal = np.empty((1 + self.n_blocks, 3))
         for level, block in enumerate(order):
