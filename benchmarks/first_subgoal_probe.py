@@ -87,8 +87,10 @@ def run(variant: str, seed: int, steps: int, window: int = 2000) -> list[dict]:
     rows = []
     for start in range(0, steps, window):
         part = episodes[(episodes[:, 0] > start) & (episodes[:, 0] <= start + window)]
-        rows.append({"variant": variant, "seed": seed, "steps": start + window,
-                     "plan_progress": round(float(part[:, 1].mean()), 3), "success": round(float(part[:, 2].mean()), 3)})  # fmt: skip
+        progress, success = (round(float(part[:, column].mean()), 3) for column in (1, 2))
+        rows.append(
+            {"variant": variant, "seed": seed, "steps": start + window, "plan_progress": progress, "success": success}
+        )
     return rows
 
 
