@@ -104,3 +104,29 @@ def test_success_comes_from_success_key_or_the_mazes_success_and_else_warns_once
     with warnings.catch_warnings():
         warnings.simplefilter("error")
         env.step(np.zeros(3, dtype=np.float32))  # once only
+
+
+def test_domain_geometry_is_a_parameter_with_the_fetch_defaults():
+    default, wider = blocks.domain(n_blocks=2), blocks.domain(n_blocks=2, block_size=0.06, grasp_offset=0.03)
+    subgoal = np.zeros((1, 9))
+    on = {p.atom: p for p in wider.abstraction.predicates}["(on o1 o2)"]
+    assert np.allclose(on.target_of(wider.layout, subgoal, subgoal), [[0, 0, 0.06]])
+    grip = {p.atom: p for p in default.abstraction.predicates}["(gripper_at o1)"]
+    assert np.allclose(grip.target_of(default.layout, subgoal, subgoal), [[0, 0, 0.02]])
+    tight = blocks.domain(n_blocks=2, threshold=0.02, thresholds={"gripper": 0.01, "(on o1 o2)": 0.03})
+    assert tight.layout.thresholds.tolist() == [0.01, 0.02, 0.02]
+    atoms = {p.atom: p.resolved_threshold(tight.layout) for p in tight.abstraction.predicates}
+    assert atoms["(on o1 o2)"] == 0.03 and atoms["(on o2 o1)"] == 0.02
+    with pytest.raises(ValueError, match=r"names no slot or atom.*'\(on o1 o9\)'"):
+        blocks.domain(n_blocks=2, thresholds={"(on o1 o9)": 0.03})
+    with pytest.raises(ValueError, match="block_size must be >= 0"):
+        blocks.domain(block_size=-0.05)
+
+
+def test_tool_use_thresholds_are_parameters():
+    from sb3_plan.domains import tool_use
+
+    assert tool_use.domain().layout.thresholds.tolist() == [0.02, 0.08, 0.03]  # the seed's
+    assert tool_use.domain(thresholds={"rake": 0.05}).layout.thresholds.tolist() == [0.02, 0.05, 0.03]
+    with pytest.raises(ValueError, match="unknown slots"):
+        tool_use.domain(thresholds={"hammer": 0.1})

@@ -22,8 +22,10 @@ from sb3_plan.predicates import Predicate
 from sb3_plan.slots import Slot
 
 THRESHOLD = 0.025
-GRIP_OFFSET = np.array([0.0, 0.0, 0.02])
-BLOCK_HEIGHT = np.array([0.0, 0.0, 0.05])
+BLOCK_SIZE = 0.05
+GRASP_OFFSET = 0.02
+GRIP_OFFSET = np.array([0.0, 0.0, GRASP_OFFSET])  # the defaults as vectors, for controllers and tests
+BLOCK_HEIGHT = np.array([0.0, 0.0, BLOCK_SIZE])
 FETCH_TABLE_Z = 0.42469975
 """z of a 5 cm block's centre resting on the Fetch table (gymnasium-robotics ``height_offset``)."""
 
@@ -77,7 +79,15 @@ def strips_domain(n_blocks: int) -> StripsDomain:
     return StripsDomain(f"blocks{n_blocks}", actions)
 
 
-def domain(n_blocks: int = 1, gripper_in_goal: bool = False, table_z: float | None = None) -> PlanningDomain:
+def domain(
+    n_blocks: int = 1,
+    gripper_in_goal: bool = False,
+    table_z: float | None = None,
+    block_size: float = BLOCK_SIZE,
+    grasp_offset: float = GRASP_OFFSET,
+    threshold: float = THRESHOLD,
+    thresholds: dict[str, float] | None = None,
+) -> PlanningDomain:
     """The block-stacking domain bound to a Fetch env's observation.
 
     Args:
@@ -88,7 +98,16 @@ def domain(n_blocks: int = 1, gripper_in_goal: bool = False, table_z: float | No
         table_z: height of ``at_target``'s target. None keeps the goal's own z, right for one block
             (FetchPickAndPlace puts half its targets in the air); with two or more blocks it
             defaults to the Fetch table, so only the tower's base block is ``at_target``.
+        block_size: the blocks' edge (m): ``on oA oB``'s target is B raised by it.
+        grasp_offset: how far above a block's centre the gripper holds it (m): ``gripper_at oX``'s target.
+        threshold: every slot's reach threshold and so every predicate's (m); ``thresholds`` sets
+            single slots (``{"gripper": 0.02}``) or atoms (``{"(on o1 o2)": 0.03}``) apart.
     """
+    for name, value in (("block_size", block_size), ("grasp_offset", grasp_offset)):
+        if not value >= 0:
+            raise ValueError(f"{name} must be >= 0 m, got {value!r}")
+    thresholds = dict(thresholds or {})
+    grip_offset, block_height = np.array([0.0, 0.0, grasp_offset]), np.array([0.0, 0.0, block_size])
     if isinstance(n_blocks, bool) or not isinstance(n_blocks, int) or n_blocks < 1:
         raise ValueError(f"n_blocks must be an int >= 1, got {n_blocks!r}")
     if table_z is None and n_blocks > 1:
@@ -100,21 +119,24 @@ def domain(n_blocks: int = 1, gripper_in_goal: bool = False, table_z: float | No
             "gripper",
             ("achieved_goal", 0) if gripper_in_goal else ("observation", 0),
             ("desired_goal", 0) if gripper_in_goal else None,
-            THRESHOLD,
+            thresholds.pop("gripper", threshold),
         )
     ]
     for i, o in enumerate(objs):
         start = first_block + 3 * i
-        slots.append(Slot(o, ("achieved_goal", start), ("desired_goal", start), THRESHOLD))
+        slots.append(Slot(o, ("achieved_goal", start), ("desired_goal", start), thresholds.pop(o, threshold)))
 
     # Without a gripper goal, (gripper_at_target) stays unbound: always false, never in G.
-    predicates = [Predicate("(gripper_at_target)", "gripper", lambda s, g: g["gripper"])] if gripper_in_goal else []
+    targets = [("(gripper_at_target)", "gripper", lambda s, g: g["gripper"])] if gripper_in_goal else []
     for o in objs:
-        predicates.append(Predicate(f"(gripper_at {o})", "gripper", lambda s, g, o=o: s[o] + GRIP_OFFSET))
-        predicates.append(Predicate(f"(at_target {o})", o, _at_target(o, table_z)))
+        targets.append((f"(gripper_at {o})", "gripper", lambda s, g, o=o: s[o] + grip_offset))
+        targets.append((f"(at_target {o})", o, _at_target(o, table_z)))
         for under in objs:
             if under != o:
-                predicates.append(Predicate(f"(on {o} {under})", o, lambda s, g, under=under: s[under] + BLOCK_HEIGHT))
+                targets.append((f"(on {o} {under})", o, lambda s, g, under=under: s[under] + block_height))
+    predicates = [Predicate(atom, slot, target, thresholds.pop(atom, None)) for atom, slot, target in targets]
+    if thresholds:
+        raise ValueError(f"thresholds names no slot or atom of this domain: {sorted(thresholds)}")
     return PlanningDomain.from_strips(strips_domain(n_blocks), slots, predicates)
 
 

@@ -12,6 +12,8 @@ goal is the rake's grasp point, so the atom would say the same as ``(gripper_at 
 
 from __future__ import annotations
 
+import numpy as np
+
 from sb3_plan.domain import PlanningDomain
 from sb3_plan.envs.fetch_tool_use import GRASP_OFFSET, behind
 from sb3_plan.planning import StripsAction, StripsDomain
@@ -37,14 +39,28 @@ def strips_domain() -> StripsDomain:
     )
 
 
-def domain(gripper_target: bool = False) -> PlanningDomain:
-    """The tool-use domain bound to FetchToolUse's goal vector (gripper, rake tip, block)."""
+def domain(
+    gripper_target: bool = False, thresholds: dict[str, float] | None = None, grasp_offset: np.ndarray = GRASP_OFFSET
+) -> PlanningDomain:
+    """The tool-use domain bound to FetchToolUse's goal vector (gripper, rake tip, block).
+
+    Args:
+        gripper_target: bind ``(gripper_at_target)`` (see the module docstring).
+        thresholds: per slot (``gripper``, ``rake``, ``block``), in place of the seed's :data:`THRESHOLDS`.
+        grasp_offset: the rake's grasp point relative to its tip (xyz, m; FetchToolUse's by default).
+    """
+    thresholds = {**THRESHOLDS, **(thresholds or {})}
+    if set(thresholds) != set(THRESHOLDS):
+        raise ValueError(f"thresholds names unknown slots {sorted(set(thresholds) - set(THRESHOLDS))}")
+    grasp_offset = np.asarray(grasp_offset, dtype=np.float64)
+    if grasp_offset.shape != (3,):
+        raise ValueError(f"grasp_offset must be an xyz vector, got shape {grasp_offset.shape}")
     slots = [
-        Slot(name, ("achieved_goal", 3 * i), ("desired_goal", 3 * i), THRESHOLDS[name])
+        Slot(name, ("achieved_goal", 3 * i), ("desired_goal", 3 * i), thresholds[name])
         for i, name in enumerate(("gripper", "rake", "block"))
     ]
     predicates = [
-        Predicate("(gripper_at rake)", "gripper", lambda s, g: s["rake"] + GRASP_OFFSET),
+        Predicate("(gripper_at rake)", "gripper", lambda s, g: s["rake"] + grasp_offset),
         Predicate("(at rake obj)", "rake", lambda s, g: behind(s["block"], s["rake"])),
         Predicate("(at_target obj)", "block", lambda s, g: g["block"]),
     ]
