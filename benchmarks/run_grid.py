@@ -410,7 +410,15 @@ def main() -> None:
         num_cpus=None if args.address else args.num_cpus,
         include_dashboard=False,
         log_to_driver=False,
-        runtime_env=None if args.address is None else {"working_dir": str(ROOT)},
+        # A cluster's workers run in a copy of the repository; this folder's modules (trial_logs) are
+        # imported from there, relative to the copy (the driver runs this file as a script).
+        runtime_env=None
+        if args.address is None
+        else {
+            "working_dir": str(ROOT),
+            "excludes": [".venv", "runs", ".git"],
+            "env_vars": {"PYTHONPATH": "benchmarks"},
+        },
     )
     out = str(Path(args.out).resolve())
     trial_args = (args.eval_freq, args.eval_episodes, checkpoint_freq, wrapper_kwargs, hyperparams)
@@ -439,8 +447,12 @@ def main() -> None:
     failed = 0
     while pending:
         ready, _ = ray.wait(list(pending), num_returns=1)
-        result = ray.get(ready[0])
-        pending.pop(ready[0])
+        task, variant, kappa, seed = pending.pop(ready[0])
+        try:
+            result = ray.get(ready[0])
+        except ray.exceptions.RayError as error:  # a worker that failed: report it, go on with the grid
+            result = {"task": task, "variant": variant, "kappa": kappa, "seed": seed, "returncode": 1,
+                      "error": f"{type(error).__name__}: {str(error)[-2000:]}"}  # fmt: skip
         failed += result["returncode"] != 0
         print(json.dumps(result), f"({len(grid) - len(pending)}/{len(grid)} done)", flush=True)
     sys.exit(1 if failed else 0)
