@@ -7,14 +7,16 @@ the same first subgoal for the same seed and actions) and differ in their final 
 ``pnp`` FetchPickAndPlace-v4 (half the targets in the air), ``pnp_table`` the same with every
 target on the table, ``stack1`` sb3_plan/FetchStack1-v0 (the block's target at least 0.1 m from
 its start, a gripper goal above it), ``stack1_near`` FetchStack1 with ``target_min_distance=0``.
-Each is trained through the planner with zoo_configs/ddpg.yml's FetchPickAndPlace settings (MLP
-300x3, target clamp, reach_requires_atoms) and prints the mean plan steps done per episode in
+Each is trained through the planner with zoo_configs/ddpg.yml's FetchPickAndPlace settings (target
+clamp, reach_requires_atoms) and a policy of --policies (the MLP 300x3, the entity extractor as a
+deep set, or with one attention layer) and prints the mean plan steps done per episode in
 each 2k steps; with --out, JSON.
 """
 
 from __future__ import annotations
 
 import argparse
+import itertools
 import json
 from pathlib import Path
 
@@ -32,6 +34,7 @@ from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
 
 import sb3_plan  # noqa: F401  (registers the envs)
 from sb3_plan.domains import blocks
+from sb3_plan.extractors import EntityExtractor
 from sb3_plan.policies import TargetBoundedMultiInputPolicy
 from sb3_plan.wrappers import PlannerSubgoalWrapper
 
@@ -67,7 +70,15 @@ class EpisodeLog(BaseCallback):
         return True
 
 
-def run(variant: str, seed: int, steps: int, window: int = 2000) -> list[dict]:
+POLICIES = {
+    "mlp": {"net_arch": [300, 300, 300]},
+    "entities": {"net_arch": [256, 256], "features_extractor_class": EntityExtractor},  # a deep set
+    "attention": {"net_arch": [256, 256], "features_extractor_class": EntityExtractor,
+                  "features_extractor_kwargs": {"attention_layers": 1}},
+}  # fmt: skip
+
+
+def run(variant: str, seed: int, steps: int, policy: str = "mlp", window: int = 2000) -> list[dict]:
     def make() -> gym.Env:
         env, domain = VARIANTS[variant]()
         return Monitor(PlannerSubgoalWrapper(env, domain, reach_requires_atoms=True))
@@ -76,7 +87,7 @@ def run(variant: str, seed: int, steps: int, window: int = 2000) -> list[dict]:
     model = DDPG(
         TargetBoundedMultiInputPolicy, venv, replay_buffer_class=HerReplayBuffer,
         replay_buffer_kwargs={"goal_selection_strategy": "future", "n_sampled_goal": 4},
-        policy_kwargs={"net_arch": [300, 300, 300], "target_q_bounds": (-50, 0)}, gamma=0.98,
+        policy_kwargs={**POLICIES[policy], "target_q_bounds": (-50, 0)}, gamma=0.98,
         train_freq=(1, "episode"), gradient_steps=15, learning_rate=1e-3, batch_size=256, tau=0.05,
         buffer_size=250_000, learning_starts=1000, action_noise=NormalActionNoise(np.zeros(4), 0.2 * np.ones(4)),
         seed=seed,
@@ -98,16 +109,16 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--variants", nargs="+", default=list(VARIANTS), choices=list(VARIANTS))
     parser.add_argument("--seeds", nargs="+", type=int, default=[0])
+    parser.add_argument("--policies", nargs="+", default=["mlp"], choices=list(POLICIES))
     parser.add_argument("--steps", type=int, default=14000)
     parser.add_argument("--out", default=None)
     args = parser.parse_args()
     th.set_num_threads(1)
     rows = []
-    for variant in args.variants:
-        for seed in args.seeds:
-            for row in run(variant, seed, args.steps):
-                rows.append(row)
-                print(json.dumps(row), flush=True)
+    for variant, policy, seed in itertools.product(args.variants, args.policies, args.seeds):
+        for row in run(variant, seed, args.steps, policy):
+            rows.append(row)
+            print(json.dumps(row), flush=True)
     if args.out:
         Path(args.out).write_text(json.dumps(rows, indent=1))
 

@@ -23,7 +23,7 @@ A resumed segment draws fresh random streams (seed + k) and explores randomly fo
 learning_starts steps again, so it is not bit-identical to an uninterrupted run.
 Variants: ``planned`` (zoo_configs/<algo>.yml), ``plain`` (zoo_configs/<algo>_plain_her.yml),
 ``single_subgoal`` (planned with sb3_plan.her.SingleSubgoalHerReplayBuffer), ``entities`` and
-``plain_entities`` (planned and plain with the object-centric EntityAttentionExtractor in place of the MLP).
+``plain_entities`` (planned and plain with the object-centric EntityExtractor in place of the MLP).
 --curriculum runs the --tasks as stages per seed: each fresh stage starts from the last one's
 final save (sb3_plan.curriculum.CarryAgentCallback, --entities SPEC), and each stage but the last
 ends once its last 3 evaluations average --advance-at.
@@ -56,11 +56,11 @@ VARIANT_FILES = {
     "plain_entities": "{algo}_plain_her.yml",
 }
 SINGLE_SUBGOAL_BUFFER = "__import__('sb3_plan.her', fromlist=['x']).SingleSubgoalHerReplayBuffer"
-EXTRACTOR = "__import__('sb3_plan.extractors', fromlist=['x']).EntityAttentionExtractor"
+EXTRACTOR = "__import__('sb3_plan.extractors', fromlist=['x']).EntityExtractor"
 
 
 def entity_policy_kwargs(mlp_kwargs: str, net_arch: str = "[256, 256]") -> str:
-    """An entry's policy_kwargs with the EntityAttentionExtractor (its default "fetch_blocks" spec)
+    """An entry's policy_kwargs with the EntityExtractor (its default "fetch_blocks" spec)
     and a smaller head in place of the entry's MLP; the rest (the target clamp) kept."""
     kwargs = re.sub(r"net_arch=\[[^\]]*\]", f"net_arch={net_arch}", mlp_kwargs)
     return kwargs[:-1] + f", features_extractor_class={EXTRACTOR})"

@@ -4,7 +4,7 @@
 
 Each cell is an rl-zoo3 training of the task's entry in zoo_configs/<algo>.yml (planned) or
 <algo>_plain_her.yml (plain), with the entry's own MLP ("mlp") or the object-centric
-EntityAttentionExtractor ("entities"), one thread, no evaluation; steps/s is the last ``fps``
+EntityExtractor ("entities"), one thread, no evaluation; steps/s is the last ``fps``
 SB3 logs (its gradient steps included; the first learning_starts steps are random and cheap, so
 use a budget several times larger). Prints a table and writes JSON with --out.
 """

@@ -1,7 +1,7 @@
 """A curriculum over object counts for object-centric agents: carry an agent to more objects, and
 move on once it evaluates well.
 
-An agent whose features come from :class:`sb3_plan.extractors.EntityAttentionExtractor` has the
+An agent whose features come from :class:`sb3_plan.extractors.EntityExtractor` has the
 same weights for any number of objects, but SB3 loads a save only into an env of the same
 observation space, and VecNormalize keeps statistics per input value. :class:`CarryAgentCallback`
 starts a fresh run from another count's save: the weights unchanged, each VecNormalize statistic
@@ -50,7 +50,7 @@ def _load_params(model: BaseAlgorithm, model_path: str) -> None:
     except RuntimeError as error:  # a shape mismatch: not an object-centric policy, or another size of it
         raise ValueError(
             f"{model_path} does not load into this policy unchanged ({error}). Both must use the same "
-            "EntityAttentionExtractor settings and net_arch; a flat MLP agent needs sb3_plan.transfer instead"
+            "EntityExtractor settings and net_arch; a flat MLP agent needs sb3_plan.transfer instead"
         ) from error
 
 

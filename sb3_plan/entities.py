@@ -1,6 +1,6 @@
 """Which values of a goal env's observation and goal vectors belong to which entity.
 
-An object-centric policy (:class:`sb3_plan.extractors.EntityAttentionExtractor`) reads one token
+An object-centric policy (:class:`sb3_plan.extractors.EntityExtractor`) reads one token
 per entity: the robot, and each object. An :class:`EntitySpec` declares where an entity's values
 lie, once for any number of objects:
 

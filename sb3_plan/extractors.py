@@ -1,17 +1,17 @@
-"""An object-centric features extractor: one token per entity, self-attention, pooled.
+"""An object-centric features extractor: one token per entity, embedded alike, pooled.
 
 The flat MLP over a fixed vector sees every block count as a new input layout. Here each entity
 (the robot, each object) is one token built from its own values: its part of the observation, its
 achieved and desired goal slots and their difference, and a one-hot of its kind (robot, rake, ...;
-all repeated objects share one kind). A linear embedding, ``n_layers`` self-attention layers and a
-pooling (the first token, the mean and the max over tokens) give the features, with weights that
-do not depend on the number of objects: an agent saved on FetchStack1 loads unchanged into
-FetchStack2 or FetchStack3. ``n_layers=0`` is a deep set (embedding and pooling only).
+all repeated objects share one kind). A linear embedding, ``attention_layers`` self-attention
+layers (none by default: a deep set) and a pooling (the first token, the mean and the max over
+tokens) give the features, with weights that do not depend on the number of objects: an agent
+saved on FetchStack1 loads unchanged into FetchStack2 or FetchStack3.
 
 Which values belong to which entity comes from an :class:`sb3_plan.entities.EntitySpec` (by name
 or as fields), not from the env's class. Use it for DDPG, TD3, SAC or TQC::
 
-    policy_kwargs=dict(features_extractor_class=EntityAttentionExtractor,
+    policy_kwargs=dict(features_extractor_class=EntityExtractor,
                        features_extractor_kwargs=dict(entities="fetch_blocks"))
 """
 
@@ -53,14 +53,18 @@ class SelfAttentionBlock(nn.Module):
         return x + self.feed_forward(self.norm2(x))
 
 
-class EntityAttentionExtractor(BaseFeaturesExtractor):
-    """Tokens per entity -> embedding -> ``n_layers`` of self-attention -> pooled features (module docstring).
+class EntityExtractor(BaseFeaturesExtractor):
+    """Tokens per entity -> embedding -> ``attention_layers`` of self-attention -> pooled features (module docstring).
+
+    The deep set (no attention layer) is the default: on FetchPickAndPlace (DDPG + HER through the
+    planner, seed 0, 16k steps) it had done 1.05 plan steps per episode where one attention layer had
+    done none and the 300x3 MLP 0.45 (docs/results.md).
 
     Args:
         observation_space: a goal env's Dict space (observation, achieved_goal, desired_goal).
         entities: an :class:`~sb3_plan.entities.EntitySpec`, its fields as a dict, or a name in
             :data:`sb3_plan.entities.SPECS` (``"fetch_blocks"``).
-        embed_dim, n_layers, n_heads: the width of a token, the number of attention layers
+        embed_dim, attention_layers, n_heads: the width of a token, the number of attention layers
             (pre-norm transformer encoder layers with a feed-forward of twice the width), their heads.
     """
 
@@ -69,14 +73,15 @@ class EntityAttentionExtractor(BaseFeaturesExtractor):
         observation_space: spaces.Dict,
         entities: EntitySpec | dict | str = "fetch_blocks",
         embed_dim: int = 64,
-        n_layers: int = 1,
+        attention_layers: int = 0,
         n_heads: int = 4,
     ):
         spec = EntitySpec.from_kwargs(entities)
         layout = check_spec(spec, observation_space)
-        if embed_dim <= 0 or n_layers < 0 or n_heads <= 0 or embed_dim % n_heads:
+        if embed_dim <= 0 or attention_layers < 0 or n_heads <= 0 or embed_dim % n_heads:
             raise ValueError(
-                f"embed_dim ({embed_dim}) must be > 0 and divisible by n_heads ({n_heads}), n_layers ({n_layers}) >= 0"
+                f"embed_dim ({embed_dim}) must be > 0 and divisible by n_heads ({n_heads}), "
+                f"attention_layers ({attention_layers}) >= 0"
             )
         super().__init__(observation_space, features_dim=3 * embed_dim)
         self.spec = spec
@@ -94,7 +99,7 @@ class EntityAttentionExtractor(BaseFeaturesExtractor):
             one_hot[row, kinds.index(kind)] = 1.0
         self.register_buffer("kind", one_hot, persistent=False)
         self.embed = nn.Linear(obs_width + 3 * goal_width + len(kinds), embed_dim)
-        self.attention = nn.ModuleList(SelfAttentionBlock(embed_dim, n_heads) for _ in range(n_layers))
+        self.attention = nn.ModuleList(SelfAttentionBlock(embed_dim, n_heads) for _ in range(attention_layers))
         self.norm = nn.LayerNorm(embed_dim)
 
     def tokens(self, observations: dict[str, th.Tensor]) -> th.Tensor:

@@ -13,7 +13,7 @@ from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
 from sb3_plan.curriculum import CarryAgentCallback, StopOnSuccessCallback, carry_normalization, load_agent
 from sb3_plan.entities import FETCH_BLOCKS, EntitySpec, map_per_entity
 from sb3_plan.envs.fetch_layout import block_index
-from sb3_plan.extractors import EntityAttentionExtractor
+from sb3_plan.extractors import EntityExtractor
 
 from stub_envs import FetchShapedEnv
 
@@ -55,7 +55,7 @@ def test_entity_spec_names_what_does_not_fit():
     with pytest.raises(ValueError, match="unknown entity spec"):
         EntitySpec.from_kwargs("fetch_cubes")
     with pytest.raises(TypeError, match="goal env's Dict"):
-        EntityAttentionExtractor(spaces.Box(-1, 1, (3,)))
+        EntityExtractor(spaces.Box(-1, 1, (3,)))
 
 
 def test_spec_from_yaml_fields_equals_the_named_one():
@@ -70,13 +70,13 @@ def test_heterogeneous_entities_each_get_their_kind():
     layout = spec.resolve(space)
     assert layout.names == ("robot", "rake", "object0") and layout.kinds == ("robot", "rake", "*")
     assert layout.observation[0].tolist() == [0, 1, 2, 9, 10]
-    extractor = EntityAttentionExtractor(space, entities=spec)
+    extractor = EntityExtractor(space, entities=spec)
     assert extractor(batch(space)).shape == (5, extractor.features_dim)
 
 
 def test_features_ignore_the_order_of_the_objects():
     space = fetch_space(3)
-    extractor = EntityAttentionExtractor(space)
+    extractor = EntityExtractor(space)
     obs = batch(space)
     order = [2, 0, 1]
     permuted = {key: value[:, block_index(3, order)[key]] for key, value in obs.items()}
@@ -85,10 +85,10 @@ def test_features_ignore_the_order_of_the_objects():
     assert not th.allclose(extractor(obs), extractor(moved))
 
 
-@pytest.mark.parametrize("n_layers", [0, 1, 2])
-def test_the_same_weights_serve_every_object_count(n_layers):
-    one = EntityAttentionExtractor(fetch_space(1), n_layers=n_layers)
-    three = EntityAttentionExtractor(fetch_space(3), n_layers=n_layers)
+@pytest.mark.parametrize("attention_layers", [0, 1, 2])
+def test_the_same_weights_serve_every_object_count(attention_layers):
+    one = EntityExtractor(fetch_space(1), attention_layers=attention_layers)
+    three = EntityExtractor(fetch_space(3), attention_layers=attention_layers)
     three.load_state_dict(one.state_dict())  # strict: the same parameters, whatever the count
     assert one(batch(fetch_space(1))).shape == three(batch(fetch_space(3))).shape
 
@@ -102,7 +102,7 @@ def test_map_per_entity_repeats_the_last_object_for_new_ones():
 
 def entity_model(algo, n_blocks, seed=0, **kwargs):
     venv = VecNormalize(DummyVecEnv([lambda: FetchShapedEnv(n_blocks)]), norm_reward=False)
-    policy_kwargs = {"net_arch": [16], "features_extractor_class": EntityAttentionExtractor,
+    policy_kwargs = {"net_arch": [16], "features_extractor_class": EntityExtractor,
                      "features_extractor_kwargs": {"embed_dim": 8, "n_heads": 2}}  # fmt: skip
     return algo("MultiInputPolicy", venv, policy_kwargs=policy_kwargs, learning_starts=10, seed=seed, **kwargs), venv
 

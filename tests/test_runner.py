@@ -226,7 +226,7 @@ def test_bands_span_seeds_whose_episodes_end_at_different_steps_and_the_table_re
 
 def test_curriculum_carries_each_stage_to_the_next_and_counts_every_stage(tmp_path):
     out = tmp_path / "grid"
-    extractor = "__import__('sb3_plan.extractors', fromlist=['x']).EntityAttentionExtractor"
+    extractor = "__import__('sb3_plan.extractors', fromlist=['x']).EntityExtractor"
     policy_kwargs = (
         f"dict(net_arch=[16], features_extractor_class={extractor}, features_extractor_kwargs=dict(embed_dim=8))"
     )
