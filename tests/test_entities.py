@@ -74,9 +74,10 @@ def test_heterogeneous_entities_each_get_their_kind():
     assert extractor(batch(space)).shape == (5, extractor.features_dim)
 
 
-def test_features_ignore_the_order_of_the_objects():
+@pytest.mark.parametrize("attention_layers", [0, 1])
+def test_features_ignore_the_order_of_the_objects(attention_layers):
     space = fetch_space(3)
-    extractor = EntityExtractor(space)
+    extractor = EntityExtractor(space, attention_layers=attention_layers)
     obs = batch(space)
     order = [2, 0, 1]
     permuted = {key: value[:, block_index(3, order)[key]] for key, value in obs.items()}
