@@ -86,19 +86,20 @@ def load_trials(logs: Path = LOGS) -> list[dict]:
     trials = []
     for done in sorted(logs.glob("*/*/*/*/done.json")):
         meta = json.loads(done.read_text())
+        offset = meta.get("init_from_env_steps", 0)  # a curriculum stage's curve starts where the last one ended
         evals = done.parent / "evaluations.npz"
         if evals.exists():
             data = np.load(evals)
-            meta["eval_steps"] = data["timesteps"].tolist()
+            meta["eval_steps"] = (data["timesteps"] + offset).tolist()
             meta["eval_success"] = data["successes"].mean(axis=1).tolist() if "successes" in data else []
         subgoals = done.parent / "subgoals.csv"
         if subgoals.exists():
             rows = list(csv.DictReader(subgoals.open()))
-            meta["train_steps"] = [int(r["timesteps"]) for r in rows]
+            meta["train_steps"] = [int(r["timesteps"]) + offset for r in rows]
             meta["train_subgoals"] = [float(r["subgoals_reached"]) for r in rows]
             logged = [r for r in rows if r.get("plan_progress")]  # logged since plan_progress existed
             if logged:
-                meta["progress_steps"] = [int(r["timesteps"]) for r in logged]
+                meta["progress_steps"] = [int(r["timesteps"]) + offset for r in logged]
                 meta["train_progress"] = [float(r["plan_progress"]) for r in logged]
         trials.append(meta)
     return trials
@@ -204,6 +205,8 @@ def summarise(trials: list[dict]) -> list[dict]:
                 "seeds": len(ts),
                 "seed_ids": [t["seed"] for t in ts],
                 "env_steps": ts[0]["steps"],
+                # every curriculum stage's steps up to this one's end (early stops counted as run)
+                "env_steps_total_per_seed": [t.get("env_steps_total", t["steps"]) for t in ts],
                 "wall_s_per_seed": float(np.mean([t["wall_s"] for t in ts])) if all(t["wall_s"] for t in ts) else None,
                 "stopped_early": any(t.get("stopped_early") for t in ts),
                 "final_success_median": float(np.median(finals)) if finals else None,
@@ -267,6 +270,9 @@ def markdown_table(summary: list[dict]) -> str:
     ]
     for r in summary:
         steps = f"{r['env_steps'] // 1000}k" + (" *stopped*" if r["stopped_early"] else "")
+        totals = r.get("env_steps_total_per_seed") or []
+        if any(total != r["env_steps"] for total in totals):  # a curriculum stage, or one that stopped early
+            steps += " (all stages: " + ", ".join(f"{total // 1000}k" for total in totals) + ")"
         wall = "-" if r["wall_s_per_seed"] is None else f"{r['wall_s_per_seed'] / 60:.0f} min"
         iqr = r["final_success_iqr"]
         final = pct(r["final_success_median"]) + (f" ({pct(iqr[0])}-{pct(iqr[1])})" if r["seeds"] > 1 and iqr else "")
