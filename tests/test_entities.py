@@ -184,3 +184,54 @@ def test_the_tool_use_spec_fits_the_tool_use_env():
     assert np.allclose(obs["observation"][layout.observation[rake][:3]], obs["achieved_goal"][3:6])  # the tip
     assert np.allclose(obs["observation"][layout.observation[block][:3]], obs["achieved_goal"][layout.goal[block]])
     env.close()
+
+
+def test_the_mixture_lays_each_count_into_the_largest_layout_and_rewards_as_its_own_planner():
+    import gymnasium as gym
+
+    from sb3_plan.wrappers import ObjectCountMixture, PlannerSubgoalWrapper
+
+    def planned(n):
+        kwargs = {"n_blocks": n, "gripper_in_goal": True}
+        env = gym.make(f"sb3_plan/FetchStack{n}-v0")
+        return PlannerSubgoalWrapper(env, "blocks", kwargs, reach_requires_atoms=True)
+
+    mixture = ObjectCountMixture([planned(1), planned(3)], weights=[1.0, 0.0], pad=-7.0)
+    assert mixture.observation_space == mixture.envs[1].observation_space
+    _, info = mixture.reset(seed=0)
+    padded = mixture.step(np.zeros(4, dtype=np.float32))[0]
+    twin = planned(1)  # the mixture seeds its first env with the seed itself
+    twin.reset(seed=0)
+    own = twin.step(np.zeros(4, dtype=np.float32))[0]
+    assert info["n_objects"] == 1
+    one, three = (FETCH_BLOCKS.resolve(env.observation_space) for env in mixture.envs)
+    for key in ("observation", "achieved_goal", "desired_goal"):
+        field = "observation" if key == "observation" else "goal"
+        for name in one.names:  # the robot's and block 1's values where the three-block layout has them
+            source, target = (getattr(lay, field)[lay.names.index(name)] for lay in (one, three))
+            assert np.array_equal(padded[key][target], own[key][source]), (key, name)
+        for name in ("object1", "object2"):
+            assert (padded[key][getattr(three, field)[three.names.index(name)]] == -7.0).all()
+    # the padded goals are rewarded as the one-block planner rewards the unpadded ones
+    rng = np.random.default_rng(0)
+    achieved, desired = rng.normal(1.0, 0.02, (64, 6)), rng.normal(1.0, 0.02, (64, 6))
+    desired[::2] = achieved[::2] + 0.001
+    pad = lambda goal: np.concatenate([goal, np.full((len(goal), 6), -7.0)], axis=1)  # noqa: E731
+    one_block = twin.compute_reward(achieved, desired)
+    assert np.array_equal(mixture.compute_reward(pad(achieved), pad(desired)), one_block)
+    assert 16 <= (one_block == 0).sum() < 64  # some reached, some not
+
+
+def test_the_registered_mixture_trains_an_entity_agent_with_her_on_both_counts():
+    import gymnasium as gym
+    from stable_baselines3 import HerReplayBuffer
+
+    env = gym.make("sb3_plan/FetchStackMix-v0", counts=(1, 2))
+    policy_kwargs = {"net_arch": [16], "features_extractor_class": EntityExtractor}
+    model = DDPG("MultiInputPolicy", env, replay_buffer_class=HerReplayBuffer, policy_kwargs=policy_kwargs,
+                 learning_starts=100, train_freq=(1, "episode"), gradient_steps=2, seed=0)  # fmt: skip
+    model.learn(400)
+    stored = model.replay_buffer.observations["observation"][: model.replay_buffer.pos, 0]
+    second_block = FETCH_BLOCKS.resolve(env.observation_space).observation[2]
+    one_block_steps = (stored[:, second_block] == 0.0).all(axis=1)  # block 2 padded
+    assert 0 < one_block_steps.sum() < len(stored)

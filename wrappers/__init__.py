@@ -1,6 +1,7 @@
 """Gymnasium wrappers of sb3-plan."""
 
+from sb3_plan.wrappers.object_count_mixture import ObjectCountMixture
 from sb3_plan.wrappers.observation_noise import ObservationNoiseWrapper
 from sb3_plan.wrappers.planner_subgoal import PlannerSubgoalWrapper
 
-__all__ = ["ObservationNoiseWrapper", "PlannerSubgoalWrapper"]
+__all__ = ["ObjectCountMixture", "ObservationNoiseWrapper", "PlannerSubgoalWrapper"]

@@ -42,6 +42,13 @@ _register(
     domain=("four_rooms", {"layout": "ant", "dim": 3, "threshold": 0.4, "torso_z": 0.55}),
 )
 
+if "sb3_plan/FetchStackMix-v0" not in registry:  # planner-wrapped already: no paired domain to add
+    register(
+        id="sb3_plan/FetchStackMix-v0",
+        entry_point="sb3_plan.wrappers.object_count_mixture:fetch_stack_mixture",
+        kwargs={"counts": (1, 2, 3)},
+    )
+
 _register(
     "sb3_plan/FetchToolUse-v0",
     "sb3_plan.envs.fetch_tool_use:FetchToolUseEnv",

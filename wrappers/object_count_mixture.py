@@ -1,0 +1,127 @@
+"""ObjectCountMixture: one goal env that draws its object count per episode, padded to the largest.
+
+A curriculum can also train one agent on every count at once. HER's replay buffer takes one
+observation space, so each count's (planner-wrapped) env is laid into the largest count's layout,
+value by value as an :class:`sb3_plan.entities.EntitySpec` assigns them; the objects an episode
+lacks hold ``pad`` in every value (observation and both goals). The reward of the padded goals is
+the largest count's wrapper's: a padded slot equals itself in both goals, so it is always reached,
+and no atom of the domain holds for it in one goal and not the other. An object-centric policy
+(:class:`sb3_plan.extractors.EntityExtractor`) then sees the padded objects as objects far off
+the table.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from typing import Any
+
+import gymnasium as gym
+import numpy as np
+
+from sb3_plan.entities import EntitySpec, check_spec
+from sb3_plan.slots import OBS_KEYS
+
+
+class ObjectCountMixture(gym.Env):
+    """Each episode one of ``envs`` (goal envs of one kind with 1..N objects), drawn with ``weights``,
+    its observations laid into the layout of the env with the most objects.
+
+    Example::
+
+        >>> import gymnasium as gym, sb3_plan
+        >>> from sb3_plan.wrappers import ObjectCountMixture, PlannerSubgoalWrapper
+        >>> envs = [PlannerSubgoalWrapper(gym.make(f"sb3_plan/FetchStack{n}-v0"), "blocks",
+        ...                               domain_kwargs={"n_blocks": n, "gripper_in_goal": True}) for n in (1, 2)]
+        >>> mixture = ObjectCountMixture(envs, entities="fetch_blocks")
+        >>> obs, info = mixture.reset(seed=0)
+        >>> obs["observation"].shape, info["n_objects"] in (1, 2)
+        ((40,), True)
+
+    Args:
+        envs: the envs, one per object count; they share the action space. Their ``compute_reward``
+            is the largest one's.
+        entities: the spec that lays out every env's values (a name in ``sb3_plan.entities.SPECS``).
+        weights: the chance of each env per episode (uniform by default).
+        pad: the value of every entry of an object an episode lacks.
+    """
+
+    def __init__(
+        self,
+        envs: Sequence[gym.Env],
+        entities: EntitySpec | dict | str = "fetch_blocks",
+        weights: Sequence[float] | None = None,
+        pad: float = 0.0,
+    ):
+        if not envs:
+            raise ValueError("ObjectCountMixture needs at least one env")
+        spec = EntitySpec.from_kwargs(entities)
+        layouts = [check_spec(spec, env.observation_space) for env in envs]
+        self.largest = int(np.argmax([layout.n_objects for layout in layouts]))
+        target = layouts[self.largest]
+        if any(env.action_space != envs[0].action_space for env in envs):
+            raise ValueError("the mixture's envs must share one action space")
+        weights = np.full(len(envs), 1.0 / len(envs)) if weights is None else np.asarray(weights, dtype=np.float64)
+        if weights.shape != (len(envs),) or (weights < 0).any() or not weights.sum() > 0:
+            raise ValueError(f"weights must be {len(envs)} values >= 0, not all 0; got {weights}")
+        self.envs, self.weights, self.pad = list(envs), weights / weights.sum(), float(pad)
+        self.observation_space = envs[self.largest].observation_space
+        self.action_space = envs[0].action_space
+        self.n_objects = [layout.n_objects for layout in layouts]
+        # per env and key: where each of its values goes in the largest layout
+        self._places = []
+        for layout in layouts:
+            places = {}
+            for key in OBS_KEYS:
+                field = "observation" if key == "observation" else "goal"
+                by_name = dict(zip(target.names, getattr(target, field)))
+                places[key] = np.concatenate(
+                    [by_name[name] for name in layout.names], dtype=np.int64
+                )[np.argsort(np.concatenate(getattr(layout, field)))]  # fmt: skip
+            self._places.append(places)
+        self.current = self.largest
+        self._seeds: list[int | None] = [None] * len(self.envs)
+
+    def _pad(self, obs: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
+        out = {}
+        for key in OBS_KEYS:
+            values = np.full(self.observation_space[key].shape, self.pad, dtype=self.observation_space[key].dtype)
+            values[self._places[self.current][key]] = obs[key]
+            out[key] = values
+        return out
+
+    def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None):
+        super().reset(seed=seed)
+        if seed is not None:  # each env takes its seed (seed + its index) at its next episode
+            self._seeds = [seed + i for i in range(len(self.envs))]
+        self.current = int(self.np_random.choice(len(self.envs), p=self.weights))
+        env_seed, self._seeds[self.current] = self._seeds[self.current], None
+        obs, info = self.envs[self.current].reset(seed=env_seed, options=options)
+        return self._pad(obs), {**info, "n_objects": self.n_objects[self.current]}
+
+    def step(self, action):
+        obs, reward, terminated, truncated, info = self.envs[self.current].step(action)
+        return self._pad(obs), reward, terminated, truncated, {**info, "n_objects": self.n_objects[self.current]}
+
+    def compute_reward(self, achieved_goal: np.ndarray, desired_goal: np.ndarray, info: Any = None) -> np.ndarray:
+        return self.envs[self.largest].compute_reward(achieved_goal, desired_goal, info)
+
+    def render(self):
+        return self.envs[self.current].render()
+
+    def close(self):
+        for env in self.envs:
+            env.close()
+
+
+def fetch_stack_mixture(counts: Sequence[int] = (1, 2, 3), weights: Sequence[float] | None = None, **wrapper_kwargs):
+    """sb3_plan/FetchStackMix-v0: FetchStack with each count of ``counts`` through its planner."""
+    from sb3_plan.wrappers import PlannerSubgoalWrapper
+
+    envs = [
+        PlannerSubgoalWrapper(
+            gym.make(f"sb3_plan/FetchStack{n}-v0"), "blocks",
+            domain_kwargs={"n_blocks": n, "gripper_in_goal": True}, **wrapper_kwargs,
+        )
+        for n in counts
+    ]  # fmt: skip
+    return ObjectCountMixture(envs, entities="fetch_blocks", weights=weights)
