@@ -18,6 +18,9 @@ class PlanningDomain:
     """Everything the wrapper needs to plan over an env; checked when built.
 
     Build one with :meth:`from_strips` (a generated domain) or :meth:`from_pddl_file`.
+    ``reach_requires_atoms``: whether a (sub)goal counts as reached only while the atoms that hold
+    in it hold in the achieved state too (the wrapper's default; right for relational atoms such as
+    ``gripper_at oX``, whose targets move with the objects).
     """
 
     name: str
@@ -26,6 +29,7 @@ class PlanningDomain:
     pddl: str
     source: str = "<generated domain>"
     complements: Mapping[str, str] = field(default_factory=dict)
+    reach_requires_atoms: bool = False
 
     def __post_init__(self) -> None:
         self.layout = SlotLayout(self.slots)
@@ -39,23 +43,30 @@ class PlanningDomain:
 
     @classmethod
     def from_strips(
-        cls, strips: StripsDomain, slots: Sequence[Slot], predicates: Sequence[AnyPredicate]
+        cls,
+        strips: StripsDomain,
+        slots: Sequence[Slot],
+        predicates: Sequence[AnyPredicate],
+        reach_requires_atoms: bool = False,
     ) -> PlanningDomain:
         compiled = strips.compile()
-        return cls(
-            strips.name, slots, predicates, compiled.pddl, f"<generated domain {strips.name}>", compiled.complements
-        )
+        source = f"<generated domain {strips.name}>"
+        return cls(strips.name, slots, predicates, compiled.pddl, source, compiled.complements, reach_requires_atoms)
 
     @classmethod
     def from_pddl_file(
-        cls, path: str | Path, slots: Sequence[Slot], predicates: Sequence[AnyPredicate]
+        cls,
+        path: str | Path,
+        slots: Sequence[Slot],
+        predicates: Sequence[AnyPredicate],
+        reach_requires_atoms: bool = False,
     ) -> PlanningDomain:
         path = Path(path)
         try:
             text = path.read_text(encoding="utf-8")
         except OSError as err:
             raise PDDLError(f"cannot read PDDL domain file {path}: {err}") from err
-        return cls(path.stem, slots, predicates, text, str(path))
+        return cls(path.stem, slots, predicates, text, str(path), reach_requires_atoms=reach_requires_atoms)
 
     def make_planner(
         self, search: SearchName = "bfs", max_nodes: int = 100_000, time_limit: float | None = None

@@ -53,10 +53,20 @@ def test_compute_reward_refuses_goals_of_the_wrong_length_or_nan():
         env.compute_reward(bad, good, None)
 
 
-@pytest.mark.parametrize("domain", [None, 3, {"n_blocks": 1}])
+@pytest.mark.parametrize("domain", [3, {"n_blocks": 1}])
 def test_domain_must_be_a_domain_or_its_name(domain):
-    with pytest.raises(TypeError, match="PlanningDomain or the name of one"):
+    with pytest.raises(TypeError, match="PlanningDomain, the name of one"):
         PlannerSubgoalWrapper(PointGoalEnv(), domain)
+
+
+def test_without_a_domain_the_envs_registered_one_is_taken_with_its_reach_test():
+    env = PlannerSubgoalWrapper(gym.make("FetchPickAndPlace-v4"))
+    assert env.domain.layout.names == ("gripper", "o1") and env.reach_requires_atoms  # the blocks domain's choice
+    assert not PlannerSubgoalWrapper(gym.make("FetchPickAndPlace-v4"), reach_requires_atoms=False).reach_requires_atoms
+    rooms = PlannerSubgoalWrapper(gym.make("sb3_plan/PointFourRooms-v0"))
+    assert not rooms.reach_requires_atoms  # region atoms: nothing relational to check
+    with pytest.raises(ValueError, match="no domain is registered for env None"):
+        PlannerSubgoalWrapper(PointGoalEnv())
 
 
 @pytest.mark.parametrize("patience", [2.5, -1, True, "2"])

@@ -57,7 +57,8 @@ class PlannerSubgoalWrapper(gym.Wrapper):
         env: a goal env with a Dict observation holding ``observation``, ``achieved_goal`` and
             ``desired_goal``.
         domain: a :class:`~sb3_plan.PlanningDomain`, or the name of one in
-            :mod:`sb3_plan.domains` (built with ``domain_kwargs``), so a YAML file can name it.
+            :mod:`sb3_plan.domains` (built with ``domain_kwargs``), so a YAML file can name it; None
+            (the default) takes the domain registered for the env's id (``sb3_plan.domains.ENV_DOMAINS``).
         search, max_nodes, time_limit: the planner's search (see
             :class:`~sb3_plan.planning.PyperplanPlanner`).
         on_no_plan: ``"final_goal"`` (fall back to the final goal and count it; warns once) or
@@ -69,7 +70,8 @@ class PlannerSubgoalWrapper(gym.Wrapper):
             threshold) and pays 0 without the plan moving on. Off by default: on
             FetchPickAndPlace (two seeds) the agent learned far slower with it (docs/results.md).
         reach_requires_atoms: a (sub)goal counts as reached, in the reward and for re-planning,
-            only while every atom that holds in it holds in the achieved state too. The goal stays
+            only while every atom that holds in it holds in the achieved state too; None (the
+            default) takes the domain's choice (on for the blocks and tool-use domains). The goal stays
             still, and a stale subgoal (``gripper_at o1`` grounded where the block was before a
             push) no longer pays 0. A function of the two vectors, so HER relabels with it.
         replan_patience: a change of S that would re-plan (see above) does so only once it has
@@ -85,7 +87,7 @@ class PlannerSubgoalWrapper(gym.Wrapper):
     def __init__(
         self,
         env: gym.Env,
-        domain: PlanningDomain | str,
+        domain: PlanningDomain | str | None = None,
         domain_kwargs: dict[str, Any] | None = None,
         search: SearchName = "bfs",
         max_nodes: int = 100_000,
@@ -93,23 +95,25 @@ class PlannerSubgoalWrapper(gym.Wrapper):
         on_no_plan: Literal["final_goal", "raise"] = "final_goal",
         replan: Literal["monitor", "on_change"] = "monitor",
         reground_reached: bool = False,
-        reach_requires_atoms: bool = False,
+        reach_requires_atoms: bool | None = None,
         replan_patience: int = 0,
         success_key: str | None = None,
     ):
         super().__init__(env)
         _check_goal_env(env)
-        if not isinstance(domain, (PlanningDomain, str)):
+        if domain is None:
+            domain = _registered_domain(env, domain_kwargs)
+        elif not isinstance(domain, (PlanningDomain, str)):
             raise TypeError(
-                f"domain must be a PlanningDomain or the name of one in sb3_plan.domains, got {domain!r}; "
-                "e.g. sb3_plan.domains.blocks.domain(n_blocks=1), or 'blocks' with domain_kwargs"
+                f"domain must be a PlanningDomain, the name of one in sb3_plan.domains, or None (the env's "
+                f"registered domain), got {domain!r}; e.g. sb3_plan.domains.blocks.domain(n_blocks=1)"
             )
-        if isinstance(domain, str):
+        elif isinstance(domain, str):
             from sb3_plan.domains import make
 
             domain = make(domain, **(domain_kwargs or {}))
         elif domain_kwargs:
-            raise ValueError("domain_kwargs are only used when domain is given by name")
+            raise ValueError("domain_kwargs are only used when domain is given by name or found from the env's id")
         if on_no_plan not in ("final_goal", "raise"):
             raise ValueError(f"on_no_plan must be 'final_goal' or 'raise', got {on_no_plan!r}")
         self.domain = domain
@@ -121,7 +125,9 @@ class PlannerSubgoalWrapper(gym.Wrapper):
             raise ValueError(f"replan must be 'monitor' or 'on_change', got {replan!r}")
         self.replan = replan
         self.reground_reached = reground_reached
-        self.reach_requires_atoms = reach_requires_atoms
+        self.reach_requires_atoms = (
+            domain.reach_requires_atoms if reach_requires_atoms is None else reach_requires_atoms
+        )
         if (
             isinstance(replan_patience, bool)
             or not isinstance(replan_patience, (int, np.integer))
@@ -364,6 +370,19 @@ class PlannerSubgoalWrapper(gym.Wrapper):
             planner_cache_misses=self.planner.misses,
         )
         return info
+
+
+def _registered_domain(env: gym.Env, domain_kwargs: dict[str, Any] | None) -> PlanningDomain:
+    from sb3_plan.domains import ENV_DOMAINS, make
+
+    env_id = env.spec.id if env.spec is not None else None
+    if env_id not in ENV_DOMAINS:
+        raise ValueError(
+            f"no domain is registered for env {env_id!r} (known: {sorted(ENV_DOMAINS)}); pass domain=, a "
+            "PlanningDomain or the name of one in sb3_plan.domains"
+        )
+    name, kwargs = ENV_DOMAINS[env_id]
+    return make(name, **{**kwargs, **(domain_kwargs or {})})
 
 
 def _check_goal_env(env: gym.Env) -> None:

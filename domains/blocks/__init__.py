@@ -137,7 +137,7 @@ def domain(
     predicates = [Predicate(atom, slot, target, thresholds.pop(atom, None)) for atom, slot, target in targets]
     if thresholds:
         raise ValueError(f"thresholds names no slot or atom of this domain: {sorted(thresholds)}")
-    return PlanningDomain.from_strips(strips_domain(n_blocks), slots, predicates)
+    return PlanningDomain.from_strips(strips_domain(n_blocks), slots, predicates, reach_requires_atoms=True)
 
 
 def _at_target(o: str, table_z: float | None):

@@ -66,4 +66,4 @@ def domain(
     ]
     if gripper_target:
         predicates.append(Predicate("(gripper_at_target)", "gripper", lambda s, g: g["gripper"]))
-    return PlanningDomain.from_strips(strips_domain(), slots, predicates)
+    return PlanningDomain.from_strips(strips_domain(), slots, predicates, reach_requires_atoms=True)
