@@ -321,3 +321,15 @@ def test_reach_requires_atoms_pays_nothing_for_a_stale_subgoal_and_keeps_it():
     achieved = np.array([[-0.03, -0.03, 0.04], [0.02, 0.02, 0.03], [0.5, 0.5, 0.0]])
     desired = np.array([[0.0, 0.0, 0.0], [0.0, 0.0, 0.0], [0.51, 0.5, 0.0]])
     np.testing.assert_array_equal(env.compute_reward(achieved, desired, None), [-1.0, 0.0, 0.0])
+
+
+def test_a_fetch_env_without_markers_of_its_own_renders_the_subgoal():
+    env = PlannerSubgoalWrapper(gym.make("FetchPickAndPlace-v4", render_mode="rgb_array"))
+    plain = gym.make("FetchPickAndPlace-v4", render_mode="rgb_array")
+    env.reset(seed=0)
+    plain.reset(seed=0)
+    marked, unmarked = env.render(), plain.render()
+    assert marked.shape == unmarked.shape
+    changed = np.abs(marked.astype(int) - unmarked.astype(int)).sum(axis=-1) > 30
+    assert changed.sum() > 20  # the sphere at the gripper's subgoal, 2 cm above the block
+    assert np.array_equal(env.render(), marked)  # markers do not pile up from frame to frame

@@ -238,6 +238,19 @@ class PlannerSubgoalWrapper(gym.Wrapper):
         if marker is not None:
             marker({name: self._subgoal[self.layout.index(name)] for name in self.layout.names})
 
+    def render(self):
+        """The env's frame; a MuJoCo env without markers of its own (gymnasium-robotics' Fetch) gets
+        a translucent sphere at each 3-d slot of the subgoal."""
+        unwrapped = self.env.unwrapped
+        renderer = getattr(unwrapped, "mujoco_renderer", None)
+        if not hasattr(unwrapped, "set_subgoal_marker") and renderer is not None and unwrapped.render_mode:
+            viewer = renderer._get_viewer(unwrapped.render_mode)  # gymnasium's renderer has no public getter
+            for name in self.layout.names:
+                if self.layout.slot(name).dim == 3:
+                    xyz = self._subgoal[self.layout.index(name)]
+                    viewer.add_marker(pos=xyz, size=np.full(3, 0.02), rgba=np.array([0.1, 0.4, 1.0, 0.6]))
+        return self.env.render()
+
     def _plan(self, state: frozenset[str], goal: frozenset[str]) -> Plan | None:
         start = time.perf_counter()
         try:
