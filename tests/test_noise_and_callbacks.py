@@ -131,3 +131,16 @@ def test_subgoal_metrics_average_the_last_episodes_as_sb3s_rollout_statistics_do
     logged = model.logger.name_to_value
     assert logged["subgoals/subgoals_reached"] == np.mean([3, 4, 5, 6]) and logged["subgoals/episodes"] == 4
     assert "subgoals/success_rate" not in logged  # SB3's rollout/success_rate is the one
+
+
+def test_tensorboard_gets_the_subgoal_curves(tmp_path):
+    from tensorboard.backend.event_processing.event_accumulator import EventAccumulator
+
+    env = PlannerSubgoalWrapper(PointGoalEnv(), point_domain())
+    model = DDPG("MultiInputPolicy", env, learning_starts=50, train_freq=(1, "episode"), gradient_steps=1,
+                 tensorboard_log=str(tmp_path), seed=0)  # fmt: skip
+    model.learn(200, callback=SubgoalMetricsCallback(), log_interval=1)
+    (run,) = tmp_path.iterdir()
+    events = EventAccumulator(str(run))
+    events.Reload()
+    assert {"subgoals/plan_progress", "subgoals/subgoals_reached"} <= set(events.Tags()["scalars"])
