@@ -7,7 +7,7 @@ the same first subgoal for the same seed and actions) and differ in their final 
 ``pnp`` FetchPickAndPlace-v4 (half the targets in the air), ``pnp_table`` the same with every
 target on the table, ``stack1`` sb3_plan/FetchStack1-v0 (the block's target at least 0.1 m from
 its start, a gripper goal above it), ``stack1_near`` FetchStack1 with ``target_min_distance=0``.
-Each is trained through the planner with zoo_configs/ddpg.yml's FetchPickAndPlace settings (target
+Each is trained through the planner with sb3_plan.zoo's FetchPickAndPlace DDPG settings (target
 clamp, reach_requires_atoms) and a policy of --policies (the MLP 300x3, the entity extractor as a
 deep set, or with one attention layer) and prints the mean plan steps done per episode in
 each 2k steps; with --out, JSON.

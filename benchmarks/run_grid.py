@@ -21,7 +21,7 @@ The source and its step go to init_from.json and done.json; a resume continues f
 checkpoint, with or without the flag.
 A resumed segment draws fresh random streams (seed + k) and explores randomly for its first
 learning_starts steps again, so it is not bit-identical to an uninterrupted run.
-Variants: ``planned`` (zoo_configs/<algo>.yml), ``plain`` (zoo_configs/<algo>_plain_her.yml),
+Variants: ``planned`` (sb3_plan.zoo's entries, as zoo_configs/<algo>.py), ``plain`` (the same without the planner),
 ``single_subgoal`` (planned with sb3_plan.her.SingleSubgoalHerReplayBuffer), ``entities`` and
 ``plain_entities`` (planned and plain with the object-centric EntityExtractor in place of the MLP).
 --curriculum runs the --tasks as stages per seed: each fresh stage starts from the last one's
@@ -45,15 +45,16 @@ import yaml
 from huggingface_sb3 import EnvironmentName
 from trial_logs import Checkpoint, latest_checkpoint, segments, wall_seconds
 
+from sb3_plan import zoo
 from sb3_plan.transfer import LAYOUTS
 
 ROOT = Path(__file__).resolve().parents[1]
-VARIANT_FILES = {
-    "planned": "{algo}.yml",
-    "single_subgoal": "{algo}.yml",
-    "plain": "{algo}_plain_her.yml",
-    "entities": "{algo}.yml",
-    "plain_entities": "{algo}_plain_her.yml",
+VARIANTS = {  # name: (through the planner, the policy's features)
+    "planned": (True, "mlp"),
+    "single_subgoal": (True, "mlp"),
+    "plain": (False, "mlp"),
+    "entities": (True, "entities"),
+    "plain_entities": (False, "entities"),
 }
 SINGLE_SUBGOAL_BUFFER = "__import__('sb3_plan.her', fromlist=['x']).SingleSubgoalHerReplayBuffer"
 EXTRACTOR = "__import__('sb3_plan.extractors', fromlist=['x']).EntityExtractor"
@@ -114,13 +115,13 @@ def trial_config(
 ) -> dict:
     """The task's rl-zoo3 entry with this trial's noise level, PlannerSubgoalWrapper kwargs,
     hyper-parameters, metrics file, replay buffer and checkpoints."""
-    source = ROOT / "zoo_configs" / VARIANT_FILES[variant].format(algo=algo)
-    entry = yaml.safe_load(source.read_text())[task]
+    planned, features = VARIANTS[variant]
+    entry = zoo.hyperparams(algo, planned)[task]
     for wrapper in entry.get("env_wrapper", []):
         if isinstance(wrapper, dict) and "sb3_plan.wrappers.ObservationNoiseWrapper" in wrapper:
             wrapper["sb3_plan.wrappers.ObservationNoiseWrapper"]["kappa"] = float(kappa)
     if not override_planner_kwargs(entry, wrapper_kwargs or {}) and wrapper_kwargs:
-        raise ValueError(f"--wrapper-kwargs given, but {source.name} has no PlannerSubgoalWrapper for {task}")
+        raise ValueError(f"--wrapper-kwargs given, but the {variant} variant has no PlannerSubgoalWrapper for {task}")
     callbacks = []
     if "callback" in entry:
         callbacks.append({"sb3_plan.callbacks.SubgoalMetricsCallback": {"log_path": str(segment / "subgoals.csv")}})
@@ -139,7 +140,7 @@ def trial_config(
         entry["callback"] = callbacks
     if variant == "single_subgoal":
         entry["replay_buffer_class"] = SINGLE_SUBGOAL_BUFFER
-    if variant.endswith("entities"):
+    if features == "entities":
         entry["policy_kwargs"] = entity_policy_kwargs(entry["policy_kwargs"])
     entry.update(hyperparams or {})
     return {task: entry}
@@ -312,7 +313,7 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--tasks", nargs="+", required=True)
     parser.add_argument("--algo", default="ddpg")
-    parser.add_argument("--variants", nargs="+", default=["planned"], choices=sorted(VARIANT_FILES))
+    parser.add_argument("--variants", nargs="+", default=["planned"], choices=sorted(VARIANTS))
     parser.add_argument("--kappas", nargs="+", type=float, default=[0.0])
     parser.add_argument("--seeds", nargs="+", type=int, default=[0])
     parser.add_argument("--steps", type=int, nargs="+", required=True, help="one; with --curriculum, one per task")

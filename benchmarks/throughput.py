@@ -2,8 +2,8 @@
 
     python benchmarks/throughput.py --env sb3_plan/FetchStack2-v0 --steps 6000
 
-Each cell is an rl-zoo3 training of the task's entry in zoo_configs/<algo>.yml (planned) or
-<algo>_plain_her.yml (plain), with the entry's own MLP ("mlp") or the object-centric
+Each cell is an rl-zoo3 training of the task's sb3_plan.zoo entry, planned or plain (without the
+planner), with the entry's own MLP ("mlp") or the object-centric
 EntityExtractor ("entities"), one thread, no evaluation; steps/s is the last ``fps``
 SB3 logs (its gradient steps included; the first learning_starts steps are random and cheap, so
 use a budget several times larger). Prints a table and writes JSON with --out.
@@ -23,12 +23,14 @@ from pathlib import Path
 import yaml
 from run_grid import entity_policy_kwargs
 
+from sb3_plan import zoo
+
 ROOT = Path(__file__).resolve().parents[1]
 
 
-def measure(env_id: str, algo: str, config: Path, steps: int, policy_kwargs: str | None) -> float:
+def measure(env_id: str, algo: str, planned: bool, steps: int, policy_kwargs: str | None) -> float:
     """Steps/s of one training of ``steps`` steps (the last fps SB3 logs)."""
-    entry = yaml.safe_load(config.read_text())[env_id]
+    entry = zoo.hyperparams(algo, planned)[env_id]
     entry.pop("callback", None)
     if policy_kwargs is not None:
         entry["policy_kwargs"] = policy_kwargs
@@ -43,10 +45,10 @@ def measure(env_id: str, algo: str, config: Path, steps: int, policy_kwargs: str
         env = {**os.environ, "OMP_NUM_THREADS": "1", "MKL_NUM_THREADS": "1"}
         run = subprocess.run(command, cwd=ROOT, capture_output=True, text=True, env=env)
     if run.returncode != 0:
-        raise RuntimeError(f"rl_zoo3.train failed for {env_id} ({config.name}):\n{run.stderr[-2000:]}")
+        raise RuntimeError(f"rl_zoo3.train failed for {env_id} (planned={planned}):\n{run.stderr[-2000:]}")
     fps = re.findall(r"\|\s+fps\s+\|\s+(\d+)", run.stdout)
     if not fps:
-        raise RuntimeError(f"no fps in the training log of {env_id} ({config.name}); raise --steps")
+        raise RuntimeError(f"no fps in the training log of {env_id} (planned={planned}); raise --steps")
     return float(fps[-1])
 
 
@@ -58,11 +60,10 @@ def main() -> None:
     parser.add_argument("--out", default=None, help="write the rows as JSON here")
     args = parser.parse_args()
     rows = []
-    for variant, name in (("planned", f"{args.algo}.yml"), ("plain", f"{args.algo}_plain_her.yml")):
-        config = ROOT / "zoo_configs" / name
-        mlp_kwargs = yaml.safe_load(config.read_text())[args.env]["policy_kwargs"]
+    for variant, planned in (("planned", True), ("plain", False)):
+        mlp_kwargs = zoo.hyperparams(args.algo, planned)[args.env]["policy_kwargs"]
         for policy, kwargs in (("mlp", None), ("entities", entity_policy_kwargs(mlp_kwargs))):
-            steps_per_s = measure(args.env, args.algo, config, args.steps, kwargs)
+            steps_per_s = measure(args.env, args.algo, planned, args.steps, kwargs)
             rows.append({"env": args.env, "variant": variant, "policy": policy, "steps_per_s": steps_per_s})
             print(f"{args.env:28s} {variant:8s} {policy:9s} {steps_per_s:6.0f} env steps/s", flush=True)
     if args.out:

@@ -1,0 +1,99 @@
+"""rl-zoo3 hyper-parameters of sb3-plan's tasks, written once.
+
+Each task needs two numbers, its episode length T and its observation size; the seed paper's
+settings follow from them (../shared/seed/README.md): gamma = 1 - 1/T, 3 hidden layers of 12 x
+the observation size, 15 gradient steps per 50 env steps, a buffer of 5000 episodes (capped at
+1M), and, as in the HER authors' code, the target critic kept in the returns' range [-T, 0]
+(``sb3_plan.policies``). The planner wrapper finds each env's domain from its id
+(``sb3_plan.domains.ENV_DOMAINS``), and the domain says whether a reach needs its atoms. The
+plain-HER twin is the same entry without the planner.
+
+``zoo_configs/ddpg.py``, ``ddpg_plain_her.py`` and ``tqc.py`` are rl-zoo3 config files built from
+:func:`hyperparams`::
+
+    python -m rl_zoo3.train --algo ddpg --env FetchPickAndPlace-v4 --gym-packages gymnasium_robotics sb3_plan \\
+        --conf-file zoo_configs/ddpg.py
+"""
+
+from __future__ import annotations
+
+from typing import NamedTuple
+
+
+class Task(NamedTuple):
+    horizon: int  # episode length T
+    observation: int  # values in the observation
+    steps: float  # rl-zoo3's n_timesteps
+
+
+TASKS = {
+    "FetchPickAndPlace-v4": Task(50, 25, 2e5),
+    "sb3_plan/FetchStack1-v0": Task(50, 25, 2e5),
+    "sb3_plan/FetchStack2-v0": Task(100, 40, 2e5),
+    "sb3_plan/FetchStack3-v0": Task(150, 55, 4e5),
+    "sb3_plan/PointFourRooms-v0": Task(700, 4, 4e5),
+    "sb3_plan/FetchToolUse-v0": Task(100, 28, 2e5),
+    "sb3_plan/AntFourRooms-v0": Task(700, 27, 4e5),
+}
+ALGOS = ("ddpg", "tqc")
+PLANNER = "sb3_plan.wrappers.PlannerSubgoalWrapper"
+NOISE = "sb3_plan.wrappers.ObservationNoiseWrapper"  # kappa 0 here; benchmarks/run_grid.py sets it
+
+
+def _common(task: Task, planned: bool) -> dict:
+    """What every algorithm's entry shares: the wrappers, HER, the discount, the buffer."""
+    wrappers: list = [{NOISE: {"kappa": 0.0}}]
+    entry: dict = {"env_wrapper": wrappers}
+    if planned:
+        wrappers.append({PLANNER: {}})
+        entry["callback"] = ["sb3_plan.callbacks.SubgoalMetricsCallback"]
+    return {
+        **entry,
+        "monitor_kwargs": "dict(info_keywords=('is_success',))",
+        "replay_buffer_class": "HerReplayBuffer",
+        "replay_buffer_kwargs": "dict(goal_selection_strategy='future', n_sampled_goal=4)",
+        "gamma": round(1 - 1 / task.horizon, 5),
+        "train_freq": [1, "episode"],
+        "n_timesteps": task.steps,
+        "learning_rate": 1e-3,
+        "tau": 0.05,  # polyak 0.95 (SB3 applies it per gradient step, the authors' code per episode)
+        "buffer_size": min(5000 * task.horizon, 1_000_000),
+        "learning_starts": 1000,
+        "normalize": "{'norm_obs': True, 'norm_reward': False}",
+    }
+
+
+def ddpg(task: Task, planned: bool = True) -> dict:
+    """The seed paper's DDPG: 12 x observation units in 3 layers, batch 256, Gaussian noise 0.2,
+    15 gradient steps per 50 env steps, the target critic clamped to [-T, 0]."""
+    width = 12 * task.observation
+    return {
+        **_common(task, planned),
+        "policy": "sb3_plan.policies.TargetBoundedMultiInputPolicy",
+        "policy_kwargs": f"dict(net_arch=[{width}, {width}, {width}], target_q_bounds=(-{task.horizon}, 0))",
+        "batch_size": 256,
+        "noise_type": "normal",
+        "noise_std": 0.2,
+        "gradient_steps": 15 * task.horizon // 50,
+    }
+
+
+def tqc(task: Task, planned: bool = True) -> dict:
+    """TQC, an alternative with fewer gradient steps (1 per 5 env steps) chosen for the 2-core
+    machine; reasoned, not tuned (on FetchPickAndPlace it has reached 15 %, docs/notebook.md)."""
+    return {
+        **_common(task, planned),
+        "policy": "MultiInputPolicy",
+        "policy_kwargs": "dict(net_arch=[256, 256, 256], n_critics=2)",
+        "batch_size": 512,
+        "ent_coef": "auto",
+        "gradient_steps": task.horizon // 5,
+    }
+
+
+def hyperparams(algo: str = "ddpg", planned: bool = True) -> dict[str, dict]:
+    """rl-zoo3's ``hyperparams``: one entry per task of :data:`TASKS`."""
+    entries = {"ddpg": ddpg, "tqc": tqc}
+    if algo not in entries:
+        raise ValueError(f"no zoo entries for {algo!r}; written for {sorted(entries)}")
+    return {env_id: entries[algo](task, planned) for env_id, task in TASKS.items()}
