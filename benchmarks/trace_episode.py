@@ -8,13 +8,17 @@ checkpoint of run_grid.py (model and VecNormalize statistics; ``--checkpoint fin
 trial's final save). Each step prints ``t:next_action|reward`` and ``*`` where the subgoal switched.
 ``--task-from OTHER_TRIAL`` runs the agent on that trial's task instead (same observation and goal
 layout: FetchPickAndPlace-v4 and FetchStack1-v0; with ``--widen fetch_blocks`` a task of more blocks,
-the agent widened as ``run_grid.py --widen`` starts it, before any fine-tuning); ``--summary``
-prints only the success rate and the plan progress over the episodes.
+the agent widened as ``run_grid.py --widen`` starts it, before any fine-tuning); ``--task ENV_ID``
+runs it on that task as sb3_plan.zoo configures it. ``--carry SPEC`` runs an object-centric agent
+unchanged on a task of another object count (its VecNormalize statistics carried by the entity
+spec, as a curriculum stage starts: a zero-shot test). ``--summary`` prints only the success rate
+and the plan progress over the episodes.
 """
 
 from __future__ import annotations
 
 import argparse
+import pickle
 import pydoc
 from pathlib import Path
 
@@ -28,6 +32,8 @@ from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
 from trial_logs import saves
 
 import sb3_plan  # noqa: F401  (registers the sb3_plan/ envs)
+from sb3_plan import zoo
+from sb3_plan.curriculum import carry_normalization, load_agent
 from sb3_plan.transfer import LAYOUTS, InitFromCallback
 
 
@@ -70,24 +76,37 @@ def main() -> None:
     parser.add_argument("--task-from", type=Path, default=None, help="a trial whose task (env and wrappers) to run on")
     parser.add_argument("--summary", action="store_true", help="print only success and plan progress over episodes")
     parser.add_argument("--widen", default="", choices=["", *LAYOUTS], help="with --task-from: widen the agent onto it")
+    parser.add_argument("--task", default=None, help="an sb3_plan.zoo task to run on (its planned entry)")
+    parser.add_argument(
+        "--carry", default="", metavar="SPEC", help="the entity spec to carry the agent by (fetch_blocks)"
+    )
     args = parser.parse_args()
-    if args.widen and not args.task_from:
-        parser.error("--widen needs --task-from: the task whose inputs the agent is widened onto")
+    if args.widen and not (args.task_from or args.task):
+        parser.error("--widen needs --task-from or --task: the task whose inputs the agent is widened onto")
+    if args.task and args.task_from:
+        parser.error("--task and --task-from name the same thing; give one")
 
-    task_trial = args.task_from or args.trial
-    task, entry = next(iter(yaml.safe_load((task_trial / "config.yml").read_text()).items()))
+    if args.task:
+        task, entry = args.task, zoo.hyperparams(args.algo)[args.task]
+    else:
+        task_trial = args.task_from or args.trial
+        task, entry = next(iter(yaml.safe_load((task_trial / "config.yml").read_text()).items()))
     override_planner_kwargs(entry, parse_key_values(args.wrapper_kwargs))
     wrap = get_wrapper_class(entry)
     gym.register_envs(__import__("gymnasium_robotics"))
     model_path, stats_path = checkpoint_files(args.trial, args.checkpoint)
+    no_buffer = {"replay_buffer_class": None, "replay_buffer_kwargs": {}, "buffer_size": 1}  # not needed to act
     if args.widen:
         venv = VecNormalize(DummyVecEnv([lambda: wrap(gym.make(task))]), training=False, norm_reward=False)
         model = widened_model(args.algo, entry, venv, model_path, stats_path, args.widen)
+    elif args.carry:
+        venv = VecNormalize(DummyVecEnv([lambda: wrap(gym.make(task))]), training=False, norm_reward=False)
+        with open(stats_path, "rb") as file:
+            carry_normalization(pickle.load(file), venv, args.carry)
+        model = load_agent(ALGOS[args.algo], str(model_path), venv, custom_objects=no_buffer)
     else:
         venv = VecNormalize.load(str(stats_path), DummyVecEnv([lambda: wrap(gym.make(task))]))
         venv.training, venv.norm_reward = False, False
-        # the replay buffer is not needed to act: load without it
-        no_buffer = {"replay_buffer_class": None, "replay_buffer_kwargs": {}, "buffer_size": 1}
         model = ALGOS[args.algo].load(model_path, env=venv, custom_objects=no_buffer)
     planner = venv.venv.envs[0]
     while not hasattr(planner, "next_action"):

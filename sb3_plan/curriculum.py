@@ -93,7 +93,8 @@ class CarryAgentCallback(BaseCallback):
 def load_agent(algo: type[BaseAlgorithm], model_path: str, env: VecEnv, **kwargs: Any) -> BaseAlgorithm:
     """``algo.load`` into an env of another object count: the save's weights unchanged on ``env``'s
     observation space (normalise ``env`` with :func:`carry_normalization` first)."""
-    return algo.load(model_path, env=env, custom_objects={"observation_space": env.observation_space}, **kwargs)
+    custom_objects = {**kwargs.pop("custom_objects", {}), "observation_space": env.observation_space}
+    return algo.load(model_path, env=env, custom_objects=custom_objects, **kwargs)
 
 
 class _EvaluationLog(KVWriter):
