@@ -249,3 +249,7 @@ def test_curriculum_carries_each_stage_to_the_next_and_counts_every_stage(tmp_pa
     assert done["env_steps_total"] == 1100 + 1200
     rerun = subprocess.run(command, cwd=ROOT, capture_output=True, text=True, timeout=600)
     assert rerun.returncode == 0 and json.loads((second / "done.json").read_text()) == done  # finished: skipped
+    zero_shot = [sys.executable, "trace_episode.py", "--trial", str(first), "--task", "sb3_plan/FetchStack3-v0"]
+    traced = subprocess.run(zero_shot + ["--carry", "fetch_blocks", "--episodes", "1", "--summary"],
+                            cwd=ROOT / "benchmarks", capture_output=True, text=True, timeout=300)  # fmt: skip
+    assert traced.returncode == 0 and "sb3_plan/FetchStack3-v0: success" in traced.stdout, traced.stderr[-2000:]
