@@ -1,7 +1,7 @@
 """Run a scripted controller through PlannerSubgoalWrapper; print success and subgoals as JSON.
 
-python benchmarks/oracle.py --env FetchPickAndPlace-v4 --episodes 50 [--replan on_change]
-    python benchmarks/oracle.py --env sb3_plan/FetchStack2-v0 --kappa 0.04 --reach-requires-atoms
+    python benchmarks/oracle.py --env FetchPickAndPlace-v4 --episodes 50
+    python benchmarks/oracle.py --env sb3_plan/FetchStack2-v0 --kappa 0.04 --replan-patience 5
 
 With --kappa the controller and the abstraction see the noisy observations an agent would
 (ObservationNoiseWrapper inside the planner, as in zoo_configs/), and success is judged on the
@@ -33,16 +33,16 @@ def run(
     env_id: str,
     episodes: int,
     seed: int,
-    replan: str = "monitor",
     kappa: float = 0.0,
-    reach_requires_atoms: bool = False,
+    reach_requires_atoms: bool | None = None,
     replan_patience: int = 0,
 ) -> dict:
+    """``reach_requires_atoms`` None: the domain's choice, as the wrapper's default."""
     gym.register_envs(gymnasium_robotics)
     inner = ObservationNoiseWrapper(gym.make(env_id), kappa, seed=seed)
     domain = sb3_plan.domains.for_env(env_id)
     env = PlannerSubgoalWrapper(
-        inner, domain, replan=replan, reach_requires_atoms=reach_requires_atoms, replan_patience=replan_patience
+        inner, domain, reach_requires_atoms=reach_requires_atoms, replan_patience=replan_patience
     )
     controller = CONTROLLERS[env_id]
     successes, reached, sequences = [], [], collections.Counter()
@@ -63,9 +63,8 @@ def run(
         "env": env_id,
         "episodes": episodes,
         "seed": seed,
-        "replan": replan,
         "kappa": kappa,
-        "reach_requires_atoms": reach_requires_atoms,
+        "reach_requires_atoms": env.reach_requires_atoms,
         "replan_patience": replan_patience,
         "success_rate": float(np.mean(successes)),
         "mean_subgoals_reached": float(np.mean(reached)),
@@ -80,14 +79,13 @@ def main() -> None:
     parser.add_argument("--env", required=True, choices=sorted(CONTROLLERS))
     parser.add_argument("--episodes", type=int, default=50)
     parser.add_argument("--seed", type=int, default=0)
-    parser.add_argument("--replan", default="monitor", choices=["monitor", "on_change"])
     parser.add_argument("--kappa", type=float, default=0.0, help="observation noise (ObservationNoiseWrapper)")
-    parser.add_argument("--reach-requires-atoms", action="store_true", help="as the Fetch configs count a reach")
+    parser.add_argument(
+        "--reach-requires-atoms", action=argparse.BooleanOptionalAction, default=None, help="default: the domain's"
+    )
     parser.add_argument("--replan-patience", type=int, default=0, help="PlannerSubgoalWrapper's replan_patience")
     args = parser.parse_args()
-    result = run(
-        args.env, args.episodes, args.seed, args.replan, args.kappa, args.reach_requires_atoms, args.replan_patience
-    )
+    result = run(args.env, args.episodes, args.seed, args.kappa, args.reach_requires_atoms, args.replan_patience)
     print(json.dumps(result, indent=2))
 
 

@@ -22,7 +22,7 @@ checkpoint, with or without the flag.
 A resumed segment draws fresh random streams (seed + k) and explores randomly for its first
 learning_starts steps again, so it is not bit-identical to an uninterrupted run.
 Variants: ``planned`` (sb3_plan.zoo's entries, as zoo_configs/<algo>.py), ``plain`` (the same without the planner),
-``single_subgoal`` (planned with sb3_plan.her.SingleSubgoalHerReplayBuffer), ``entities`` and
+``entities`` and
 ``plain_entities`` (planned and plain with the object-centric EntityExtractor in place of the MLP).
 --curriculum runs the --tasks as stages per seed: each fresh stage starts from the last one's
 final save (sb3_plan.curriculum.CarryAgentCallback, --entities SPEC), and each stage but the last
@@ -51,12 +51,10 @@ from sb3_plan.transfer import LAYOUTS
 ROOT = Path(__file__).resolve().parents[1]
 VARIANTS = {  # name: (through the planner, the policy's features)
     "planned": (True, "mlp"),
-    "single_subgoal": (True, "mlp"),
     "plain": (False, "mlp"),
     "entities": (True, "entities"),
     "plain_entities": (False, "entities"),
 }
-SINGLE_SUBGOAL_BUFFER = "__import__('sb3_plan.her', fromlist=['x']).SingleSubgoalHerReplayBuffer"
 EXTRACTOR = "__import__('sb3_plan.extractors', fromlist=['x']).EntityExtractor"
 
 
@@ -72,14 +70,14 @@ def trial_dir(out: Path, task: str, algo: str, variant: str, kappa: float, seed:
 
 
 def variant_label(variant: str, wrapper_kwargs: dict, tag: str = "") -> str:
-    """The variant's name in folders and figures: ``planned+replan=on_change`` for overridden
+    """The variant's name in folders and figures: ``planned+replan_patience=5`` for overridden
     kwargs, ``planned+TAG`` with ``--tag`` (to keep runs of changed code apart from earlier ones)."""
     kwargs = "".join(f"+{key}={value}" for key, value in sorted(wrapper_kwargs.items()))
     return variant + kwargs + (f"+{tag}" if tag else "")
 
 
 def parse_key_values(items: list[str], option: str = "--wrapper-kwargs") -> dict:
-    """``["replan=on_change", "reground_reached=true"]`` -> kwargs, values parsed as YAML."""
+    """``["replan_patience=5", "reach_requires_atoms=false"]`` -> kwargs, values parsed as YAML."""
     kwargs = {}
     for item in items:
         key, sep, value = item.partition("=")
@@ -138,8 +136,6 @@ def trial_config(
         )
     if callbacks:
         entry["callback"] = callbacks
-    if variant == "single_subgoal":
-        entry["replay_buffer_class"] = SINGLE_SUBGOAL_BUFFER
     if features == "entities":
         entry["policy_kwargs"] = entity_policy_kwargs(entry["policy_kwargs"])
     entry.update(hyperparams or {})
@@ -337,7 +333,7 @@ def main() -> None:
         nargs="*",
         default=[],
         metavar="KEY=VALUE",
-        help="PlannerSubgoalWrapper arguments to override (values parsed as YAML), e.g. replan=on_change",
+        help="PlannerSubgoalWrapper arguments to override (values parsed as YAML), e.g. replan_patience=5",
     )
     parser.add_argument(
         "--hyperparams",

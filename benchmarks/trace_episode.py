@@ -1,7 +1,7 @@
 """Print what a trained agent does through the planner, step by step: action pursued, reward, switches.
 
     python benchmarks/trace_episode.py --trial runs/grid/FetchPickAndPlace-v4/ddpg-planned/kappa0/seed0 \\
-        --checkpoint 150000 --episodes 3 [--wrapper-kwargs replan=on_change]
+        --checkpoint 150000 --episodes 3 [--wrapper-kwargs replan_patience=5]
 
 Builds the env from the trial's config.yml (its env_wrapper list, as rl-zoo3 does) and loads a
 checkpoint of run_grid.py (model and VecNormalize statistics; ``--checkpoint final`` takes the

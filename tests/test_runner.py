@@ -189,16 +189,16 @@ def test_trial_config_overrides_wrapper_kwargs_and_hyperparams_and_refuses_them_
 
     parsed = parse_key_values(["learning_rate=1e-4", "gamma=0.98", "lr=lin_0.001", "policy_kwargs=dict(a=1)"])
     assert parsed == {"learning_rate": 1e-4, "gamma": 0.98, "lr": "lin_0.001", "policy_kwargs": "dict(a=1)"}
-    config = trial_config("FetchPickAndPlace-v4", "ddpg", "planned", 0.04, tmp_path, 0, {"replan": "on_change"})
+    config = trial_config("FetchPickAndPlace-v4", "ddpg", "planned", 0.04, tmp_path, 0, {"replan_patience": 3})
     wrappers = config["FetchPickAndPlace-v4"]["env_wrapper"]
     assert wrappers[0]["sb3_plan.wrappers.ObservationNoiseWrapper"]["kappa"] == 0.04
-    assert wrappers[1]["sb3_plan.wrappers.PlannerSubgoalWrapper"]["replan"] == "on_change"
-    assert variant_label("planned", {"replan": "on_change"}) == "planned+replan=on_change"
+    assert wrappers[1]["sb3_plan.wrappers.PlannerSubgoalWrapper"]["replan_patience"] == 3
+    assert variant_label("planned", {"replan_patience": 3}) == "planned+replan_patience=3"
     assert variant_label("planned", {}, "v2") == "planned+v2"
     config = trial_config("FetchPickAndPlace-v4", "ddpg", "planned", 0.0, tmp_path, 0, {}, {"batch_size": 64})
     assert config["FetchPickAndPlace-v4"]["batch_size"] == 64
     with pytest.raises(ValueError, match="no PlannerSubgoalWrapper"):
-        trial_config("FetchPickAndPlace-v4", "ddpg", "plain", 0.0, tmp_path, 0, {"replan": "on_change"})
+        trial_config("FetchPickAndPlace-v4", "ddpg", "plain", 0.0, tmp_path, 0, {"replan_patience": 3})
 
 
 def test_bands_span_seeds_whose_episodes_end_at_different_steps_and_the_table_reports_plan_progress():

@@ -77,7 +77,7 @@ def test_seeded_reset_is_reproducible():
     arrays(np.float64, (8, 6), elements=st.floats(-0.1, 0.1)),
 )
 def test_vectorised_reward_equals_per_sample_reward(achieved, desired):
-    env = _shared_env()
+    env = _shared_env(reach_requires_atoms=False)  # the paper's reward: every slot within its threshold
     batch = env.compute_reward(achieved, desired, [{}] * 8)
     assert batch.shape == (8,)
     for i in range(8):
@@ -93,7 +93,7 @@ def test_vectorised_reward_equals_per_sample_reward(achieved, desired):
     arrays(np.float64, (8, 6), elements=st.floats(-0.05, 0.05)),
 )
 def test_reach_requires_atoms_vectorises_and_only_takes_zeros_away(achieved, desired):
-    strict, plain = _shared_env(reach_requires_atoms=True), _shared_env()
+    strict, plain = _shared_env(reach_requires_atoms=True), _shared_env(reach_requires_atoms=False)
     batch = strict.compute_reward(achieved, desired, None)
     assert batch.shape == (8,)
     assert all(batch[i] == strict.compute_reward(achieved[i], desired[i], None) for i in range(8))
@@ -187,57 +187,11 @@ def test_goal_already_holding_gives_the_final_goal_as_subgoal():
     assert reward == 0.0 and info["subgoals_reached"] == 1 and info["plan_progress"] == 1
 
 
-def _two_step_point_domain() -> PlanningDomain:
-    """(at_mid) at the origin, then (at_goal) at the goal, on one slot of threshold 0.05."""
-    actions = [
-        StripsAction("go_mid", add=("(at_mid)",)),
-        StripsAction("go_goal", pre=("(at_mid)",), add=("(at_goal)",), delete=("(at_mid)",)),
-    ]
-    strips = StripsDomain("point", actions, atoms=["(at_mid)", "(at_goal)"])
-    predicates = [
-        Predicate("(at_mid)", "point", lambda s, g: np.zeros_like(g["point"])),
-        Predicate("(at_goal)", "point", lambda s, g: g["point"]),
-    ]
-    slots = [Slot("point", ("achieved_goal", 0), ("desired_goal", 0), 0.05)]
-    return PlanningDomain.from_strips(strips, slots, predicates)
-
-
 def _visit(env, positions) -> dict:
     for pos in positions:
         env.unwrapped.pos = np.asarray(pos, dtype=float)
         *_, info = env.step(np.zeros(3, dtype=np.float32))
     return info
-
-
-def test_plan_progress_does_not_count_an_atom_lost_and_won_back():
-    env = PlannerSubgoalWrapper(PointGoalEnv(), _two_step_point_domain(), replan="on_change")
-    env.reset(seed=0)
-    env.unwrapped.goal = np.full(3, 0.8)
-    info = _visit(env, [np.zeros(3), np.full(3, 0.4)] * 3)  # onto the midpoint and off again, three times
-    assert info["subgoals_reached"] == 3 and info["plan_progress"] == 1 and info["plan_length"] == 2
-
-
-def test_replan_patience_lets_an_atom_flicker_and_replans_once_the_change_lasts():
-    def env_at_the_start(patience):
-        env = PlannerSubgoalWrapper(
-            PointGoalEnv(), _two_step_point_domain(), replan="on_change", replan_patience=patience
-        )
-        env.reset(seed=0)
-        env.unwrapped.goal = np.full(3, 0.8)
-        _visit(env, [np.full(3, 0.4)])  # a new goal: re-planned at once, from S = {}
-        assert env.next_action == "go_mid"
-        return env
-
-    impatient = env_at_the_start(0)
-    assert _visit(impatient, [np.full(3, 0.8)])["subgoal_is_final_goal"]  # (at_goal) seen once: re-planned
-    patient = env_at_the_start(2)
-    infos = [_visit(patient, [pos]) for pos in [np.full(3, 0.8), np.full(3, 0.8), np.full(3, 0.4)]]
-    assert not any(i["subgoal_switched"] for i in infos) and patient.next_action == "go_mid"  # a flicker
-    infos = [_visit(patient, [np.full(3, 0.8)]) for _ in range(3)]
-    assert [i["subgoal_switched"] for i in infos] == [False, False, True]  # lasted 3 > 2 steps
-    assert infos[-1]["subgoal_is_final_goal"]
-    with pytest.raises(ValueError, match="replan_patience must be >= 0"):
-        PlannerSubgoalWrapper(PointGoalEnv(), _two_step_point_domain(), replan_patience=-1)
 
 
 @pytest.mark.parametrize("vec_cls", [DummyVecEnv, SubprocVecEnv])
@@ -301,14 +255,37 @@ def _stale_step(**wrapper_kwargs):
     return env, env.step(np.zeros(3, dtype=np.float32))
 
 
-@pytest.mark.parametrize("reground", [True, False])
-def test_reground_reached_grounds_a_stale_subgoal_again(reground):
-    env, (obs, reward, _, _, info) = _stale_step(reground_reached=reground)
-    if reground:
-        assert info["subgoal_switched"] and reward == -1.0
-        np.testing.assert_allclose(obs["desired_goal"], [0.04, 0.04, 0.04])
-    else:  # the default keeps the stale subgoal, and pays for it
-        assert not info["subgoal_switched"] and reward == 0.0
+def test_without_the_atoms_test_a_stale_subgoal_is_kept_and_paid():
+    env, (obs, reward, _, _, info) = _stale_step()  # a user domain: reach_requires_atoms off by default
+    assert not env.reach_requires_atoms and not info["subgoal_switched"] and reward == 0.0
+
+
+def _near_the_pad(**wrapper_kwargs):
+    env = PlannerSubgoalWrapper(PointGoalEnv(), _pad_domain(), **wrapper_kwargs)
+    env.reset(seed=0)
+    env.unwrapped.goal = np.full(3, 0.8)
+    _visit(env, [[0.5, 0.5, 0.0], [0.0, 0.0, 0.0]])  # a new goal (re-planned from S = {}), then next to the pad
+    assert env.next_action == "go_goal" and env.plan.kept == {"(near)"}
+    return env
+
+
+OFF, ON = [0.5, 0.5, 0.0], [0.0, 0.0, 0.0]  # away from the pad, next to it
+
+
+def test_plan_progress_does_not_count_an_atom_lost_and_won_back():
+    env = _near_the_pad()
+    info = _visit(env, [OFF, ON] * 2 + [OFF])  # the kept atom lost (re-planned back to it) and won, twice
+    assert info["subgoals_reached"] == 3 and info["plan_progress"] == 1 and info["plan_length"] == 2
+
+
+def test_replan_patience_lets_an_atom_flicker_and_replans_once_the_change_lasts():
+    impatient = _near_the_pad()
+    assert _visit(impatient, [OFF])["subgoal_switched"] and impatient.next_action == "go_near"
+    patient = _near_the_pad(replan_patience=2)
+    flicker = [_visit(patient, [pos]) for pos in (OFF, OFF, ON)]
+    assert not any(i["subgoal_switched"] for i in flicker) and patient.next_action == "go_goal"
+    lasting = [_visit(patient, [OFF])["subgoal_switched"] for _ in range(3)]
+    assert lasting == [False, False, True]  # re-planned once the loss had lasted more than 2 steps
 
 
 def test_reach_requires_atoms_pays_nothing_for_a_stale_subgoal_and_keeps_it():

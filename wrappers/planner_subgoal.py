@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import time
 import warnings
+from dataclasses import dataclass
 from typing import Any, Literal
 
 import gymnasium as gym
@@ -14,7 +15,38 @@ from sb3_plan.domain import PlanningDomain
 from sb3_plan.grounding import ground_subgoal
 from sb3_plan.planning import CachedPlanner, NoPlanError, Plan, SearchLimitReached
 from sb3_plan.planning.pyperplan_planner import SearchName
+from sb3_plan.replanning import ActivePlan, ReplanRule
 from sb3_plan.slots import OBS_KEYS
+
+
+@dataclass
+class EpisodeStats:
+    """What one episode's planning did; :meth:`PlannerSubgoalWrapper.step`'s ``info`` reports it."""
+
+    subgoals_reached: int = 0
+    no_plan: int = 0
+    first_plan_length: int = -1
+    shortest_plan_length: int = -1
+    subgoal_counted: bool = False
+    planner_time: float = 0.0  # this step's
+
+    def planned(self, plan: ActivePlan) -> None:
+        self.subgoal_counted = False
+        if plan.found:
+            if self.first_plan_length < 0:
+                self.first_plan_length = self.shortest_plan_length = plan.length
+            self.shortest_plan_length = min(self.shortest_plan_length, plan.length)
+
+    def reached(self, plan: ActivePlan) -> None:
+        if plan.pursuing and not self.subgoal_counted:
+            self.subgoals_reached += 1
+            self.subgoal_counted = True
+
+    @property
+    def plan_progress(self) -> int:
+        """Plan steps done: the first plan's length less the shortest plan since. Unlike
+        ``subgoals_reached`` it does not grow when an atom is lost and won back (the paper's Fig. 4)."""
+        return max(self.first_plan_length - self.shortest_plan_length, 0)
 
 
 class PlannerSubgoalWrapper(gym.Wrapper):
@@ -23,10 +55,9 @@ class PlannerSubgoalWrapper(gym.Wrapper):
     Example::
 
         >>> import gymnasium as gym, gymnasium_robotics
-        >>> from sb3_plan.domains import blocks
         >>> from sb3_plan.wrappers import PlannerSubgoalWrapper
         >>> gym.register_envs(gymnasium_robotics)
-        >>> env = PlannerSubgoalWrapper(gym.make("FetchPickAndPlace-v4"), blocks.domain(n_blocks=1))
+        >>> env = PlannerSubgoalWrapper(gym.make("FetchPickAndPlace-v4"))  # the env's registered domain
         >>> obs, info = env.reset(seed=0)
         >>> obs["desired_goal"].shape, info["plan_length"]
         ((6,), 2)
@@ -37,21 +68,14 @@ class PlannerSubgoalWrapper(gym.Wrapper):
     is within its threshold, and with ``reach_requires_atoms`` the goal's atoms hold; else -1), so
     HER relabelling and SB3's ``check_env`` agree with it.
 
-    When the subgoal is recomputed: at ``reset``, and after a ``step`` whose abstract state S
-    differs from the S of the last plan, provided that (``replan="monitor"``, the default) the
-    plan's first action is over: its effects G_sub hold, its continuous subgoal is reached, or an
-    atom it should keep (true then and in G_sub) was lost; or the env's goal changed; or the
-    subgoal is the final goal. ``replan="on_change"`` recomputes on every change of S. Then the
-    (cached) planner is asked for a plan from S to G and G_sub is grounded from the current
-    achieved goal (Algorithm 1). Between two recomputations the subgoal stays fixed (with
-    ``reground_reached``, a subgoal reached while S did not change is grounded again). With no plan
-    (unsolvable, search limit) or an empty one (G already holds) the subgoal is the final goal;
-    ``info`` counts these cases.
-
-    The switch step: the transition on which the subgoal changes carries the old subgoal in
-    ``obs`` and the new one in ``next_obs``, with the reward of the new one. SB3 stores it as is
-    (the default). :class:`sb3_plan.her.SingleSubgoalHerReplayBuffer` instead stores it against
-    the old subgoal, for measuring the difference.
+    When the subgoal is recomputed: at ``reset``, and after a step that :class:`~sb3_plan.replanning.ReplanRule`
+    says ends the plan's first action (S changed and the action is over, the env's goal changed,
+    or the subgoal is the final goal and S changed). Then the (cached) planner plans from S to G
+    and G_sub is grounded from the current achieved goal (Algorithm 1); between two plans the
+    subgoal stays fixed. With no plan (unsolvable, search limit) or an empty one (G already holds)
+    the subgoal is the final goal; ``info`` counts these cases. The transition on which the
+    subgoal changes carries the old subgoal in ``obs``, the new one in ``next_obs`` and the new
+    one's reward, and SB3 stores it as is.
 
     Args:
         env: a goal env with a Dict observation holding ``observation``, ``achieved_goal`` and
@@ -63,21 +87,13 @@ class PlannerSubgoalWrapper(gym.Wrapper):
             :class:`~sb3_plan.planning.PyperplanPlanner`).
         on_no_plan: ``"final_goal"`` (fall back to the final goal and count it; warns once) or
             ``"raise"`` (:class:`~sb3_plan.NoPlanError`, also when the search hits its limits).
-        replan: ``"monitor"`` or ``"on_change"``, see above. Under "on_change", walking away
-            from a precondition (leaving a room's centre for its door) re-plans back to it.
-        reground_reached: ground a subgoal again when it is reached while S did not change.
-            Such a subgoal is stale (the block it was grounded on was pushed by less than its
-            threshold) and pays 0 without the plan moving on. Off by default: on
-            FetchPickAndPlace (two seeds) the agent learned far slower with it (docs/results.md).
         reach_requires_atoms: a (sub)goal counts as reached, in the reward and for re-planning,
             only while every atom that holds in it holds in the achieved state too; None (the
-            default) takes the domain's choice (on for the blocks and tool-use domains). The goal stays
-            still, and a stale subgoal (``gripper_at o1`` grounded where the block was before a
-            push) no longer pays 0. A function of the two vectors, so HER relabels with it.
-        replan_patience: a change of S that would re-plan (see above) does so only once it has
-            lasted more than this many steps in a row; a reached subgoal or a new env goal still
-            re-plans at once. For noisy observations, whose atoms flicker near their thresholds;
-            0 (the default) re-plans on the first step.
+            default) takes the domain's choice (on for the blocks and tool-use domains). A stale
+            subgoal (``gripper_at o1`` grounded where the block was before a push) then pays -1. A
+            function of the two vectors, so HER relabels with it.
+        replan_patience: a change of S that would re-plan does so only once it has lasted more than
+            this many steps in a row (for noisy observations); 0 re-plans on the first step.
         success_key: the env's ``info`` entry that says whether the final goal is reached;
             ``info["is_success"]`` is set from it. None reads ``is_success``, or ``success`` (as
             gymnasium-robotics' mazes report it); an env with neither is judged by the slots
@@ -93,190 +109,103 @@ class PlannerSubgoalWrapper(gym.Wrapper):
         max_nodes: int = 100_000,
         time_limit: float | None = None,
         on_no_plan: Literal["final_goal", "raise"] = "final_goal",
-        replan: Literal["monitor", "on_change"] = "monitor",
-        reground_reached: bool = False,
         reach_requires_atoms: bool | None = None,
         replan_patience: int = 0,
         success_key: str | None = None,
     ):
         super().__init__(env)
         _check_goal_env(env)
-        if domain is None:
-            domain = _registered_domain(env, domain_kwargs)
-        elif not isinstance(domain, (PlanningDomain, str)):
-            raise TypeError(
-                f"domain must be a PlanningDomain, the name of one in sb3_plan.domains, or None (the env's "
-                f"registered domain), got {domain!r}; e.g. sb3_plan.domains.blocks.domain(n_blocks=1)"
-            )
-        elif isinstance(domain, str):
-            from sb3_plan.domains import make
-
-            domain = make(domain, **(domain_kwargs or {}))
-        elif domain_kwargs:
-            raise ValueError("domain_kwargs are only used when domain is given by name or found from the env's id")
+        self.domain = _resolve_domain(env, domain, domain_kwargs)
+        self.layout = self.domain.layout
+        self.layout.validate_against(env.observation_space)
+        self.planner = CachedPlanner(self.domain.make_planner(search, max_nodes, time_limit))
         if on_no_plan not in ("final_goal", "raise"):
             raise ValueError(f"on_no_plan must be 'final_goal' or 'raise', got {on_no_plan!r}")
-        self.domain = domain
-        self.layout = domain.layout
-        self.layout.validate_against(env.observation_space)
-        self.planner = CachedPlanner(domain.make_planner(search, max_nodes, time_limit))
         self.on_no_plan = on_no_plan
-        if replan not in ("monitor", "on_change"):
-            raise ValueError(f"replan must be 'monitor' or 'on_change', got {replan!r}")
-        self.replan = replan
-        self.reground_reached = reground_reached
         self.reach_requires_atoms = (
-            domain.reach_requires_atoms if reach_requires_atoms is None else reach_requires_atoms
+            self.domain.reach_requires_atoms if reach_requires_atoms is None else bool(reach_requires_atoms)
         )
-        if (
-            isinstance(replan_patience, bool)
-            or not isinstance(replan_patience, (int, np.integer))
-            or replan_patience < 0
-        ):
-            raise ValueError(f"replan_patience must be >= 0 and a whole number of steps, got {replan_patience!r}")
-        self.replan_patience = replan_patience
+        self.replan = ReplanRule(replan_patience)
         self.success_key = success_key
-        self._warned_success = False
-        self._unsettled_steps = 0
         goal_box = spaces.Box(-np.inf, np.inf, shape=(self.layout.dim,), dtype=np.float64)
         self.observation_space = spaces.Dict(
             {"observation": env.observation_space["observation"], "achieved_goal": goal_box, "desired_goal": goal_box}
         )
-        self.no_plan_count = 0
-        self.search_limit_count = 0
-        self._warned_no_plan = False
-        self._env_goal: bytes = b""
-        self._reset_episode_stats()
+        self.no_plan_count = self.search_limit_count = 0
+        self._warned = set()
+        self._env_goal = b""
+        self._goal_atoms: frozenset[str] = frozenset()
+        self.stats = EpisodeStats()
 
     # The pipeline ------------------------------------------------------------------------------
 
     def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None):
         obs, info = self.env.reset(seed=seed, options=options)
-        self._reset_episode_stats()
-        achieved = self._read(obs)
-        self._observed_state = self._abstract(obs, achieved)
-        self._replan(obs, achieved, self._observed_state)
-        return self._observation(obs, achieved), self._info(info, achieved, switched=None)
+        self.stats, self._env_goal = EpisodeStats(), b""
+        self.replan.reset()
+        achieved, final_goal, goal_changed = self._read(obs)
+        self.state = self.domain.abstraction.state(achieved, final_goal)
+        self.plan = self._make_plan(self.state, achieved, final_goal, goal_changed)
+        return self._observation(obs, achieved), self._info(info, achieved, final_goal, switched=None)
 
     def step(self, action):
         obs, _, terminated, truncated, info = self.env.step(action)
-        self._planner_time = 0.0
-        achieved = self._read(obs)
-        reached = bool(self._reached(achieved, self._subgoal))
-        if reached and self._pursuing_plan and not self._subgoal_counted:
-            self.subgoals_reached += 1
-            self._subgoal_counted = True
-        state = self._observed_state = self._abstract(obs, achieved)
+        self.stats.planner_time = 0.0
+        achieved, final_goal, goal_changed = self._read(obs)  # read
+        self.state = self.domain.abstraction.state(achieved, final_goal)  # abstract
+        reached = bool(self._reached(achieved, self.plan.subgoal))
+        if reached:
+            self.stats.reached(self.plan)
         switched = False
-        if self._should_replan(state, reached, obs):
-            previous = self._subgoal
-            self._replan(obs, achieved, state)
-            switched = not np.array_equal(previous, self._subgoal)
+        if self.replan(self.plan, self.state, reached, goal_changed):  # decide
+            previous = self.plan.subgoal
+            self.plan = self._make_plan(self.state, achieved, final_goal, goal_changed)  # plan, ground
+            switched = not np.array_equal(previous, self.plan.subgoal)
             if switched:
-                reached = bool(self._reached(achieved, self._subgoal))
-        new_obs = self._observation(obs, achieved)
+                reached = bool(self._reached(achieved, self.plan.subgoal))
         reward = 0.0 if reached else -1.0  # == compute_reward(achieved, desired_goal)
-        return new_obs, reward, terminated, truncated, self._info(info, achieved, switched)
+        info = self._info(info, achieved, final_goal, switched)
+        return self._observation(obs, achieved), reward, terminated, truncated, info
 
-    def _should_replan(self, state: frozenset[str], reached: bool, obs: dict) -> bool:
-        goal_changed = self._goal_changed(obs)
-        if state == self._state and not goal_changed:
-            self._unsettled_steps = 0
-            # A subgoal reached while S stays put is stale: the objects it was grounded on moved
-            # (a block pushed away), and the agent earns 0 by sitting on it.
-            return self.reground_reached and reached and self._pursuing_plan
-        if goal_changed or (reached and self._pursuing_plan):
-            return True
-        if self.replan == "monitor" and self._pursuing_plan:
-            # The first action is under way until its effects hold, its continuous subgoal is
-            # reached, or an atom it needs to keep (true at planning time and in G_sub) is lost.
-            # Atoms the action consumes (the room centre one walks away from) may vanish meanwhile.
-            triggered = self._sub_state <= state or not self._kept <= state
+    def _make_plan(
+        self, state: frozenset[str], achieved: np.ndarray, final_goal: np.ndarray, goal_changed: bool
+    ) -> ActivePlan:
+        """Plan from S to G and ground the plan's next state (the final goal without a plan)."""
+        if goal_changed:
+            self._goal_atoms = self.domain.abstraction.goal(final_goal)
+        plan = self._search(state, self._goal_atoms)
+        if plan is not None and len(plan) > 0:
+            subgoal = ground_subgoal(self.layout, self.domain.by_atom, plan.next_state, achieved, final_goal)
+            active = ActivePlan(state, self._goal_atoms, plan.actions[0], plan.next_state, subgoal, len(plan))
         else:
-            triggered = True  # "on_change", or the subgoal is the final goal: S changed
-        if not triggered:
-            self._unsettled_steps = 0
-            return False
-        # With replan_patience, only once the change has lasted: a noisy atom that flickers for a
-        # step does not throw the action over.
-        self._unsettled_steps += 1
-        return self._unsettled_steps > self.replan_patience
+            length = len(plan) if plan is not None else -1
+            active = ActivePlan(state, self._goal_atoms, None, frozenset(), final_goal.copy(), length)
+        self.stats.planned(active)
+        self._show_subgoal(active.subgoal)
+        return active
 
-    def _abstract(self, obs: dict, achieved: np.ndarray) -> frozenset[str]:
-        self._final_goal = self.layout.final_goal(obs, achieved)
-        return self.domain.abstraction.state(achieved, self._final_goal)
-
-    def _replan(self, obs: dict, achieved: np.ndarray, state: frozenset[str]) -> None:
-        if self._goal_changed(obs):
-            self._env_goal = np.asarray(obs["desired_goal"]).tobytes()
-            self._goal = self.domain.abstraction.goal(self._final_goal)
-        self._state = state
-        self._unsettled_steps = 0
-        plan = self._plan(state, self._goal)
-        self._plan_found = plan is not None
-        self.plan_length = len(plan) if plan is not None else -1
-        if plan is not None:
-            if self._first_plan_length < 0:
-                self._first_plan_length = self._shortest_plan_length = len(plan)
-            self._shortest_plan_length = min(self._shortest_plan_length, len(plan))
-        self._pursuing_plan = plan is not None and len(plan) > 0
-        self.next_action = plan.actions[0] if self._pursuing_plan else None
-        self._sub_state = plan.next_state if self._pursuing_plan else frozenset()
-        self._kept = state & self._sub_state
-        if self._pursuing_plan:
-            self._subgoal = ground_subgoal(
-                self.layout, self.domain.by_atom, plan.next_state, achieved, self._final_goal
-            )
-        else:
-            self._subgoal = self._final_goal.copy()
-        self._subgoal_counted = False
-        self._show_subgoal()
-
-    def _show_subgoal(self) -> None:
-        """Let an env that draws subgoal markers (``set_subgoal_marker``) draw this one."""
-        marker = getattr(self.env.unwrapped, "set_subgoal_marker", None)
-        if marker is not None:
-            marker({name: self._subgoal[self.layout.index(name)] for name in self.layout.names})
-
-    def render(self):
-        """The env's frame; a MuJoCo env without markers of its own (gymnasium-robotics' Fetch) gets
-        a translucent sphere at each 3-d slot of the subgoal."""
-        unwrapped = self.env.unwrapped
-        renderer = getattr(unwrapped, "mujoco_renderer", None)
-        if not hasattr(unwrapped, "set_subgoal_marker") and renderer is not None and unwrapped.render_mode:
-            viewer = renderer._get_viewer(unwrapped.render_mode)  # gymnasium's renderer has no public getter
-            for name in self.layout.names:
-                if self.layout.slot(name).dim == 3:
-                    xyz = self._subgoal[self.layout.index(name)]
-                    viewer.add_marker(pos=xyz, size=np.full(3, 0.02), rgba=np.array([0.1, 0.4, 1.0, 0.6]))
-        return self.env.render()
-
-    def _plan(self, state: frozenset[str], goal: frozenset[str]) -> Plan | None:
+    def _search(self, state: frozenset[str], goal: frozenset[str]) -> Plan | None:
         start = time.perf_counter()
         try:
             plan = self.planner.plan(state, goal)
+            problem = None if plan is not None else "no plan"
         except SearchLimitReached as limit:
+            plan, problem = None, f"no plan: {limit}"
             self.search_limit_count += 1
-            self.episode_no_plan += 1
-            message = f"no plan from S={sorted(state)} to G={sorted(goal)}: {limit}"
-            if self.on_no_plan == "raise":
-                raise NoPlanError(message + "; raise max_nodes or time_limit, or try search='gbfs_ff'") from limit
-            if not self._warned_no_plan:
-                warnings.warn(message + "; the subgoal falls back to the final goal (counted in info)", stacklevel=3)
-                self._warned_no_plan = True
-            return None
         finally:
-            self._planner_time += time.perf_counter() - start
-        if plan is None:
-            self.no_plan_count += 1
-            self.episode_no_plan += 1
-            message = f"no plan from S={sorted(state)} to G={sorted(goal)}"
-            if self.on_no_plan == "raise":
-                raise NoPlanError(message + "; check the domain's actions or the predicate thresholds")
-            if not self._warned_no_plan:
-                warnings.warn(message + "; the subgoal falls back to the final goal (counted in info)", stacklevel=3)
-                self._warned_no_plan = True
-        return plan
+            self.stats.planner_time += time.perf_counter() - start
+        if problem is None:
+            return plan
+        self.no_plan_count += problem == "no plan"
+        self.stats.no_plan += 1
+        message = f"{problem} from S={sorted(state)} to G={sorted(goal)}"
+        if self.on_no_plan == "raise":
+            fix = "check the domain's actions or the predicate thresholds" if problem == "no plan" else (
+                "raise max_nodes or time_limit, or try search='gbfs_ff'"
+            )  # fmt: skip
+            raise NoPlanError(f"{message}; {fix}")
+        self._warn_once("no_plan", message + "; the subgoal falls back to the final goal (counted in info)")
+        return None
 
     # Goal env interface ------------------------------------------------------------------------
 
@@ -301,24 +230,55 @@ class PlannerSubgoalWrapper(gym.Wrapper):
 
     @property
     def subgoal(self) -> np.ndarray:
-        return self._subgoal.copy()
+        return self.plan.subgoal.copy()
+
+    @property
+    def next_action(self) -> str | None:
+        """The action the subgoal is the effect of (None: the subgoal is the final goal)."""
+        return self.plan.action
+
+    @property
+    def plan_length(self) -> int:
+        return self.plan.length
+
+    @property
+    def goal_atoms(self) -> frozenset[str]:
+        return self._goal_atoms
+
+    @property
+    def abstract_state(self) -> frozenset[str]:
+        """S of the latest observation (the plan may have been made from an earlier S)."""
+        return self.state
 
     @property
     def final_goal(self) -> np.ndarray:
         return self._final_goal.copy()
 
     @property
-    def abstract_state(self) -> frozenset[str]:
-        """S of the latest observation (the plan may have been made from an earlier S)."""
-        return self._observed_state
+    def subgoals_reached(self) -> int:
+        return self.stats.subgoals_reached
 
     @property
-    def goal_atoms(self) -> frozenset[str]:
-        return self._goal
+    def plan_progress(self) -> int:
+        return self.stats.plan_progress
+
+    def render(self):
+        """The env's frame; a MuJoCo env without markers of its own (gymnasium-robotics' Fetch) gets
+        a translucent sphere at each 3-d slot of the subgoal."""
+        unwrapped = self.env.unwrapped
+        renderer = getattr(unwrapped, "mujoco_renderer", None)
+        if not hasattr(unwrapped, "set_subgoal_marker") and renderer is not None and unwrapped.render_mode:
+            viewer = renderer._get_viewer(unwrapped.render_mode)  # gymnasium's renderer has no public getter
+            for name in self.layout.names:
+                if self.layout.slot(name).dim == 3:
+                    xyz = self.plan.subgoal[self.layout.index(name)]
+                    viewer.add_marker(pos=xyz, size=np.full(3, 0.02), rgba=np.array([0.1, 0.4, 1.0, 0.6]))
+        return self.env.render()
 
     # Helpers -----------------------------------------------------------------------------------
 
-    def _read(self, obs: dict) -> np.ndarray:
+    def _read(self, obs: dict) -> tuple[np.ndarray, np.ndarray, bool]:
+        """The achieved slot vector, the final goal's, and whether the env's goal changed."""
         for key in OBS_KEYS:
             if not np.isfinite(obs[key]).all():
                 bad = np.flatnonzero(~np.isfinite(np.asarray(obs[key]).ravel())).tolist()
@@ -326,76 +286,79 @@ class PlannerSubgoalWrapper(gym.Wrapper):
                     f"the env returned a non-finite observation: {key}[{bad}] is NaN or inf. The planner "
                     f"cannot abstract it; check the env's physics (a blown-up simulation) or a noise wrapper"
                 )
-        return self.layout.read(obs)
+        achieved = self.layout.read(obs)
+        self._final_goal = self.layout.final_goal(obs, achieved)
+        env_goal = np.asarray(obs["desired_goal"]).tobytes()
+        goal_changed, self._env_goal = env_goal != self._env_goal, env_goal
+        return achieved, self._final_goal, goal_changed
 
-    def _goal_changed(self, obs: dict) -> bool:
-        return np.asarray(obs["desired_goal"]).tobytes() != self._env_goal
-
-    @property
-    def plan_progress(self) -> int:
-        """Plan steps done this episode: the first plan's length less the shortest plan since.
-
-        Unlike ``subgoals_reached`` it does not grow when the agent loses an atom and wins it back
-        (a block slipping, a gripper dithering at a threshold), so it is the paper's Fig. 4 measure.
-        """
-        return max(self._first_plan_length - self._shortest_plan_length, 0)
+    def _show_subgoal(self, subgoal: np.ndarray) -> None:
+        """Let an env that draws subgoal markers (``set_subgoal_marker``) draw this one."""
+        marker = getattr(self.env.unwrapped, "set_subgoal_marker", None)
+        if marker is not None:
+            marker({name: subgoal[self.layout.index(name)] for name in self.layout.names})
 
     def _observation(self, obs: dict, achieved: np.ndarray) -> dict[str, np.ndarray]:
-        return {"observation": obs["observation"], "achieved_goal": achieved, "desired_goal": self._subgoal.copy()}
+        return {"observation": obs["observation"], "achieved_goal": achieved, "desired_goal": self.plan.subgoal.copy()}
 
-    def _reset_episode_stats(self) -> None:
-        self.subgoals_reached = 0
-        self.episode_no_plan = 0
-        self.plan_length = -1
-        self._first_plan_length = -1
-        self._shortest_plan_length = -1
-        self.next_action: str | None = None
-        self._planner_time = 0.0
-        self._env_goal = b""
+    def _warn_once(self, what: str, message: str) -> None:
+        if what not in self._warned:
+            warnings.warn(message, stacklevel=4)
+            self._warned.add(what)
 
-    def _info(self, info: dict, achieved: np.ndarray, switched: bool | None) -> dict:
+    def _info(self, info: dict, achieved: np.ndarray, final_goal: np.ndarray, switched: bool | None) -> dict:
         """The env's info with the final goal's success and the episode's planner statistics;
-        ``switched`` is None at reset."""
+        ``switched`` is None at reset (whose info seldom reports success)."""
         info = dict(info)
         keys = (self.success_key,) if self.success_key is not None else ("is_success", "success")
         key = next((k for k in keys if k in info), None)
         if key is not None:  # the env's own success judges the final goal; else the slots do
             info["is_success"] = float(info[key])
         else:
-            if switched is not None and not self._warned_success:  # reset infos seldom report success
-                warnings.warn(
+            if switched is not None:
+                self._warn_once(
+                    "success",
                     f"the env's info has no {' or '.join(map(repr, keys))}: is_success is judged by the slots "
                     "(each within its threshold of the final goal); pass success_key= if it has another name",
-                    stacklevel=3,
                 )
-                self._warned_success = True
-            info["is_success"] = float(self.layout.reached(achieved, self._final_goal))
+            info["is_success"] = float(self.layout.reached(achieved, final_goal))
         info.update(
-            plan_length=self.plan_length,
-            plan_found=self._plan_found,
-            subgoal_is_final_goal=not self._pursuing_plan,
-            subgoals_reached=self.subgoals_reached,
-            plan_progress=self.plan_progress,
+            plan_length=self.plan.length,
+            plan_found=self.plan.found,
+            subgoal_is_final_goal=not self.plan.pursuing,
+            subgoals_reached=self.stats.subgoals_reached,
+            plan_progress=self.stats.plan_progress,
             subgoal_switched=bool(switched),
-            episode_no_plan=self.episode_no_plan,
-            planner_time=self._planner_time,
+            episode_no_plan=self.stats.no_plan,
+            planner_time=self.stats.planner_time,
             planner_cache_hits=self.planner.hits,
             planner_cache_misses=self.planner.misses,
         )
         return info
 
 
-def _registered_domain(env: gym.Env, domain_kwargs: dict[str, Any] | None) -> PlanningDomain:
+def _resolve_domain(env: gym.Env, domain: PlanningDomain | str | None, kwargs: dict[str, Any] | None) -> PlanningDomain:
     from sb3_plan.domains import ENV_DOMAINS, make
 
+    if isinstance(domain, PlanningDomain):
+        if kwargs:
+            raise ValueError("domain_kwargs are only used when domain is given by name or found from the env's id")
+        return domain
+    if isinstance(domain, str):
+        return make(domain, **(kwargs or {}))
+    if domain is not None:
+        raise TypeError(
+            f"domain must be a PlanningDomain, the name of one in sb3_plan.domains, or None (the env's "
+            f"registered domain), got {domain!r}; e.g. sb3_plan.domains.blocks.domain(n_blocks=1)"
+        )
     env_id = env.spec.id if env.spec is not None else None
     if env_id not in ENV_DOMAINS:
         raise ValueError(
             f"no domain is registered for env {env_id!r} (known: {sorted(ENV_DOMAINS)}); pass domain=, a "
             "PlanningDomain or the name of one in sb3_plan.domains"
         )
-    name, kwargs = ENV_DOMAINS[env_id]
-    return make(name, **{**kwargs, **(domain_kwargs or {})})
+    name, registered = ENV_DOMAINS[env_id]
+    return make(name, **{**registered, **(kwargs or {})})
 
 
 def _check_goal_env(env: gym.Env) -> None:
