@@ -224,8 +224,10 @@ class PlannerSubgoalWrapper(gym.Wrapper):
 
     def _reached(self, achieved: np.ndarray, desired: np.ndarray) -> np.ndarray:
         reached = self.layout.reached(achieved, desired)
-        if self.reach_requires_atoms:
-            reached = reached & self.domain.abstraction.atoms_kept(achieved, desired)
+        if self.reach_requires_atoms and np.any(reached):  # the atoms only where the slots are reached
+            achieved, desired = np.broadcast_arrays(np.asarray(achieved), np.asarray(desired))
+            reached = np.array(reached)
+            reached[reached] = self.domain.abstraction.atoms_kept(achieved[reached], desired[reached])
         return reached
 
     @property
