@@ -35,17 +35,20 @@ TASKS = {
     "sb3_plan/FetchToolUse-v0": Task(100, 28, 2e5),
     "sb3_plan/AntFourRooms-v0": Task(700, 27, 4e5),
 }
+MIXTURES = {"sb3_plan/FetchStackMix-v0": "sb3_plan/FetchStack3-v0"}
+"""Envs that plan inside (ObjectCountMixture): no planner wrapper, the settings of their largest count."""
 ALGOS = ("ddpg", "tqc")
 PLANNER = "sb3_plan.wrappers.PlannerSubgoalWrapper"
 NOISE = "sb3_plan.wrappers.ObservationNoiseWrapper"  # kappa 0 here; benchmarks/run_grid.py sets it
 
 
-def _common(task: Task, planned: bool) -> dict:
+def _common(task: Task, planned: bool, plans_inside: bool = False) -> dict:
     """What every algorithm's entry shares: the wrappers, HER, the discount, the buffer."""
-    wrappers: list = [{NOISE: {"kappa": 0.0}}]
+    wrappers: list = [{NOISE: {"kappa": 0.0}}] if not plans_inside else []
     entry: dict = {"env_wrapper": wrappers}
     if planned:
-        wrappers.append({PLANNER: {}})
+        if not plans_inside:
+            wrappers.append({PLANNER: {}})
         entry["callback"] = ["sb3_plan.callbacks.SubgoalMetricsCallback"]
     return {
         **entry,
@@ -63,12 +66,12 @@ def _common(task: Task, planned: bool) -> dict:
     }
 
 
-def ddpg(task: Task, planned: bool = True) -> dict:
+def ddpg(task: Task, planned: bool = True, plans_inside: bool = False) -> dict:
     """The seed paper's DDPG: 12 x observation units in 3 layers, batch 256, Gaussian noise 0.2,
     15 gradient steps per 50 env steps, the target critic clamped to [-T, 0]."""
     width = 12 * task.observation
     return {
-        **_common(task, planned),
+        **_common(task, planned, plans_inside),
         "policy": "sb3_plan.policies.TargetBoundedMultiInputPolicy",
         "policy_kwargs": f"dict(net_arch=[{width}, {width}, {width}], target_q_bounds=(-{task.horizon}, 0))",
         "batch_size": 256,
@@ -78,11 +81,11 @@ def ddpg(task: Task, planned: bool = True) -> dict:
     }
 
 
-def tqc(task: Task, planned: bool = True) -> dict:
+def tqc(task: Task, planned: bool = True, plans_inside: bool = False) -> dict:
     """TQC, an alternative with fewer gradient steps (1 per 5 env steps) chosen for the 2-core
     machine; reasoned, not tuned (on FetchPickAndPlace it has reached 15 %, docs/notebook.md)."""
     return {
-        **_common(task, planned),
+        **_common(task, planned, plans_inside),
         "policy": "MultiInputPolicy",
         "policy_kwargs": "dict(net_arch=[256, 256, 256], n_critics=2)",
         "batch_size": 512,
@@ -96,4 +99,13 @@ def hyperparams(algo: str = "ddpg", planned: bool = True) -> dict[str, dict]:
     entries = {"ddpg": ddpg, "tqc": tqc}
     if algo not in entries:
         raise ValueError(f"no zoo entries for {algo!r}; written for {sorted(entries)}")
-    return {env_id: entries[algo](task, planned) for env_id, task in TASKS.items()}
+    found = {env_id: entries[algo](task, planned) for env_id, task in TASKS.items()}
+    if planned:  # a mixture's episodes vary in length: train every 50 steps instead of every episode
+        for env_id, largest in MIXTURES.items():
+            entry = entries[algo](TASKS[largest], planned, plans_inside=True)
+            found[env_id] = {
+                **entry,
+                "train_freq": [50, "step"],
+                "gradient_steps": entry["gradient_steps"] * 50 // TASKS[largest].horizon,
+            }
+    return found

@@ -55,3 +55,10 @@ def test_the_planner_of_an_entry_takes_the_envs_domain_and_its_reach_test():
     ]
     env = PlannerSubgoalWrapper(gym.make("sb3_plan/FetchStack2-v0"), **kwargs)
     assert env.domain.layout.names == ("gripper", "o1", "o2") and env.reach_requires_atoms
+
+
+def test_a_mixture_plans_inside_and_trains_every_50_steps():
+    entry = zoo.hyperparams("ddpg")["sb3_plan/FetchStackMix-v0"]
+    assert entry["env_wrapper"] == [] and entry["train_freq"] == [50, "step"] and entry["gradient_steps"] == 15
+    assert entry["gamma"] == zoo.hyperparams("ddpg")["sb3_plan/FetchStack3-v0"]["gamma"]  # its largest count's
+    assert "sb3_plan/FetchStackMix-v0" not in zoo.hyperparams("ddpg", planned=False)  # it cannot plan less
