@@ -24,6 +24,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
+from run_grid import variant_label as run_grid_label  # noqa: E402
 from trial_logs import merged_evaluations, wall_seconds, write_merged  # noqa: E402
 
 LOGS = Path("docs/results/logs")
@@ -66,20 +67,27 @@ def collect(runs: Path, logs: Path = LOGS, unfinished: bool = False) -> None:
 
 
 def _unfinished_meta(trial: Path, steps: int) -> dict:
-    import yaml
+    """A done.json for a trial that has none, from its trial.json (run_grid writes it; older trials:
+    from the folder's name and its config)."""
+    record = trial / "trial.json"
+    if record.exists():
+        meta = json.loads(record.read_text())
+        variant = meta.pop("variant")
+        meta = {key: meta[key] for key in ("task", "algo", "kappa", "seed")} | {
+            "variant": run_grid_label(variant, meta["wrapper_kwargs"], meta["tag"])
+        }
+    else:
+        import yaml
 
-    task = next(iter(yaml.safe_load((trial / "config.yml").read_text())))
-    algo, variant = trial.parent.parent.name.split("-", 1)
-    return {
-        "task": task,
-        "algo": algo,
-        "variant": variant,
-        "kappa": float(trial.parent.name[len("kappa") :]),
-        "seed": int(trial.name[len("seed") :]),
-        "steps": steps,
-        "wall_s": wall_seconds(trial),
-        "stopped_early": True,
-    }
+        algo, variant = trial.parent.parent.name.split("-", 1)
+        meta = {
+            "task": next(iter(yaml.safe_load((trial / "config.yml").read_text()))),
+            "algo": algo,
+            "variant": variant,
+            "kappa": float(trial.parent.name[len("kappa") :]),
+            "seed": int(trial.name[len("seed") :]),
+        }
+    return {**meta, "steps": steps, "wall_s": wall_seconds(trial), "stopped_early": True}
 
 
 def load_trials(logs: Path = LOGS) -> list[dict]:

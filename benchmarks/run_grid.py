@@ -39,6 +39,7 @@ import re
 import shutil
 import subprocess
 import sys
+from dataclasses import asdict, dataclass, field, replace
 from pathlib import Path
 
 import yaml
@@ -154,29 +155,54 @@ def resume_input(checkpoint: Checkpoint, segment: Path, task: str, replay_buffer
     return folder / "model.zip"
 
 
-def run_trial(
-    task: str,
-    algo: str,
-    variant: str,
-    kappa: float,
-    seed: int,
-    steps: int,
-    out: str,
-    eval_freq: int,
-    eval_episodes: int,
-    checkpoint_freq: int,
-    wrapper_kwargs: dict,
-    hyperparams: dict,
-    tag: str,
-    init_from: str = "",
-    widen: str = "",
-    critic_warmup: int = 0,
-    entities: str = "",
-    advance_at: float = 0.0,
-) -> dict:
-    """Run (or resume, or extend to ``steps``) one trial; its result, as done.json holds it."""
-    label = variant_label(variant, wrapper_kwargs, tag)
-    folder = trial_dir(Path(out), task, algo, label, kappa, seed)
+@dataclass(frozen=True)
+class Trial:
+    """What one trial runs; written to its folder as trial.json, which the plots and traces read."""
+
+    task: str
+    algo: str = "ddpg"
+    variant: str = "planned"
+    kappa: float = 0.0
+    seed: int = 0
+    steps: int = 0
+    wrapper_kwargs: dict = field(default_factory=dict)
+    hyperparams: dict = field(default_factory=dict)
+    tag: str = ""
+    init_from: str = ""  # a trial folder ({seed} for the seed) to start a fresh trial from
+    widen: str = ""  # sb3_plan.transfer's layout for a source of fewer blocks
+    critic_warmup: int = 0
+    entities: str = ""  # sb3_plan.entities spec that carries an object-centric source
+    advance_at: float = 0.0  # end the trial once 3 evaluations average this success
+
+    @property
+    def label(self) -> str:
+        return variant_label(self.variant, self.wrapper_kwargs, self.tag)
+
+    def folder(self, out: Path) -> Path:
+        return trial_dir(out, self.task, self.algo, self.label, self.kappa, self.seed)
+
+
+@dataclass(frozen=True)
+class Schedule:
+    """How often a trial evaluates (episodes each) and checkpoints, in env steps."""
+
+    eval_freq: int = 5000
+    eval_episodes: int = 20
+    checkpoint_freq: int = 50000
+
+
+def run_trial(trial: Trial, out: str, schedule: Schedule) -> dict:
+    """Run (or resume, or extend to ``trial.steps``) one trial; its result, as done.json holds it."""
+    task, algo, variant, kappa, seed, steps = (
+        trial.task,
+        trial.algo,
+        trial.variant,
+        trial.kappa,
+        trial.seed,
+        trial.steps,
+    )
+    init_from, widen, critic_warmup, entities = trial.init_from, trial.widen, trial.critic_warmup, trial.entities
+    label, folder = trial.label, trial.folder(Path(out))
     done = folder / "done.json"
     finished = json.loads(done.read_text()) if done.exists() else None
     if finished and finished["steps"] >= steps:
@@ -205,6 +231,7 @@ def run_trial(
             (folder / name).unlink(missing_ok=True)
     done.unlink(missing_ok=True)
     segment.mkdir(parents=True, exist_ok=True)
+    (folder / "trial.json").write_text(json.dumps(asdict(trial), indent=2))
     if source:
         origin = {"init_from": str(source_trial), "init_from_step": source.step}
         if widen:
@@ -219,7 +246,9 @@ def run_trial(
         record.write_text(json.dumps(origin))
     if record.exists():
         result.update(json.loads(record.read_text()))
-    entry = trial_config(task, algo, variant, kappa, segment, checkpoint_freq, wrapper_kwargs, hyperparams)
+    entry = trial_config(
+        task, algo, variant, kappa, segment, schedule.checkpoint_freq, trial.wrapper_kwargs, trial.hyperparams
+    )
     if source and widen:  # another observation space: rl-zoo3's -i cannot load it, the callback widens it
         init = {"model_path": str(source.model.resolve()), "layout": widen}
         if source.vecnormalize is not None:
@@ -231,8 +260,8 @@ def run_trial(
             carry["vecnormalize_path"] = str(source.vecnormalize.resolve())
         entry[task].setdefault("callback", []).append({"sb3_plan.curriculum.CarryAgentCallback": carry})
     stopped = segment / "stopped.json"
-    if advance_at:
-        stop = {"threshold": advance_at, "record_path": str(stopped)}
+    if trial.advance_at:
+        stop = {"threshold": trial.advance_at, "record_path": str(stopped)}
         entry[task].setdefault("callback", []).append({"sb3_plan.curriculum.StopOnSuccessCallback": stop})
     if source and critic_warmup:  # after the init; a resumed segment counts steps from 0 again, so not there
         warmup = {"sb3_plan.transfer.CriticWarmupCallback": {"steps": critic_warmup}}
@@ -243,7 +272,8 @@ def run_trial(
         *(sys.executable, "-m", "rl_zoo3.train", "--algo", algo, "--env", task),
         *("--gym-packages", "gymnasium_robotics", "sb3_plan", "--conf-file", str(config)),
         *("-n", str(steps - start), "--seed", str(seed + start)),
-        *("--eval-freq", str(eval_freq), "--eval-episodes", str(eval_episodes), "--n-eval-envs", "1"),
+        *("--eval-freq", str(schedule.eval_freq), "--eval-episodes", str(schedule.eval_episodes)),
+        *("--n-eval-envs", "1"),
         *("-f", str(segment / "logs"), "--log-interval", "10", "--save-replay-buffer"),
     ]
     if checkpoint:
@@ -278,28 +308,14 @@ def run_trial(
     return result
 
 
-def run_curriculum(
-    stages: list[tuple[str, int]],
-    algo: str,
-    variant: str,
-    kappa: float,
-    seed: int,
-    out: str,
-    *trial_args,
-    tag: str,
-    entities: str,
-    advance_at: float,
-) -> dict:
-    """Run the stages (task, steps) in order as trials of one seed, each fresh stage started from the
-    last one's final save (CarryAgentCallback); every stage but the last ends at ``advance_at``."""
+def run_curriculum(stages: list[Trial], out: str, schedule: Schedule) -> dict:
+    """Run the stages (trials of one seed) in order, each fresh stage started from the last one's
+    final save with the same object-centric weights; every stage but the last ends at its ``advance_at``."""
     result: dict = {}
-    for k, (task, steps) in enumerate(stages):
-        previous = trial_dir(Path(out), stages[k - 1][0], algo, variant_label(variant, trial_args[3], tag), kappa, seed)
-        result = run_trial(
-            task, algo, variant, kappa, seed, steps, out, *trial_args, tag,
-            init_from=str(previous) if k else "", entities=entities if k else "",
-            advance_at=advance_at if k < len(stages) - 1 else 0.0,
-        )  # fmt: skip
+    for previous, stage in zip([None, *stages], stages):
+        if previous is not None:
+            stage = replace(stage, init_from=str(previous.folder(Path(out))))
+        result = run_trial(stage, out, schedule)
         if result["returncode"] != 0:
             break
     return result
@@ -418,28 +434,28 @@ def main() -> None:
         },
     )
     out = str(Path(args.out).resolve())
-    trial_args = (args.eval_freq, args.eval_episodes, checkpoint_freq, wrapper_kwargs, hyperparams)
+    schedule = Schedule(args.eval_freq, args.eval_episodes, checkpoint_freq)
+    common = {"algo": args.algo, "wrapper_kwargs": wrapper_kwargs, "hyperparams": hyperparams, "tag": args.tag}
     if args.curriculum:
-        stages = list(zip(args.tasks, args.steps * len(args.tasks) if len(args.steps) == 1 else args.steps))
+        budgets = args.steps * len(args.tasks) if len(args.steps) == 1 else args.steps
         remote = ray.remote(num_cpus=args.cpus_per_trial)(run_curriculum)
         grid = list(itertools.product(["->".join(args.tasks)], args.variants, args.kappas, args.seeds))
-        pending = {
-            remote.remote(
-                stages, args.algo, v, k, s, out, *trial_args,
-                tag=args.tag, entities=args.entities, advance_at=args.advance_at,
-            ): (t, v, k, s)
-            for t, v, k, s in grid
-        }  # fmt: skip
+        pending = {}
+        for t, v, k, s in grid:
+            stages = [
+                Trial(task, variant=v, kappa=k, seed=s, steps=n, **common,
+                      entities=args.entities if i else "", advance_at=args.advance_at if i < len(budgets) - 1 else 0.0)
+                for i, (task, n) in enumerate(zip(args.tasks, budgets))
+            ]  # fmt: skip
+            pending[remote.remote(stages, out, schedule)] = (t, v, k, s)
     else:
         remote = ray.remote(num_cpus=args.cpus_per_trial)(run_trial)
         grid = list(itertools.product(args.tasks, args.variants, args.kappas, args.seeds))
-        pending = {
-            remote.remote(
-                *(t, args.algo, v, k, s, args.steps[0], out), *trial_args, args.tag,
-                *(args.init_from, args.widen, args.critic_warmup, args.entities),
-            ): (t, v, k, s)
-            for t, v, k, s in grid
-        }  # fmt: skip
+        extra = {"init_from": args.init_from, "widen": args.widen, "critic_warmup": args.critic_warmup,
+                 "entities": args.entities}  # fmt: skip
+        trials = {(t, v, k, s): Trial(t, variant=v, kappa=k, seed=s, steps=args.steps[0], **common, **extra)
+                  for t, v, k, s in grid}  # fmt: skip
+        pending = {remote.remote(trial, out, schedule): key for key, trial in trials.items()}
     print(f"{len(grid)} trials; results in {args.out}", flush=True)
     failed = 0
     while pending:

@@ -35,6 +35,7 @@ import sb3_plan  # noqa: F401  (registers the sb3_plan/ envs)
 from sb3_plan import zoo
 from sb3_plan.curriculum import carry_normalization, load_agent
 from sb3_plan.transfer import LAYOUTS, InitFromCallback
+from sb3_plan.wrappers import PlannerSubgoalWrapper
 
 
 def checkpoint_files(trial: Path, which: str) -> tuple[Path, Path]:
@@ -109,7 +110,7 @@ def main() -> None:
         venv.training, venv.norm_reward = False, False
         model = ALGOS[args.algo].load(model_path, env=venv, custom_objects=no_buffer)
     planner = venv.venv.envs[0]
-    while not hasattr(planner, "next_action"):
+    while not isinstance(planner, PlannerSubgoalWrapper):
         planner = planner.env
     successes, progress = [], []
     for episode in range(args.episodes):
