@@ -9,7 +9,10 @@ G="$PY benchmarks/run_grid.py --out runs/grid"
 # Why FetchStack1 is slow from scratch, and which object-centric extractor learns (short DDPG runs, 14-16k steps)
 $PY benchmarks/first_subgoal_probe.py --variants stack1 stack1_near pnp --seeds 0 1 2 --steps 14000 \
     --out docs/results/probe/first_subgoal.json
-$PY benchmarks/first_subgoal_probe.py --variants pnp --policies entities attention --seeds 0 1 2 --steps 16000
+$PY benchmarks/first_subgoal_probe.py --variants pnp --policies entities attention --seeds 0 --steps 16000 \
+    --out docs/results/probe/first_subgoal_pnp_extractors_seed0.json
+$PY benchmarks/first_subgoal_probe.py --variants pnp --policies attention --seeds 1 2 --steps 16000 \
+    --out docs/results/probe/first_subgoal_pnp_attention_seeds12.json
 
 # The object-centric agent (deep set) through a curriculum: FetchPickAndPlace -> FetchStack1 -> FetchStack2,
 # each stage from the last one's save, moving on at 90 % (3 evaluations); 3 seeds, one third of a core each
