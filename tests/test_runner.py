@@ -247,6 +247,13 @@ def test_curriculum_carries_each_stage_to_the_next_and_counts_every_stage(tmp_pa
     done = json.loads((second / "done.json").read_text())
     assert done["init_from"] == str(first) and done["entities"] == "fetch_blocks"
     assert done["env_steps_total"] == 1100 + 1200
+    record = json.loads((second / "trial.json").read_text())  # what the trial runs, written once per run
+    assert (record["task"], record["steps"], record["entities"], record["init_from"]) == (
+        "sb3_plan/FetchStack2-v0",
+        1200,
+        "fetch_blocks",
+        str(first),
+    )
     rerun = subprocess.run(command, cwd=ROOT, capture_output=True, text=True, timeout=600)
     assert rerun.returncode == 0 and json.loads((second / "done.json").read_text()) == done  # finished: skipped
     zero_shot = [sys.executable, "trace_episode.py", "--trial", str(first), "--task", "sb3_plan/FetchStack3-v0"]
