@@ -112,16 +112,12 @@ class EntitySpec:
         )
 
 
-def _groups(*groups: tuple[int, str]) -> tuple[tuple[int, str], ...]:
-    return tuple(groups)
-
-
 SPECS: dict[str, EntitySpec] = {
     # FetchPickAndPlace and sb3_plan's FetchStack1-3: gripper position, block positions, positions
     # relative to the gripper, fingers, block rotations, velocities, angular velocities, gripper
     # velocity, finger velocities; goals: gripper xyz, then each block's.
     "fetch_blocks": EntitySpec(
-        observation=_groups(
+        observation=(
             (3, "robot"),
             (3, REPEATED),
             (3, REPEATED),
@@ -137,7 +133,7 @@ SPECS: dict[str, EntitySpec] = {
     # sb3_plan's FetchToolUse: gripper, rake tip, block, block relative to the gripper, fingers, block
     # rotation, velocities of gripper, rake tip and block, finger velocities; goals: gripper, rake tip, block.
     "fetch_tool_use": EntitySpec(
-        observation=_groups(
+        observation=(
             (3, "robot"),
             (3, "rake"),
             (3, REPEATED),

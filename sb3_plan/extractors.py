@@ -23,7 +23,7 @@ from gymnasium import spaces
 from stable_baselines3.common.torch_layers import BaseFeaturesExtractor
 from torch import nn
 
-from sb3_plan.entities import REPEATED, EntitySpec, check_spec
+from sb3_plan.entities import SLOT, EntitySpec, check_spec
 
 
 def _padded_index(indices: tuple[np.ndarray, ...], width: int, pad: int) -> th.Tensor:
@@ -54,11 +54,8 @@ class SelfAttentionBlock(nn.Module):
 
 
 class EntityExtractor(BaseFeaturesExtractor):
-    """Tokens per entity -> embedding -> ``attention_layers`` of self-attention -> pooled features (module docstring).
-
-    The deep set (no attention layer) is the default: on FetchPickAndPlace (DDPG + HER through the
-    planner, seed 0, 16k steps) it had done 1.05 plan steps per episode where one attention layer had
-    done none and the 300x3 MLP 0.45 (docs/results.md).
+    """Tokens per entity -> embedding -> ``attention_layers`` of self-attention -> pooled features
+    (module docstring; why no attention layer by default: docs/design.md).
 
     Args:
         observation_space: a goal env's Dict space (observation, achieved_goal, desired_goal).
@@ -84,12 +81,10 @@ class EntityExtractor(BaseFeaturesExtractor):
                 f"attention_layers ({attention_layers}) >= 0"
             )
         super().__init__(observation_space, features_dim=3 * embed_dim)
-        self.spec = spec
-        kinds = list(dict.fromkeys(k for k in (o for _, o in spec.observation)))  # named first, then "*"
-        kinds = [k for k in kinds if k != REPEATED] + [REPEATED]
+        kinds = list(dict.fromkeys(layout.kinds))  # the named entities, then the objects' "*"
         # Token widths come from the spec's kinds, not from the number of objects.
         obs_width = max(sum(w for w, o in spec.observation if o == kind) for kind in kinds)
-        goal_width = 3 * max(sum(1 for o in spec.goal if o == kind) for kind in kinds)
+        goal_width = SLOT * max(sum(1 for o in spec.goal if o == kind) for kind in kinds)
         n_obs = int(np.prod(observation_space["observation"].shape))
         n_goal = int(np.prod(observation_space["achieved_goal"].shape))
         self.register_buffer("obs_index", _padded_index(layout.observation, obs_width, n_obs), persistent=False)
