@@ -107,6 +107,9 @@ class _EvaluationLog(KVWriter):
         if "eval/success_rate" in key_values:
             self.success.append(float(key_values["eval/success_rate"]))
 
+    def close(self) -> None:  # SB3's Logger.close closes every output format
+        pass
+
 
 class StopOnSuccessCallback(BaseCallback):
     """End training once the mean success of the last ``evaluations`` evaluations is at least
