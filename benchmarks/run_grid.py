@@ -21,9 +21,9 @@ The source and its step go to init_from.json and done.json; a resume continues f
 checkpoint, with or without the flag.
 A resumed segment draws fresh random streams (seed + k) and explores randomly for its first
 learning_starts steps again, so it is not bit-identical to an uninterrupted run.
-Variants: ``planned`` (sb3_plan.zoo's entries, as zoo_configs/<algo>.py), ``plain`` (the same without the planner),
-``entities`` and
-``plain_entities`` (planned and plain with the object-centric EntityExtractor in place of the MLP).
+Variants: ``planned`` (sb3_plan.zoo's entries, as zoo_configs/<algo>.py), ``plain`` (the same
+without the planner), ``entities`` and ``plain_entities`` (the same two with the object-centric
+EntityExtractor in place of the MLP). Each trial's trial.json records what it runs.
 --curriculum runs the --tasks as stages per seed: each fresh stage starts from the last one's
 final save (sb3_plan.curriculum.CarryAgentCallback, --entities SPEC), and each stage but the last
 ends once its last 3 evaluations average --advance-at.
