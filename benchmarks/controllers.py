@@ -122,5 +122,5 @@ CONTROLLERS = {
     "sb3_plan/FetchToolUse-v0": fetch_rake,
     "sb3_plan/PointFourRooms-v0": point_mass,
     "FetchPickAndPlace-v4": fetch_blocks,
-    **{f"sb3_plan/FetchStack{n}-v0": fetch_blocks for n in (1, 2, 3)},
+    **{f"sb3_plan/FetchStack{n}-v0": fetch_blocks for n in (1, 2, 3, 4)},
 }

@@ -20,6 +20,7 @@ def test_every_registered_env_pairs_with_a_domain():
         "sb3_plan/FetchStack1-v0",
         "sb3_plan/FetchStack2-v0",
         "sb3_plan/FetchStack3-v0",
+        "sb3_plan/FetchStack4-v0",
         "sb3_plan/FetchToolUse-v0",
         "sb3_plan/PointFourRooms-v0",
         "sb3_plan/AntFourRooms-v0",

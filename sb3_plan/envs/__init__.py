@@ -17,7 +17,7 @@ def _register(env_id: str, entry_point: str, max_episode_steps: int, kwargs: dic
     PAIRED_DOMAINS[env_id] = domain
 
 
-for _n in (1, 2, 3):
+for _n in (1, 2, 3, 4):
     _register(
         f"sb3_plan/FetchStack{_n}-v0",
         "sb3_plan.envs.fetch_stack:FetchStackEnv",
