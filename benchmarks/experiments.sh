@@ -24,4 +24,4 @@ $G --curriculum --entities fetch_blocks --variants entities --tag curriculum --c
 $PY benchmarks/throughput.py --env sb3_plan/FetchStack2-v0 --steps 6000 --out docs/results/throughput.json
 
 # Logs into docs/results/logs/, the curves, summary.json
-$PY benchmarks/plot_results.py --runs runs/grid --unfinished --variants entities+curriculum --suffix curriculum
+$PY benchmarks/plot_results.py --runs runs/grid runs/stopped_grid --unfinished --figures docs/results/figures.yml

@@ -3,6 +3,7 @@
     python benchmarks/plot_results.py --runs runs/grid      # collect, then plot
     python benchmarks/plot_results.py                       # plot from the committed logs alone
     python benchmarks/plot_results.py --tasks FetchPickAndPlace-v4 --variants planned+clipq plain+clipq --suffix clipq
+    python benchmarks/plot_results.py --figures docs/results/figures.yml  # every figure of the docs
 
 Per task: evaluation success over env steps, median and 25-75 % band over seeds, one line per
 (variant, kappa, budget); and, where SubgoalMetricsCallback logged them, the subgoals reached and
@@ -239,30 +240,52 @@ def main() -> None:
     parser.add_argument("--variants", nargs="+", default=None, help="draw only these variants (the table keeps all)")
     parser.add_argument("--kappas", nargs="+", type=float, default=None, help="draw only these noise levels")
     parser.add_argument("--suffix", default="", help="appended to the figures' names: success_<task>_SUFFIX.png")
+    parser.add_argument(
+        "--figures", type=Path, default=None, help="a YAML list of figures (suffix, tasks, variants, kappas)"
+    )
     args = parser.parse_args()
-    suffix = f"_{args.suffix}" if args.suffix else ""
     args.out.mkdir(parents=True, exist_ok=True)
     for runs in args.runs:
         collect(runs, args.logs, args.unfinished)
     trials = load_trials(args.logs)
-    by_task = defaultdict(list)
-    for t in trials:
-        drawn = (
-            (args.variants is None or t["variant"] in args.variants)
-            and (args.tasks is None or t["task"] in args.tasks)
-            and (args.kappas is None or t["kappa"] in args.kappas)
+    if args.figures:
+        import yaml
+
+        figures = yaml.safe_load(args.figures.read_text())
+    else:
+        figures = [{"suffix": args.suffix, "tasks": args.tasks, "variants": args.variants, "kappas": args.kappas}]
+    for figure in figures:
+        draw(
+            trials,
+            args.out,
+            figure.get("suffix", ""),
+            figure.get("tasks"),
+            figure.get("variants"),
+            figure.get("kappas"),
         )
-        if drawn:
-            by_task[t["task"]].append(t)
-    for task, ts in sorted(by_task.items()):
-        print(plot_success(task, ts, args.out, suffix))
-        for key in ("train_subgoals", "train_progress"):
-            figure = plot_subgoals(task, ts, args.out, FULL_SOLUTION.get(task), key, suffix)
-            if figure:
-                print(figure)
     summary = summarise(trials)
     (args.out / "summary.json").write_text(json.dumps(summary, indent=2))
     print(markdown_table(summary))
+
+
+def draw(trials: list[dict], out: Path, suffix: str, tasks=None, variants=None, kappas=None) -> None:
+    """The success, subgoal and plan-progress figures of the trials of these tasks, variants and
+    noise levels (None: all), per task, named ``<kind>_<task>_<suffix>.png``."""
+    by_task = defaultdict(list)
+    for t in trials:
+        if (
+            (variants is None or t["variant"] in variants)
+            and (tasks is None or t["task"] in tasks)
+            and (kappas is None or t["kappa"] in kappas)
+        ):
+            by_task[t["task"]].append(t)
+    suffix = f"_{suffix}" if suffix else ""
+    for task, ts in sorted(by_task.items()):
+        print(plot_success(task, ts, out, suffix))
+        for key in ("train_subgoals", "train_progress"):
+            figure = plot_subgoals(task, ts, out, FULL_SOLUTION.get(task), key, suffix)
+            if figure:
+                print(figure)
 
 
 def markdown_table(summary: list[dict]) -> str:

@@ -1,0 +1,42 @@
+# Every figure in docs/results.md and docs/notebook.md: python benchmarks/plot_results.py --figures docs/results/figures.yml
+# (each entry draws success_<task>_<suffix>.png and, where logged, subgoals_ and progress_ figures, from docs/results/logs/)
+- suffix: ""  # every run
+- suffix: clipq
+  tasks: [FetchPickAndPlace-v4, sb3_plan/FetchStack1-v0]
+  variants: [planned, plain, planned+clipq, plain+clipq, planned+reground_reached=True+clipq, planned+clipq+l2]
+- suffix: atoms
+  tasks: [FetchPickAndPlace-v4, sb3_plan/FetchStack1-v0]
+  variants: [planned+clipq, plain+clipq, planned+reach_requires_atoms=True+clipq, planned+clipq+rand30,
+             planned+clipq+from_pnp, planned+reach_requires_atoms=True+clipq+from_pnp]
+- suffix: widen
+  tasks: [sb3_plan/FetchStack2-v0]
+  variants: [planned+reach_requires_atoms=True+clipq, planned+reach_requires_atoms=True+clipq+focus,
+             planned+reach_requires_atoms=True+clipq+from_stack1, planned+reach_requires_atoms=True+clipq+g98+from_stack1,
+             planned+reach_requires_atoms=True+clipq+g98+lr3e-4+from_stack1,
+             planned+reach_requires_atoms=True+clipq+g98+lr1e-4+from_stack1,
+             planned+reach_requires_atoms=True+clipq+g98+lr1e-4+focus+from_stack1]
+- suffix: gs50
+  tasks: [sb3_plan/PointFourRooms-v0]
+  variants: [planned+clipq, plain+clipq, planned+clipq+gs50]
+- suffix: noise
+  tasks: [sb3_plan/FetchStack2-v0]
+  variants: [planned+reach_requires_atoms=True+clipq+g98+lr1e-4+focus+from_stack1,
+             planned+reach_requires_atoms=True+replan_patience=5+clipq+g98+lr1e-4+focus+from_stack1]
+- suffix: fixes
+  tasks: [sb3_plan/FetchStack2-v0]
+  kappas: [0]
+  variants: [planned+reach_requires_atoms=True+clipq+g98+lr1e-4+focus+from_stack1,
+             planned+reach_requires_atoms=True+clipq+g98+lr1e-4+focus+from_stack1+long,
+             planned+reach_requires_atoms=True+clipq+g98+lr1e-4+tau+focus+from_stack1,
+             planned+reach_requires_atoms=True+clipq+g98+lr1e-4+focus+warm15k+from_stack1]
+- suffix: tau
+  tasks: [sb3_plan/PointFourRooms-v0]
+  variants: [planned+clipq, planned+clipq+gs50, planned+clipq+tau]
+- suffix: attention
+  tasks: [FetchPickAndPlace-v4, sb3_plan/FetchStack1-v0]
+  variants: [attention, attention+curriculum]
+- suffix: curriculum
+  tasks: [FetchPickAndPlace-v4, sb3_plan/FetchStack1-v0, sb3_plan/FetchStack2-v0]
+  variants: [entities+curriculum, attention+curriculum, planned+reach_requires_atoms=True+clipq,
+             planned+reach_requires_atoms=True+clipq+from_pnp,
+             planned+reach_requires_atoms=True+clipq+g98+lr1e-4+focus+from_stack1]
