@@ -31,6 +31,7 @@ TASKS = {
     "sb3_plan/FetchStack1-v0": Task(50, 25, 2e5),
     "sb3_plan/FetchStack2-v0": Task(100, 40, 2e5),
     "sb3_plan/FetchStack3-v0": Task(150, 55, 4e5),
+    "sb3_plan/FetchStack4-v0": Task(200, 70, 4e5),
     "sb3_plan/PointFourRooms-v0": Task(700, 4, 4e5),
     "sb3_plan/FetchToolUse-v0": Task(100, 28, 2e5),
     "sb3_plan/AntFourRooms-v0": Task(700, 27, 4e5),
