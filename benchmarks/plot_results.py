@@ -88,6 +88,9 @@ def _unfinished_meta(trial: Path, steps: int) -> dict:
             "kappa": float(trial.parent.name[len("kappa") :]),
             "seed": int(trial.name[len("seed") :]),
         }
+    origin = trial / "init_from.json"  # where a fine-tuned or curriculum trial started (its curves are offset by it)
+    if origin.exists():
+        meta.update(json.loads(origin.read_text()))
     return {**meta, "steps": steps, "wall_s": wall_seconds(trial), "stopped_early": True}
 
 

@@ -37,6 +37,7 @@
   variants: [attention, attention+curriculum]
 - suffix: curriculum
   tasks: [FetchPickAndPlace-v4, sb3_plan/FetchStack1-v0, sb3_plan/FetchStack2-v0]
+  kappas: [0]
   variants: [entities+curriculum, attention+curriculum, planned+reach_requires_atoms=True+clipq,
              planned+reach_requires_atoms=True+clipq+from_pnp,
              planned+reach_requires_atoms=True+clipq+g98+lr1e-4+focus+from_stack1]
