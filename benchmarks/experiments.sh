@@ -23,5 +23,7 @@ $G --curriculum --entities fetch_blocks --variants entities --tag curriculum --c
 # Throughput of each policy, planned and plain, on an otherwise idle machine
 $PY benchmarks/throughput.py --env sb3_plan/FetchStack2-v0 --steps 6000 --out docs/results/throughput.json
 
-# Logs into docs/results/logs/, the curves, summary.json
+# Logs into docs/results/logs/, the curves, summary.json. runs/stopped_grid/ held the stopped runs of the
+# extractor with one attention layer (then its default; now EntityExtractor(attention_layers=1)), whose
+# committed logs are docs/results/logs/*/ddpg-attention*; a rerun would pass that in --hyperparams policy_kwargs.
 $PY benchmarks/plot_results.py --runs runs/grid runs/stopped_grid --unfinished --figures docs/results/figures.yml
