@@ -33,6 +33,7 @@ from stable_baselines3.common.noise import NormalActionNoise
 from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
 
 import sb3_plan  # noqa: F401  (registers the envs)
+from sb3_plan import zoo
 from sb3_plan.domains import blocks
 from sb3_plan.extractors import EntityExtractor
 from sb3_plan.policies import TargetBoundedMultiInputPolicy
@@ -84,13 +85,15 @@ def run(variant: str, seed: int, steps: int, policy: str = "mlp", window: int = 
         return Monitor(PlannerSubgoalWrapper(env, domain, reach_requires_atoms=True))
 
     venv = VecNormalize(DummyVecEnv([make]), norm_reward=False)
+    entry = zoo.hyperparams("ddpg")["FetchPickAndPlace-v4"]  # the zoo's settings, its policy's net replaced
     model = DDPG(
         TargetBoundedMultiInputPolicy, venv, replay_buffer_class=HerReplayBuffer,
-        replay_buffer_kwargs={"goal_selection_strategy": "future", "n_sampled_goal": 4},
-        policy_kwargs={**POLICIES[policy], "target_q_bounds": (-50, 0)}, gamma=0.98,
-        train_freq=(1, "episode"), gradient_steps=15, learning_rate=1e-3, batch_size=256, tau=0.05,
-        buffer_size=250_000, learning_starts=1000, action_noise=NormalActionNoise(np.zeros(4), 0.2 * np.ones(4)),
-        seed=seed,
+        replay_buffer_kwargs=eval(entry["replay_buffer_kwargs"]),
+        policy_kwargs={**eval(entry["policy_kwargs"]), **POLICIES[policy]},
+        action_noise=NormalActionNoise(np.zeros(4), entry["noise_std"] * np.ones(4)), seed=seed,
+        train_freq=tuple(entry["train_freq"]),
+        **{key: entry[key] for key in ("gamma", "gradient_steps", "learning_rate", "batch_size", "tau",
+                                       "buffer_size", "learning_starts")},
     )  # fmt: skip
     log = EpisodeLog()
     model.learn(steps, callback=log)
@@ -100,7 +103,14 @@ def run(variant: str, seed: int, steps: int, policy: str = "mlp", window: int = 
         part = episodes[(episodes[:, 0] > start) & (episodes[:, 0] <= start + window)]
         progress, success = (round(float(part[:, column].mean()), 3) for column in (1, 2))
         rows.append(
-            {"variant": variant, "seed": seed, "steps": start + window, "plan_progress": progress, "success": success}
+            {
+                "variant": variant,
+                "policy": policy,
+                "seed": seed,
+                "steps": start + window,
+                "plan_progress": progress,
+                "success": success,
+            }
         )
     return rows
 
