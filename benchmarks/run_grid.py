@@ -250,14 +250,10 @@ def run_trial(trial: Trial, out: str, schedule: Schedule) -> dict:
         task, algo, variant, kappa, segment, schedule.checkpoint_freq, trial.wrapper_kwargs, trial.hyperparams
     )
     if source and widen:  # another observation space: rl-zoo3's -i cannot load it, the callback widens it
-        init = {"model_path": str(source.model.resolve()), "layout": widen}
-        if source.vecnormalize is not None:
-            init["vecnormalize_path"] = str(source.vecnormalize.resolve())
+        init = {**_saved_files(source), "layout": widen}
         entry[task].setdefault("callback", []).append({"sb3_plan.transfer.InitFromCallback": init})
     if source and entities:  # the same object-centric weights on another object count
-        carry = {"model_path": str(source.model.resolve()), "entities": entities}
-        if source.vecnormalize is not None:
-            carry["vecnormalize_path"] = str(source.vecnormalize.resolve())
+        carry = {**_saved_files(source), "entities": entities}
         entry[task].setdefault("callback", []).append({"sb3_plan.curriculum.CarryAgentCallback": carry})
     stopped = segment / "stopped.json"
     if trial.advance_at:
@@ -306,6 +302,14 @@ def run_trial(trial: Trial, out: str, schedule: Schedule) -> dict:
                     buffer.unlink()
         done.write_text(json.dumps(result, indent=2))
     return result
+
+
+def _saved_files(source: Checkpoint) -> dict[str, str]:
+    """A save's model (and VecNormalize statistics) as the start callbacks take them."""
+    files = {"model_path": str(source.model.resolve())}
+    if source.vecnormalize is not None:
+        files["vecnormalize_path"] = str(source.vecnormalize.resolve())
+    return files
 
 
 def run_curriculum(stages: list[Trial], out: str, schedule: Schedule) -> dict:

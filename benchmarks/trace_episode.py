@@ -18,7 +18,6 @@ and the plan progress over the episodes.
 from __future__ import annotations
 
 import argparse
-import pickle
 import pydoc
 from pathlib import Path
 
@@ -33,7 +32,7 @@ from trial_logs import saves
 
 import sb3_plan  # noqa: F401  (registers the sb3_plan/ envs)
 from sb3_plan import zoo
-from sb3_plan.curriculum import carry_normalization, load_agent
+from sb3_plan.curriculum import carry_saved_normalization, load_agent
 from sb3_plan.transfer import LAYOUTS, InitFromCallback
 from sb3_plan.wrappers import PlannerSubgoalWrapper
 
@@ -102,8 +101,7 @@ def main() -> None:
         model = widened_model(args.algo, entry, venv, model_path, stats_path, args.widen)
     elif args.carry:
         venv = VecNormalize(DummyVecEnv([lambda: wrap(gym.make(task))]), training=False, norm_reward=False)
-        with open(stats_path, "rb") as file:
-            carry_normalization(pickle.load(file), venv, args.carry)
+        carry_saved_normalization(stats_path, venv, args.carry)
         model = load_agent(ALGOS[args.algo], str(model_path), venv, custom_objects=no_buffer)
     else:
         venv = VecNormalize.load(str(stats_path), DummyVecEnv([lambda: wrap(gym.make(task))]))

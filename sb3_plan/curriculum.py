@@ -43,6 +43,12 @@ def carry_normalization(source: VecNormalize, target: VecNormalize, entities: En
         rms.count = source.obs_rms[key].count
 
 
+def carry_saved_normalization(path: str | Path, target: VecNormalize, entities: EntitySpec | dict | str) -> None:
+    """:func:`carry_normalization` from a VecNormalize saved at ``path`` (``VecNormalize.save``)."""
+    with open(path, "rb") as file:
+        carry_normalization(pickle.load(file), target, entities)
+
+
 def _load_params(model: BaseAlgorithm, model_path: str) -> None:
     _, params, _ = load_from_zip_file(model_path, device=model.device)
     try:
@@ -81,8 +87,7 @@ class CarryAgentCallback(BaseCallback):
         _load_params(self.model, self.model_path)
         target = self.model.get_vec_normalize_env()
         if self.vecnormalize_path is not None and target is not None:
-            with open(self.vecnormalize_path, "rb") as file:
-                carry_normalization(pickle.load(file), target, self.entities)
+            carry_saved_normalization(self.vecnormalize_path, target, self.entities)
         if self.verbose:
             print(f"CarryAgentCallback: started from {self.model_path}")
 
