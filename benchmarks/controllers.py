@@ -13,6 +13,15 @@ CLOSED_WIDTH = 0.055
 """Finger opening (m) below which the fingers hold a 5 cm block."""
 
 
+def goal_parts(obs: dict[str, np.ndarray], n_slots: int, dim: int = 3) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Achieved values, desired values and the slot mask of a wrapper observation, held slots
+    (no mask: every slot tested) or free ones (the mask after the values)."""
+    achieved, desired = obs["achieved_goal"], obs["desired_goal"]
+    size = n_slots * dim
+    mask = desired[size:] > 0.5 if len(desired) > size else np.ones(n_slots, dtype=bool)
+    return achieved[:size], desired[:size], mask
+
+
 def fetch_blocks(obs: dict[str, np.ndarray]) -> np.ndarray:
     """Fetch + blocks: goal vector = gripper xyz, then each block's xyz.
 
@@ -20,13 +29,14 @@ def fetch_blocks(obs: dict[str, np.ndarray]) -> np.ndarray:
     subgoal's gripper slot. If a block is held and the subgoal's gripper slot is elsewhere, open
     the fingers first. Otherwise approach the subgoal's gripper slot from above, fingers open.
     """
-    achieved, desired = obs["achieved_goal"], obs["desired_goal"]
+    n_blocks = (len(obs["observation"]) - 10) // 15  # gripper 10 values, 15 per block
+    achieved, desired, mask = goal_parts(obs, 1 + n_blocks)
     grip, grip_goal = achieved[:3], desired[:3]
     blocks = achieved[3:].reshape(-1, 3)
     block_goals = desired[3:].reshape(-1, 3)
-    fingers = 3 + 6 * len(blocks)  # observation layout: gripper, block positions, relative positions, fingers
+    fingers = 3 + 6 * n_blocks  # observation layout: gripper, block positions, relative positions, fingers
     width = float(obs["observation"][fingers] + obs["observation"][fingers + 1])
-    moved = np.linalg.norm(block_goals - blocks, axis=1) > REACHED  # the subgoal still wants it to move
+    moved = (np.linalg.norm(block_goals - blocks, axis=1) > REACHED) & mask[1:]  # the subgoal wants it moved
     near = np.linalg.norm(blocks - grip, axis=1) < 0.03
     if moved.any():
         held = blocks[np.argmax(moved)]
@@ -77,7 +87,7 @@ def fetch_rake(obs: dict[str, np.ndarray]) -> np.ndarray:
     passing it, then sideways), and once the subgoal moves the block, follow the subgoal's
     gripper slot, pulling.
     """
-    achieved, desired = obs["achieved_goal"], obs["desired_goal"]
+    achieved, desired, mask = goal_parts(obs, 3)
     grip, tip, block = achieved[:3], achieved[3:6], achieved[6:9]
     grip_goal, block_goal = desired[:3], desired[6:9]
     width = float(obs["observation"][12] + obs["observation"][13])
@@ -103,7 +113,7 @@ def fetch_rake(obs: dict[str, np.ndarray]) -> np.ndarray:
             step = np.array([clear_x - tip[0], contact[1] - tip[1], 0.0])  # sideways, behind it
         else:
             step = contact - tip  # onto the block
-    elif np.linalg.norm(block_goal - block) > 0.03:  # in contact: pull, keeping the block under the head
+    elif mask[2] and np.linalg.norm(block_goal - block) > 0.03:  # in contact: pull, keeping the block under the head
         step = grip_goal - grip
         step[1] += contact[1] - tip[1]
     else:

@@ -36,14 +36,16 @@ def run(
     kappa: float = 0.0,
     reach_requires_atoms: bool | None = None,
     replan_patience: int = 0,
+    subgoal_slots: str = "held",
 ) -> dict:
     """``reach_requires_atoms`` None: the domain's choice, as the wrapper's default."""
     gym.register_envs(gymnasium_robotics)
     inner = ObservationNoiseWrapper(gym.make(env_id), kappa, seed=seed)
     domain = sb3_plan.domains.for_env(env_id)
     env = PlannerSubgoalWrapper(
-        inner, domain, reach_requires_atoms=reach_requires_atoms, replan_patience=replan_patience
-    )
+        inner, domain, reach_requires_atoms=reach_requires_atoms, replan_patience=replan_patience,
+        subgoal_slots=subgoal_slots,
+    )  # fmt: skip
     controller = CONTROLLERS[env_id]
     successes, reached, sequences = [], [], collections.Counter()
     for episode in range(episodes):
@@ -66,6 +68,7 @@ def run(
         "kappa": kappa,
         "reach_requires_atoms": env.reach_requires_atoms,
         "replan_patience": replan_patience,
+        "subgoal_slots": subgoal_slots,
         "success_rate": float(np.mean(successes)),
         "mean_subgoals_reached": float(np.mean(reached)),
         "min_subgoals_reached": int(np.min(reached)),
@@ -84,8 +87,12 @@ def main() -> None:
         "--reach-requires-atoms", action=argparse.BooleanOptionalAction, default=None, help="default: the domain's"
     )
     parser.add_argument("--replan-patience", type=int, default=0, help="PlannerSubgoalWrapper's replan_patience")
+    parser.add_argument("--subgoal-slots", choices=["held", "free"], default="held", help="PlannerSubgoalWrapper's")
     args = parser.parse_args()
-    result = run(args.env, args.episodes, args.seed, args.kappa, args.reach_requires_atoms, args.replan_patience)
+    result = run(
+        args.env, args.episodes, args.seed, args.kappa, args.reach_requires_atoms, args.replan_patience,
+        args.subgoal_slots,
+    )  # fmt: skip
     print(json.dumps(result, indent=2))
 
 

@@ -29,6 +29,7 @@ class Abstraction:
         for i in self._groundable:
             by_slot.setdefault(self.predicates[i].slot, []).append(i)
         self._slot_groups = [group for group in by_slot.values() if len(group) > 1]
+        self._groundable_slot = np.array([layout.names.index(self.predicates[i].slot) for i in self._groundable])
         free = {s.name for s in layout.slots if s.goal_from is None}
         self._goal_eligible = [
             i for i, p in enumerate(self.predicates) if not (isinstance(p, Predicate) and p.slot in free)
@@ -45,17 +46,21 @@ class Abstraction:
             out[:, i] = np.where(self.predicates[i].truth(self.layout, achieved, final_goal), 0.0, np.inf)
         return out
 
-    def atoms_kept(self, achieved: np.ndarray, desired: np.ndarray) -> np.ndarray:
+    def atoms_kept(self, achieved: np.ndarray, desired: np.ndarray, mask: np.ndarray | None = None) -> np.ndarray:
         """Shape ``(...)`` of the broadcast inputs less their last axis: every groundable atom that
-        holds in ``desired`` (read as a state) holds in ``achieved``.
+        holds in ``desired`` (read as a state) holds in ``achieved``; with a slot ``mask``
+        (``(..., n_slots)`` bools), only the atoms on the slots it keeps.
 
-        A function of the two vectors alone, so HER can relabel with it. Targets that read the
+        A function of the vectors alone, so HER can relabel with it. Targets that read the
         final goal read ``desired`` instead: for those the test is the slot's reach test again.
         """
         lead = np.broadcast_shapes(np.shape(achieved), np.shape(desired))[:-1]
         rows = (-1, self.layout.dim)
         achieved, desired = (np.broadcast_to(v, (*lead, self.layout.dim)).reshape(rows) for v in (achieved, desired))
         wanted = self.ratios(desired, desired)[:, self._groundable] < 1.0
+        if mask is not None:
+            slots = np.broadcast_to(mask, (*lead, len(self.layout.names))).reshape(-1, len(self.layout.names))
+            wanted &= slots[:, self._groundable_slot]
         held = self.ratios(achieved, desired)[:, self._groundable] < 1.0
         return np.all(held | ~wanted, axis=1).reshape(lead)
 

@@ -8,6 +8,8 @@ lie, once for any number of objects:
   entity's name (``"robot"``, ``"rake"``) or ``"*"``: the group repeats once per object, object
   after object (FetchPickAndPlace's block positions, then the relative positions, ...).
 - ``goal``: the owner of each 3-d slot of the goal vectors, ``"*"`` for one slot per object.
+  Goal vectors that carry a slot mask after their values (``PlannerSubgoalWrapper(subgoal_slots="free")``)
+  give each slot's owner its mask value too.
 
 The number of objects follows from the observation's size. A Fetch block task (FetchStack1-3,
 FetchPickAndPlace) is ``"fetch_blocks"``: the same spec serves 1, 2 or 3 blocks; FetchToolUse
@@ -34,6 +36,7 @@ class EntityLayout:
     kinds: tuple[str, ...]  # the entity's name, or "*" for every repeated object (they share a kind)
     observation: tuple[np.ndarray, ...]
     goal: tuple[np.ndarray, ...]
+    slot_width: int = SLOT  # goal values per slot: SLOT, or SLOT + 1 where the goals carry the slot mask
 
     @property
     def n_objects(self) -> int:
@@ -93,10 +96,15 @@ class EntitySpec:
                 at += width
         slots = [owner for owner in self.goal if owner != REPEATED]
         slot_owners = [s for owner in self.goal for s in ([owner] if owner != REPEATED else names[len(named) :])]
-        if SLOT * len(slot_owners) != sizes["achieved_goal"] or sizes["achieved_goal"] != sizes["desired_goal"]:
+        n_slots = len(slot_owners)
+        masked = sizes["achieved_goal"] == (SLOT + 1) * n_slots
+        if sizes["achieved_goal"] not in (SLOT * n_slots, (SLOT + 1) * n_slots) or (
+            sizes["achieved_goal"] != sizes["desired_goal"]
+        ):
             raise ValueError(
                 f"goals of {sizes['achieved_goal']} / {sizes['desired_goal']} values do not fit this entity spec: "
-                f"with {n} objects its goal slots {list(self.goal)} take {SLOT * len(slot_owners)}"
+                f"with {n} objects its goal slots {list(self.goal)} take {SLOT * n_slots} "
+                f"({(SLOT + 1) * n_slots} with their mask)"
             )
         unknown = sorted(set(slots) - set(named))
         if unknown:
@@ -104,11 +112,14 @@ class EntitySpec:
         goal: dict[str, list[int]] = {name: [] for name in names}
         for index, owner in enumerate(slot_owners):
             goal[owner] += range(SLOT * index, SLOT * index + SLOT)
+            if masked:
+                goal[owner].append(SLOT * n_slots + index)
         return EntityLayout(
             names=tuple(names),
             kinds=tuple(kinds),
             observation=tuple(np.array(obs[name], dtype=np.int64) for name in names),
             goal=tuple(np.array(goal[name], dtype=np.int64) for name in names),
+            slot_width=SLOT + masked,
         )
 
 

@@ -23,7 +23,7 @@ from gymnasium import spaces
 from stable_baselines3.common.torch_layers import BaseFeaturesExtractor
 from torch import nn
 
-from sb3_plan.entities import SLOT, EntitySpec, check_spec
+from sb3_plan.entities import EntitySpec, check_spec
 
 
 def _padded_index(indices: tuple[np.ndarray, ...], width: int, pad: int) -> th.Tensor:
@@ -84,7 +84,7 @@ class EntityExtractor(BaseFeaturesExtractor):
         kinds = list(dict.fromkeys(layout.kinds))  # the named entities, then the objects' "*"
         # Token widths come from the spec's kinds, not from the number of objects.
         obs_width = max(sum(w for w, o in spec.observation if o == kind) for kind in kinds)
-        goal_width = SLOT * max(sum(1 for o in spec.goal if o == kind) for kind in kinds)
+        goal_width = layout.slot_width * max(sum(1 for o in spec.goal if o == kind) for kind in kinds)
         n_obs = int(np.prod(observation_space["observation"].shape))
         n_goal = int(np.prod(observation_space["achieved_goal"].shape))
         self.register_buffer("obs_index", _padded_index(layout.observation, obs_width, n_obs), persistent=False)

@@ -10,14 +10,16 @@ import numpy as np
 @dataclass(frozen=True)
 class ActivePlan:
     """What the current subgoal was made from: S and G, the first action and the state after it
-    (G_sub), the atoms of S that G_sub keeps, and the grounded subgoal. ``action`` is None when the
-    subgoal is the final goal (G holds, or no plan was found); ``length`` is -1 without a plan."""
+    (G_sub), the atoms of S that G_sub keeps, the grounded subgoal and its slot mask (the slots the
+    reward tests). ``action`` is None when the subgoal is the final goal (G holds, or no plan was
+    found); ``length`` is -1 without a plan."""
 
     state: frozenset[str]
     goal: frozenset[str]
     action: str | None
     sub_state: frozenset[str]
     subgoal: np.ndarray
+    mask: np.ndarray
     length: int
 
     @property

@@ -141,14 +141,30 @@ class SlotLayout:
                 parts.append(np.asarray(obs[key], dtype=np.float64).ravel()[start : start + slot.dim])
         return np.concatenate(parts)
 
+    @property
+    def masked_dim(self) -> int:
+        """The size of a goal vector that carries its slot mask: the values, then one 0/1 per slot."""
+        return self.dim + len(self.slots)
+
+    def with_mask(self, values: np.ndarray, mask: np.ndarray) -> np.ndarray:
+        """``values`` (k) and a slot mask (one bool per slot) as one masked goal vector."""
+        return np.concatenate([values, np.asarray(mask, dtype=np.float64)])
+
+    def split_mask(self, vectors: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Masked goal vectors ``(..., k + n_slots)`` -> values ``(..., k)`` and mask ``(..., n_slots)`` bools."""
+        vectors = np.asarray(vectors)
+        return vectors[..., : self.dim], vectors[..., self.dim :] > 0.5
+
     def slot_distances(self, a: np.ndarray, b: np.ndarray) -> np.ndarray:
         """Euclidean distance per slot, shape ``(..., n_slots)``."""
         diff = np.asarray(a, dtype=np.float64) - np.asarray(b, dtype=np.float64)
         return np.sqrt(np.add.reduceat(diff * diff, self.offsets[:-1], axis=-1))
 
-    def reached(self, achieved: np.ndarray, desired: np.ndarray) -> np.ndarray:
-        """True where every slot is within its threshold (the paper's max-of-chunks test)."""
-        return np.all(self.slot_distances(achieved, desired) < self.thresholds, axis=-1)
+    def reached(self, achieved: np.ndarray, desired: np.ndarray, mask: np.ndarray | None = None) -> np.ndarray:
+        """True where every slot is within its threshold (the paper's max-of-chunks test); with a
+        slot ``mask`` (bools, ``(..., n_slots)``), every slot it keeps."""
+        within = self.slot_distances(achieved, desired) < self.thresholds
+        return np.all(within if mask is None else within | ~np.asarray(mask, dtype=bool), axis=-1)
 
 
 class SlotView:

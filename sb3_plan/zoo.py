@@ -38,7 +38,7 @@ TASKS = {
 }
 MIXTURES = {"sb3_plan/FetchStackMix-v0": "sb3_plan/FetchStack3-v0"}
 """Envs that plan inside (ObjectCountMixture): no planner wrapper, the settings of their largest count."""
-ALGOS = ("ddpg", "tqc")
+ALGOS = ("ddpg", "td3", "tqc")
 PLANNER = "sb3_plan.wrappers.PlannerSubgoalWrapper"
 NOISE = "sb3_plan.wrappers.ObservationNoiseWrapper"  # kappa 0 here; benchmarks/run_grid.py sets it
 
@@ -82,6 +82,12 @@ def ddpg(task: Task, planned: bool = True, plans_inside: bool = False) -> dict:
     }
 
 
+def td3(task: Task, planned: bool = True, plans_inside: bool = False) -> dict:
+    """TD3 with DDPG's entry: SB3's TD3 adds the twin critics, the delayed actor updates and the
+    smoothed target actions to the same networks, noise, clamp and update ratio."""
+    return ddpg(task, planned, plans_inside)
+
+
 def tqc(task: Task, planned: bool = True, plans_inside: bool = False) -> dict:
     """TQC, an alternative with fewer gradient steps (1 per 5 env steps) chosen for the 2-core
     machine; reasoned, not tuned (on FetchPickAndPlace it has reached 15 %, docs/notebook.md)."""
@@ -97,7 +103,7 @@ def tqc(task: Task, planned: bool = True, plans_inside: bool = False) -> dict:
 
 def hyperparams(algo: str = "ddpg", planned: bool = True) -> dict[str, dict]:
     """rl-zoo3's ``hyperparams``: one entry per task of :data:`TASKS`."""
-    entries = {"ddpg": ddpg, "tqc": tqc}
+    entries = {"ddpg": ddpg, "td3": td3, "tqc": tqc}
     if algo not in entries:
         raise ValueError(f"no zoo entries for {algo!r}; written for {sorted(entries)}")
     found = {env_id: entries[algo](task, planned) for env_id, task in TASKS.items()}

@@ -12,7 +12,7 @@ import numpy as np
 from gymnasium import spaces
 
 from sb3_plan.domain import PlanningDomain
-from sb3_plan.grounding import ground_subgoal
+from sb3_plan.grounding import bound_slots, ground_subgoal
 from sb3_plan.planning import CachedPlanner, NoPlanError, Plan, SearchLimitReached
 from sb3_plan.planning.pyperplan_planner import SearchName
 from sb3_plan.replanning import ActivePlan, ReplanRule
@@ -68,6 +68,16 @@ class PlannerSubgoalWrapper(gym.Wrapper):
     is within its threshold, and with ``reach_requires_atoms`` the goal's atoms hold; else -1), so
     HER relabelling and SB3's ``check_env`` agree with it.
 
+    Which slots a subgoal constrains (``subgoal_slots``): ``"held"`` (the seed paper's Algorithm 1)
+    holds every slot that no atom of G_sub sets at its value at planning time, and the reward tests
+    every slot. ``"free"`` leaves those slots out of the reward, and the goal vectors carry the
+    mask: both ``achieved_goal`` and ``desired_goal`` are the k values followed by one 0/1 per slot
+    (1: the reward tests it), the current subgoal's mask in both. :meth:`compute_reward` reads the
+    mask of ``desired_goal``, so a goal that HER relabels from a later ``achieved_goal`` keeps the
+    mask the agent was pursuing then, and the state it had then reaches it. A push that moves the
+    block without saying where the gripper ends then asks nothing of the gripper, and a block no
+    atom mentions may settle or slide.
+
     When the subgoal is recomputed: at ``reset``, and after a step that :class:`~sb3_plan.replanning.ReplanRule`
     says ends the plan's first action (S changed and the action is over, the env's goal changed,
     or the subgoal is the final goal and S changed). Then the (cached) planner plans from S to G
@@ -94,6 +104,8 @@ class PlannerSubgoalWrapper(gym.Wrapper):
             function of the two vectors, so HER relabels with it.
         replan_patience: a change of S that would re-plan does so only once it has lasted more than
             this many steps in a row (for noisy observations); 0 re-plans on the first step.
+        subgoal_slots: ``"held"`` or ``"free"`` (above): whether the slots that no atom of the
+            subgoal sets hold their planning-time value or are left free, the mask in the goals.
         success_key: the env's ``info`` entry that says whether the final goal is reached;
             ``info["is_success"]`` is set from it. None reads ``is_success``, or ``success`` (as
             gymnasium-robotics' mazes report it); an env with neither is judged by the slots
@@ -112,6 +124,7 @@ class PlannerSubgoalWrapper(gym.Wrapper):
         reach_requires_atoms: bool | None = None,
         replan_patience: int = 0,
         success_key: str | None = None,
+        subgoal_slots: Literal["held", "free"] = "held",
     ):
         super().__init__(env)
         _check_goal_env(env)
@@ -127,7 +140,18 @@ class PlannerSubgoalWrapper(gym.Wrapper):
         )
         self.replan = ReplanRule(replan_patience)
         self.success_key = success_key
-        goal_box = spaces.Box(-np.inf, np.inf, shape=(self.layout.dim,), dtype=np.float64)
+        if subgoal_slots not in ("held", "free"):
+            raise ValueError(f"subgoal_slots must be 'held' or 'free', got {subgoal_slots!r}")
+        self.free_slots = subgoal_slots == "free"
+        n_slots = len(self.layout.names)
+        # the final goal's mask: the slots the env's goal constrains (all of them when held)
+        self._goal_mask = np.array([s.goal_from is not None or not self.free_slots for s in self.layout.slots])
+        if self.free_slots:
+            low = np.concatenate([np.full(self.layout.dim, -np.inf), np.zeros(n_slots)])
+            high = np.concatenate([np.full(self.layout.dim, np.inf), np.ones(n_slots)])
+            goal_box = spaces.Box(low, high, dtype=np.float64)
+        else:
+            goal_box = spaces.Box(-np.inf, np.inf, shape=(self.layout.dim,), dtype=np.float64)
         self.observation_space = spaces.Dict(
             {"observation": env.observation_space["observation"], "achieved_goal": goal_box, "desired_goal": goal_box}
         )
@@ -153,7 +177,7 @@ class PlannerSubgoalWrapper(gym.Wrapper):
         self.stats.planner_time = 0.0
         achieved, final_goal, goal_changed = self._read(obs)  # read
         self.state = self.domain.abstraction.state(achieved, final_goal)  # abstract
-        reached = bool(self._reached(achieved, self.plan.subgoal))
+        reached = bool(self._reached(achieved, self.plan.subgoal, self.plan.mask))
         if reached:
             self.stats.reached(self.plan)
         switched = False
@@ -162,8 +186,8 @@ class PlannerSubgoalWrapper(gym.Wrapper):
             self.plan = self._make_plan(self.state, achieved, final_goal, goal_changed)  # plan, ground
             switched = not np.array_equal(previous, self.plan.subgoal)
             if switched:
-                reached = bool(self._reached(achieved, self.plan.subgoal))
-        reward = 0.0 if reached else -1.0  # == compute_reward(achieved, desired_goal)
+                reached = bool(self._reached(achieved, self.plan.subgoal, self.plan.mask))
+        reward = 0.0 if reached else -1.0  # == compute_reward(achieved_goal, desired_goal)
         info = self._info(info, achieved, final_goal, switched)
         return self._observation(obs, achieved), reward, terminated, truncated, info
 
@@ -176,10 +200,17 @@ class PlannerSubgoalWrapper(gym.Wrapper):
         plan = self._search(state, self._goal_atoms)
         if plan is not None and len(plan) > 0:
             subgoal = ground_subgoal(self.layout, self.domain.by_atom, plan.next_state, achieved, final_goal)
-            active = ActivePlan(state, self._goal_atoms, plan.actions[0], plan.next_state, subgoal, len(plan))
+            mask = (
+                bound_slots(self.layout, self.domain.by_atom, plan.next_state)
+                if self.free_slots
+                else np.ones(len(self.layout.names), dtype=bool)
+            )
+            active = ActivePlan(state, self._goal_atoms, plan.actions[0], plan.next_state, subgoal, mask, len(plan))
         else:
             length = len(plan) if plan is not None else -1
-            active = ActivePlan(state, self._goal_atoms, None, frozenset(), final_goal.copy(), length)
+            active = ActivePlan(
+                state, self._goal_atoms, None, frozenset(), final_goal.copy(), self._goal_mask.copy(), length
+            )
         self.stats.planned(active)
         self._show_subgoal(active.subgoal)
         return active
@@ -211,28 +242,48 @@ class PlannerSubgoalWrapper(gym.Wrapper):
 
     def compute_reward(self, achieved_goal: np.ndarray, desired_goal: np.ndarray, info: Any = None) -> np.ndarray:
         """Sparse reward, vectorised: 0 where the goal is reached (every slot within its threshold,
-        and with ``reach_requires_atoms`` the goal's atoms held), else -1."""
+        with free slots every slot that ``desired_goal``'s mask keeps, and with
+        ``reach_requires_atoms`` the goal's atoms held), else -1."""
+        size = self.layout.masked_dim if self.free_slots else self.layout.dim
         for name, goal in (("achieved_goal", achieved_goal), ("desired_goal", desired_goal)):
-            if np.shape(goal)[-1:] != (self.layout.dim,):
+            if np.shape(goal)[-1:] != (size,):
+                what = f"{self.layout.dim} values ({', '.join(self.layout.names)})" + (
+                    f" and a mask of {len(self.layout.names)}" if self.free_slots else ""
+                )
                 raise ValueError(
-                    f"compute_reward: {name} has shape {np.shape(goal)}, the wrapper's goals have {self.layout.dim} "
-                    f"values ({', '.join(self.layout.names)}); pass the wrapper's own goal vectors"
+                    f"compute_reward: {name} has shape {np.shape(goal)}, the wrapper's goals have {what}; "
+                    "pass the wrapper's own goal vectors"
                 )
             if not np.isfinite(goal).all():
                 raise ValueError(f"compute_reward: {name} holds NaN or inf; check the env or the noise wrapper")
-        return -(~self._reached(achieved_goal, desired_goal)).astype(np.float32)[()]  # scalar for one goal
+        if self.free_slots:
+            (achieved_goal, _), (desired_goal, mask) = (
+                self.layout.split_mask(achieved_goal),
+                self.layout.split_mask(desired_goal),
+            )
+        else:
+            mask = None
+        return -(~self._reached(achieved_goal, desired_goal, mask)).astype(np.float32)[()]  # scalar for one goal
 
-    def _reached(self, achieved: np.ndarray, desired: np.ndarray) -> np.ndarray:
-        reached = self.layout.reached(achieved, desired)
+    def _reached(self, achieved: np.ndarray, desired: np.ndarray, mask: np.ndarray | None) -> np.ndarray:
+        reached = self.layout.reached(achieved, desired, mask)
         if self.reach_requires_atoms and np.any(reached):  # the atoms only where the slots are reached
-            achieved, desired = np.broadcast_arrays(np.asarray(achieved), np.asarray(desired))
+            lead = np.shape(reached)
+            achieved, desired = (np.broadcast_to(v, (*lead, self.layout.dim)) for v in (achieved, desired))
             reached = np.array(reached)
-            reached[reached] = self.domain.abstraction.atoms_kept(achieved[reached], desired[reached])
+            masked = None if mask is None else np.broadcast_to(mask, (*lead, len(self.layout.names)))[reached]
+            reached[reached] = self.domain.abstraction.atoms_kept(achieved[reached], desired[reached], masked)
         return reached
 
     @property
     def subgoal(self) -> np.ndarray:
+        """The subgoal's k values (without the mask; see :attr:`subgoal_mask`)."""
         return self.plan.subgoal.copy()
+
+    @property
+    def subgoal_mask(self) -> np.ndarray:
+        """One bool per slot: whether the reward tests it (all True with held slots)."""
+        return self.plan.mask.copy()
 
     @property
     def next_action(self) -> str | None:
@@ -271,8 +322,8 @@ class PlannerSubgoalWrapper(gym.Wrapper):
         renderer = getattr(unwrapped, "mujoco_renderer", None)
         if not hasattr(unwrapped, "set_subgoal_marker") and renderer is not None and unwrapped.render_mode:
             viewer = renderer._get_viewer(unwrapped.render_mode)  # gymnasium's renderer has no public getter
-            for name in self.layout.names:
-                if self.layout.slot(name).dim == 3:
+            for name, tested in zip(self.layout.names, self.plan.mask):
+                if tested and self.layout.slot(name).dim == 3:
                     xyz = self.plan.subgoal[self.layout.index(name)]
                     viewer.add_marker(pos=xyz, size=np.full(3, 0.02), rgba=np.array([0.1, 0.4, 1.0, 0.6]))
         return self.env.render()
@@ -301,7 +352,13 @@ class PlannerSubgoalWrapper(gym.Wrapper):
             marker({name: subgoal[self.layout.index(name)] for name in self.layout.names})
 
     def _observation(self, obs: dict, achieved: np.ndarray) -> dict[str, np.ndarray]:
-        return {"observation": obs["observation"], "achieved_goal": achieved, "desired_goal": self.plan.subgoal.copy()}
+        desired = self.plan.subgoal.copy()
+        if self.free_slots:
+            achieved, desired = (
+                self.layout.with_mask(achieved, self.plan.mask),
+                self.layout.with_mask(desired, self.plan.mask),
+            )
+        return {"observation": obs["observation"], "achieved_goal": achieved, "desired_goal": desired}
 
     def _warn_once(self, what: str, message: str) -> None:
         if what not in self._warned:
