@@ -131,6 +131,7 @@ def point_mass(obs: dict[str, np.ndarray]) -> np.ndarray:
 CONTROLLERS = {
     "sb3_plan/FetchToolUse-v0": fetch_rake,
     "sb3_plan/PointFourRooms-v0": point_mass,
+    "sb3_plan/PointRooms2x3-v0": point_mass,
     "FetchPickAndPlace-v4": fetch_blocks,
     **{f"sb3_plan/FetchStack{n}-v0": fetch_blocks for n in (1, 2, 3, 4)},
 }

@@ -12,7 +12,7 @@ from sb3_plan.envs import PAIRED_DOMAINS
 
 DOMAINS = {
     "blocks": "sb3_plan.domains.blocks",
-    "four_rooms": "sb3_plan.domains.four_rooms",
+    "rooms": "sb3_plan.domains.rooms",
     "tool_use": "sb3_plan.domains.tool_use",
 }
 

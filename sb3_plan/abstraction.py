@@ -32,7 +32,9 @@ class Abstraction:
         self._groundable_slot = np.array([layout.names.index(self.predicates[i].slot) for i in self._groundable])
         free = {s.name for s in layout.slots if s.goal_from is None}
         self._goal_eligible = [
-            i for i, p in enumerate(self.predicates) if not (isinstance(p, Predicate) and p.slot in free)
+            i
+            for i, p in enumerate(self.predicates)
+            if not (p.slot in free if isinstance(p, Predicate) else not p.in_goal)
         ]
 
     def ratios(self, achieved: np.ndarray, final_goal: np.ndarray) -> np.ndarray:
@@ -83,7 +85,7 @@ class Abstraction:
         """f_G: the atoms that hold when the final goal is read as the achieved state.
 
         Predicates on a slot the env's goal leaves free are left out: their truth would be an
-        accident of where that slot happens to be.
+        accident of where that slot happens to be; so are region predicates marked ``in_goal=False``.
         """
         row = self.truth(final_goal, final_goal)[0]
         return frozenset(self.atoms[i] for i in self._goal_eligible if row[i])

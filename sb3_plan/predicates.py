@@ -65,10 +65,16 @@ class Predicate:
 
 @dataclass(frozen=True)
 class RegionPredicate:
-    """An atom with a truth test and no target (a region, a static fact about the goal)."""
+    """An atom with a truth test and no target (a region, a static fact about the goal).
+
+    ``in_goal``: whether the atom belongs to f_G when it holds in the final goal. False for a
+    region the goal implies and no action needs (a goal in a doorway lies in two rooms at once,
+    and no plan could end in both).
+    """
 
     atom: str
     holds: RegionFn
+    in_goal: bool = True
 
     def truth(self, layout: SlotLayout, achieved: np.ndarray, final_goal: np.ndarray) -> np.ndarray:
         return np.asarray(self.holds(SlotView(layout, achieved), SlotView(layout, final_goal)), dtype=bool)

@@ -33,6 +33,7 @@ TASKS = {
     "sb3_plan/FetchStack3-v0": Task(150, 55, 4e5),
     "sb3_plan/FetchStack4-v0": Task(200, 70, 4e5),
     "sb3_plan/PointFourRooms-v0": Task(700, 4, 4e5),
+    "sb3_plan/PointRooms2x3-v0": Task(700, 4, 4e5),
     "sb3_plan/FetchToolUse-v0": Task(100, 28, 2e5),
     "sb3_plan/AntFourRooms-v0": Task(700, 27, 4e5),
 }

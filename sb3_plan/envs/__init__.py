@@ -8,6 +8,8 @@ from __future__ import annotations
 
 from gymnasium.envs.registration import register, registry
 
+from sb3_plan.envs.rooms_layout import grid_rooms_map
+
 PAIRED_DOMAINS: dict[str, tuple[str, dict]] = {}
 
 
@@ -28,10 +30,18 @@ for _n in (1, 2, 3, 4):
 
 _register(
     "sb3_plan/PointFourRooms-v0",
-    "sb3_plan.envs.point_four_rooms:PointFourRoomsEnv",
+    "sb3_plan.envs.point_rooms:PointRoomsEnv",
     max_episode_steps=700,
     kwargs={},
-    domain=("four_rooms", {"layout": "point", "dim": 2, "threshold": 0.45}),
+    domain=("rooms", {"layout": "point", "dim": 2, "threshold": 0.45}),
+)
+
+_register(
+    "sb3_plan/PointRooms2x3-v0",
+    "sb3_plan.envs.point_rooms:PointRoomsEnv",
+    max_episode_steps=700,
+    kwargs={"maze_map": grid_rooms_map(cols=3, rows=2)},
+    domain=("rooms", {"maze_map": grid_rooms_map(cols=3, rows=2), "dim": 2, "threshold": 0.45}),
 )
 
 _register(
@@ -39,7 +49,7 @@ _register(
     "sb3_plan.envs.ant_four_rooms:AntFourRoomsEnv",
     max_episode_steps=700,
     kwargs={},
-    domain=("four_rooms", {"layout": "ant", "dim": 3, "threshold": 0.4, "torso_z": 0.55}),
+    domain=("rooms", {"layout": "ant", "dim": 3, "threshold": 0.4, "torso_z": 0.55}),
 )
 
 if "sb3_plan/FetchStackMix-v0" not in registry:  # planner-wrapped already: no paired domain to add

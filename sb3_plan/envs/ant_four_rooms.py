@@ -23,15 +23,15 @@ from gymnasium_robotics.envs.maze.ant_maze_v5 import AntMazeEnv
 from gymnasium_robotics.envs.maze.maze_v4 import MazeEnv
 from gymnasium_robotics.utils.mujoco_utils import MujocoModelNames
 
-from sb3_plan.envs.four_rooms_goals import FourRoomsCells, TorsoSubgoalMarker
-from sb3_plan.envs.four_rooms_layout import ANT_LAYOUT, four_rooms_map
+from sb3_plan.envs.rooms_goals import RoomCells, TorsoSubgoalMarker
+from sb3_plan.envs.rooms_layout import ANT_LAYOUT, four_rooms_map
 
 TORSO_Z = 0.55
 """Torso height of the standing ant: the z of every goal."""
 TOLERANCE = np.array([0.4, 0.4, 0.2])
 
 
-class AntFourRoomsEnv(FourRoomsCells, TorsoSubgoalMarker, AntMazeEnv):
+class AntFourRoomsEnv(RoomCells, TorsoSubgoalMarker, AntMazeEnv):
     """The ant in four rooms; start and goal rooms differ in every episode."""
 
     layout = ANT_LAYOUT

@@ -1,38 +1,34 @@
-"""What the maze-based four-rooms envs share: start and goal rooms, the subgoal marker."""
+"""What the maze-based room envs share: start and goal rooms, the subgoal marker."""
 
 from __future__ import annotations
 
 import mujoco
 import numpy as np
 
-from sb3_plan.envs.four_rooms_layout import ROOMS
 
-
-class FourRoomsCells:
+class RoomCells:
     """Mixin for a gymnasium-robotics MazeEnv: draws the reset and goal cells from different rooms.
 
-    The host class has ``maze`` (a gymnasium-robotics Maze), ``maze_map``, ``layout`` and
+    The host class has ``layout`` (a :class:`~sb3_plan.envs.rooms_layout.RoomsLayout` of its map) and
     ``np_random``. Doorway cells are never drawn.
     """
 
     def _index_room_cells(self, clear_of_walls: bool = False) -> None:
         """``clear_of_walls``: only cells whose eight neighbours are free (a body wider than a wall gap)."""
-        scale = self.maze.maze_size_scaling
-        grid = np.array(self.maze_map) == 1
-        self._cells: dict[str, list[np.ndarray]] = {room: [] for room in ROOMS}
-        for r, row in enumerate(self.maze_map):
-            for c, wall in enumerate(row):
-                xy = self.maze.cell_rowcol_to_xy(np.array([r, c]))
-                if wall or abs(xy[0]) <= scale / 2 or abs(xy[1]) <= scale / 2:
-                    continue  # walls and doorway cells
-                if clear_of_walls and grid[r - 1 : r + 2, c - 1 : c + 2].any():
-                    continue
-                self._cells[str(self.layout.room_of(xy))].append(np.array([r, c]))
+        walls = self.layout.walls
+        self._cells = {
+            room: [np.array(rc) for rc in cells if not (clear_of_walls and walls[rc[0] - 1 : rc[0] + 2, rc[1] - 1 : rc[1] + 2].any())]
+            for room, cells in self.layout.room_cells.items()
+        }  # fmt: skip
+        empty = sorted(room for room, cells in self._cells.items() if not cells)
+        if empty:
+            raise ValueError(f"rooms {empty} have no cell to start or end in; make them larger")
 
     def _draw_cells(self, options: dict | None) -> dict:
-        start, goal = self.np_random.choice(len(ROOMS), size=2, replace=False)
+        rooms = self.layout.rooms
+        start, goal = self.np_random.choice(len(rooms), size=2, replace=False)
         pick = lambda room: self._cells[room][self.np_random.integers(len(self._cells[room]))]  # noqa: E731
-        return {"reset_cell": pick(ROOMS[start]), "goal_cell": pick(ROOMS[goal]), **(options or {})}
+        return {"reset_cell": pick(rooms[start]), "goal_cell": pick(rooms[goal]), **(options or {})}
 
 
 class TorsoSubgoalMarker:

@@ -1,4 +1,4 @@
-"""PointFourRooms: gymnasium-robotics' point mass in the four rooms; a cheap stand-in for the ant.
+"""PointRooms: gymnasium-robotics' point mass in rooms read off a maze map; the four rooms are a cheap stand-in for the ant.
 
 Goal: the point's xy (2 values); the goal lies in a room other than the start room. Success (and
 the sparse reward, 0 or -1) within 0.45 m of the goal, as in gymnasium-robotics' PointMaze. The
@@ -7,23 +7,25 @@ episode runs its full length (no termination at the goal).
 
 from __future__ import annotations
 
+from collections.abc import Sequence
+
 import gymnasium as gym
 import numpy as np
 from gymnasium_robotics.envs.maze.point_maze import PointMazeEnv
 
-from sb3_plan.envs.four_rooms_goals import FourRoomsCells, TorsoSubgoalMarker
-from sb3_plan.envs.four_rooms_layout import POINT_LAYOUT, four_rooms_map
+from sb3_plan.envs.rooms_goals import RoomCells, TorsoSubgoalMarker
+from sb3_plan.envs.rooms_layout import RoomsLayout, four_rooms_map
 
 SUCCESS_DISTANCE = 0.45
 
 
-class PointFourRoomsEnv(FourRoomsCells, TorsoSubgoalMarker, PointMazeEnv):
-    """The point mass in four rooms; start and goal rooms differ in every episode."""
+class PointRoomsEnv(RoomCells, TorsoSubgoalMarker, PointMazeEnv):
+    """The point mass in the rooms of ``maze_map`` (1 m cells; the four rooms by default); start and
+    goal rooms differ in every episode."""
 
-    layout = POINT_LAYOUT
-
-    def __init__(self, render_mode: str | None = None, **kwargs):
-        self.maze_map = four_rooms_map()
+    def __init__(self, render_mode: str | None = None, maze_map: Sequence[Sequence] | None = None, **kwargs):
+        self.maze_map = [list(row) for row in (maze_map if maze_map is not None else four_rooms_map())]
+        self.layout = RoomsLayout(self.maze_map, scaling=1.0)
         super().__init__(maze_map=self.maze_map, render_mode=render_mode, continuing_task=True, **kwargs)
         self._index_room_cells()
 

@@ -1,16 +1,21 @@
+import sys
+from pathlib import Path
+
 import gymnasium as gym
 import numpy as np
 import pytest
 from stable_baselines3.common.env_checker import check_env
 
 import sb3_plan  # noqa: F401
-from sb3_plan.domains import four_rooms
-from sb3_plan.envs.four_rooms_layout import POINT_LAYOUT
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "benchmarks"))
+from sb3_plan.domains import rooms
+from sb3_plan.envs.rooms_layout import ANT_LAYOUT, POINT_LAYOUT, RoomsLayout, four_rooms_map, grid_rooms_map
 from sb3_plan.grounding import ground_subgoal
 from sb3_plan.wrappers import PlannerSubgoalWrapper
 
 ENV_ID = "sb3_plan/PointFourRooms-v0"
-DOMAIN = four_rooms.domain()
+DOMAIN = rooms.domain()
 PLANNER = DOMAIN.make_planner()
 
 
@@ -42,8 +47,11 @@ def test_at_a_door_the_plan_enters_the_next_room_instead_of_going_back():
     assert plan.actions[0] == "move_to_room_center_01_from_door_0001"
 
 
-def test_goal_atoms_are_the_target_and_its_room():
-    assert DOMAIN.abstraction.goal(np.array([3.0, -3.5])) == {"(at_target)", "(in_room r10)", "(target_in_room r10)"}
+def test_goal_atoms_are_the_target_and_the_rooms_it_lies_in():
+    assert DOMAIN.abstraction.goal(np.array([3.0, -3.5])) == {"(at_target)", "(target_in_room r10)"}
+    in_a_doorway = DOMAIN.abstraction.goal(np.array([-3.0, 0.0]))
+    assert in_a_doorway == {"(at_target)", "(target_in_room r00)", "(target_in_room r01)"}
+    assert PLANNER.plan(DOMAIN.abstraction.state(np.array([3.0, 3.0]), np.array([-3.0, 0.0])), in_a_doorway)
 
 
 def test_plan_states_ground_to_the_door_and_room_centres():
@@ -69,11 +77,11 @@ def test_goal_room_differs_from_start_room_and_seeding_reproduces():
 
 def test_check_env_raw_and_wrapped():
     check_env(gym.make(ENV_ID).unwrapped, warn=False)
-    check_env(PlannerSubgoalWrapper(gym.make(ENV_ID), "four_rooms"), warn=False)
+    check_env(PlannerSubgoalWrapper(gym.make(ENV_ID), "rooms"), warn=False)
 
 
 def test_two_dimensional_slot_shapes():
-    env = PlannerSubgoalWrapper(gym.make(ENV_ID), "four_rooms")
+    env = PlannerSubgoalWrapper(gym.make(ENV_ID), "rooms")
     obs, info = env.reset(seed=0)
     assert obs["desired_goal"].shape == (2,) and env.observation_space["desired_goal"].shape == (2,)
     assert info["plan_length"] >= 3
@@ -81,7 +89,7 @@ def test_two_dimensional_slot_shapes():
 
 def test_xyz_domain_needs_a_torso_height():
     with pytest.raises(ValueError, match="torso_z"):
-        four_rooms.domain(dim=3)
+        rooms.domain(dim=3)
 
 
 ANT_ID = "sb3_plan/AntFourRooms-v0"
@@ -90,7 +98,7 @@ ANT_ID = "sb3_plan/AntFourRooms-v0"
 @pytest.mark.parametrize("seed", [0, 1, 2])
 def test_ant_teleported_along_its_subgoals_goes_room_door_room_target(seed):
     env = PlannerSubgoalWrapper(
-        gym.make(ANT_ID), "four_rooms", domain_kwargs={"layout": "ant", "dim": 3, "torso_z": 0.55, "threshold": 0.4}
+        gym.make(ANT_ID), "rooms", domain_kwargs={"layout": "ant", "dim": 3, "torso_z": 0.55, "threshold": 0.4}
     )
     obs, info = env.reset(seed=seed)
     ant = env.unwrapped.ant_env
@@ -119,6 +127,58 @@ def test_ant_check_env_and_goal_layout():
     check_env(env.unwrapped, warn=False)
     obs, _ = env.reset(seed=0)
     assert obs["achieved_goal"].shape == (3,) and obs["desired_goal"][2] == pytest.approx(0.55)
-    from sb3_plan.envs.four_rooms_layout import ANT_LAYOUT
-
     assert ANT_LAYOUT.room_of(obs["achieved_goal"]) != ANT_LAYOUT.room_of(obs["desired_goal"])
+
+
+def test_the_four_rooms_are_read_off_their_map():
+    layout = RoomsLayout(four_rooms_map())
+    assert layout.rooms == ("00", "01", "10", "11")
+    assert layout.doors == {"0001": ("00", "01"), "0010": ("00", "10"), "0111": ("01", "11"), "1011": ("10", "11")}
+    np.testing.assert_allclose(layout.door("0001"), [-3.0, 0.0])
+    np.testing.assert_allclose(layout.room_center("11"), [2.5, 2.5])
+    np.testing.assert_allclose(ANT_LAYOUT.door("0001"), [-6.0, 0.0])  # 2 m cells
+    assert [len(cells) for cells in layout.room_cells.values()] == [16, 16, 16, 16]
+
+
+def test_a_doorway_belongs_to_both_its_rooms_and_a_wall_to_the_rooms_beside_it():
+    assert POINT_LAYOUT.in_room(np.array([-3.0, 0.0]), "00") and POINT_LAYOUT.in_room(np.array([-3.0, 0.0]), "01")
+    assert POINT_LAYOUT.in_room(np.array([-1.0, 0.1]), "01")  # a wall cell above room 00's top row... of 01
+    assert POINT_LAYOUT.room_of(np.array([[-2.0, -2.0], [3.0, 3.0]])).tolist() == ["00", "11"]
+
+
+def test_a_grid_of_rooms_has_a_door_in_every_wall_between_neighbours():
+    layout = RoomsLayout(grid_rooms_map(cols=3, rows=2))
+    assert layout.rooms == ("00", "01", "10", "11", "20", "21")
+    assert sorted(layout.doors) == ["0001", "0010", "0111", "1011", "1020", "1121", "2021"]
+
+
+def test_a_corridor_two_doorways_long_is_refused():
+    corridor = [[1, 1, 1, 1, 1], [1, 0, 0, 0, 1], [1, 1, 0, 1, 1], [1, 1, 0, 1, 1], [1, 0, 0, 0, 1], [1, 1, 1, 1, 1]]
+    with pytest.raises(ValueError, match="does not join two rooms"):
+        RoomsLayout(corridor)
+
+
+def test_the_domain_plans_on_stock_point_maze_with_a_custom_map():
+    from controllers import point_mass
+
+    maze_map = grid_rooms_map(cols=3, rows=1)
+    raw = gym.make("PointMaze_UMaze-v3", maze_map=maze_map, continuing_task=True, max_episode_steps=500)
+    env = PlannerSubgoalWrapper(raw, rooms.domain(maze_map=maze_map))
+    successes = []
+    for seed in range(5):
+        obs, info = env.reset(seed=seed)
+        assert info["plan_found"]
+        done = False
+        while not done:
+            obs, _, terminated, truncated, info = env.step(point_mass(obs))
+            done = terminated or truncated
+        assert info["is_success"] == float(info["success"])  # the maze's own success key
+        successes.append(info["is_success"])
+    assert np.mean(successes) >= 0.8
+
+
+def test_the_scripted_point_controller_solves_the_two_by_three_rooms():
+    from oracle import run
+
+    result = run("sb3_plan/PointRooms2x3-v0", episodes=10, seed=0)
+    assert result["success_rate"] >= 0.9 and result["min_subgoals_reached"] >= 3
