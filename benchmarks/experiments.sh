@@ -20,6 +20,17 @@ $G --curriculum --entities fetch_blocks --variants entities --tag curriculum --c
     --tasks FetchPickAndPlace-v4 sb3_plan/FetchStack1-v0 sb3_plan/FetchStack2-v0 --steps 150000 100000 500000 \
     --advance-at 0.9 --seeds 0 1 2
 
+# Free against held subgoal slots (PlannerSubgoalWrapper(subgoal_slots=...)): FetchPickAndPlace, the MLP, 3 seeds;
+# the held twin is the default's earlier runs, ddpg-planned+reach_requires_atoms=True+clipq in the logs
+$G --num-cpus 3 --tasks FetchPickAndPlace-v4 --variants planned --seeds 0 1 2 --steps 150000 --wrapper-kwargs subgoal_slots=free
+
+# Why PointFourRooms unlearns: the discount of a 50-step horizon (0.98, clamp -50) for DDPG, and TD3 with DDPG's
+# settings (gamma 1 - 1/700); 3 seeds each, evaluations of 10 episodes every 10k steps as the earlier DDPG runs
+$G --num-cpus 3 --tasks sb3_plan/PointFourRooms-v0 --variants planned --seeds 0 1 2 --steps 300000 --eval-freq 10000 \
+    --eval-episodes 10 --hyperparams gamma=0.98 "policy_kwargs=dict(net_arch=[48, 48, 48], target_q_bounds=(-50, 0))" --tag g98
+$G --num-cpus 3 --algo td3 --tasks sb3_plan/PointFourRooms-v0 --variants planned --seeds 0 1 2 --steps 300000 \
+    --eval-freq 10000 --eval-episodes 10
+
 # Throughput of each policy, planned and plain, on an otherwise idle machine
 $PY benchmarks/throughput.py --env sb3_plan/FetchStack2-v0 --steps 6000 --out docs/results/throughput.json
 

@@ -61,10 +61,13 @@ def main() -> None:
     parser.add_argument("--env", default="FetchPickAndPlace-v4")
     parser.add_argument("--steps", type=int, default=3000)
     parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--subgoal-slots", choices=["held", "free"], default="held", help="PlannerSubgoalWrapper's")
     args = parser.parse_args()
     gym.register_envs(gymnasium_robotics)
     raw = gym.make(args.env)
-    wrapped = PlannerSubgoalWrapper(gym.make(args.env), sb3_plan.domains.for_env(args.env))
+    wrapped = PlannerSubgoalWrapper(
+        gym.make(args.env), sb3_plan.domains.for_env(args.env), subgoal_slots=args.subgoal_slots
+    )
     raw.action_space.seed(args.seed)
     actions = np.array([raw.action_space.sample() for _ in range(args.steps)])
     raw_run, wrapped_run = Stepper(raw, actions, args.seed), Stepper(wrapped, actions, args.seed)
@@ -75,6 +78,7 @@ def main() -> None:
     result = {
         "env": args.env,
         "steps": args.steps,
+        "subgoal_slots": args.subgoal_slots,
         "raw_step_s": float(raw_t),
         "wrapped_step_s": float(wrapped_t),
         "ratio": float(wrapped_t / raw_t),

@@ -118,7 +118,7 @@ def load_trials(logs: Path = LOGS) -> list[dict]:
 
 
 def label(trial: dict) -> str:
-    return f"{trial['variant']}, kappa={trial['kappa']:g}, {trial['steps'] // 1000}k steps"
+    return f"{trial['algo']}-{trial['variant']}, kappa={trial['kappa']:g}, {trial['steps'] // 1000}k steps"
 
 
 def band(curves: list[tuple[list, list]]):
@@ -272,12 +272,13 @@ def main() -> None:
 
 
 def draw(trials: list[dict], out: Path, suffix: str, tasks=None, variants=None, kappas=None) -> None:
-    """The success, subgoal and plan-progress figures of the trials of these tasks, variants and
-    noise levels (None: all), per task, named ``<kind>_<task>_<suffix>.png``."""
+    """The success, subgoal and plan-progress figures of the trials of these tasks, variants (a
+    variant's name, or ``algo-variant`` for one algorithm's) and noise levels (None: all), per task,
+    named ``<kind>_<task>_<suffix>.png``."""
     by_task = defaultdict(list)
     for t in trials:
         if (
-            (variants is None or t["variant"] in variants)
+            (variants is None or t["variant"] in variants or f"{t['algo']}-{t['variant']}" in variants)
             and (tasks is None or t["task"] in tasks)
             and (kappas is None or t["kappa"] in kappas)
         ):

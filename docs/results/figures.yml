@@ -41,3 +41,10 @@
   variants: [entities+curriculum, attention+curriculum, planned+reach_requires_atoms=True+clipq,
              planned+reach_requires_atoms=True+clipq+from_pnp,
              planned+reach_requires_atoms=True+clipq+g98+lr1e-4+focus+from_stack1]
+- suffix: slots
+  tasks: [FetchPickAndPlace-v4]
+  variants: [planned+reach_requires_atoms=True+clipq, planned+subgoal_slots=free]
+- suffix: learner
+  tasks: [sb3_plan/PointFourRooms-v0]
+  kappas: [0]
+  variants: [ddpg-planned+clipq, ddpg-planned+clipq+tau, ddpg-planned+g98, td3-planned]
