@@ -182,9 +182,11 @@ class PlannerSubgoalWrapper(gym.Wrapper):
             self.stats.reached(self.plan)
         switched = False
         if self.replan(self.plan, self.state, reached, goal_changed):  # decide
-            previous = self.plan.subgoal
+            previous = self.plan
             self.plan = self._make_plan(self.state, achieved, final_goal, goal_changed)  # plan, ground
-            switched = not np.array_equal(previous, self.plan.subgoal)
+            switched = not (
+                np.array_equal(previous.subgoal, self.plan.subgoal) and np.array_equal(previous.mask, self.plan.mask)
+            )
             if switched:
                 reached = bool(self._reached(achieved, self.plan.subgoal, self.plan.mask))
         reward = 0.0 if reached else -1.0  # == compute_reward(achieved_goal, desired_goal)
