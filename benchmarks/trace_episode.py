@@ -12,7 +12,8 @@ the agent widened as ``run_grid.py --widen`` starts it, before any fine-tuning);
 runs it on that task as sb3_plan.zoo configures it. ``--carry SPEC`` runs an object-centric agent
 unchanged on a task of another object count (its VecNormalize statistics carried by the entity
 spec, as a curriculum stage starts: a zero-shot test). ``--summary`` prints only the success rate
-and the plan progress over the episodes.
+and the plan progress over the episodes; ``--positions N`` adds the slots, the subgoal and the
+action every N steps (where the agent is stuck).
 """
 
 from __future__ import annotations
@@ -80,6 +81,9 @@ def main() -> None:
     parser.add_argument(
         "--carry", default="", metavar="SPEC", help="the entity spec to carry the agent by (fetch_blocks)"
     )
+    parser.add_argument(
+        "--positions", type=int, default=0, metavar="N", help="also print the slots, subgoal and action every N steps"
+    )
     args = parser.parse_args()
     if args.widen and not (args.task_from or args.task):
         parser.error("--widen needs --task-from or --task: the task whose inputs the agent is widened onto")
@@ -121,6 +125,11 @@ def main() -> None:
             info = infos[0]
             switched = "*" if info["subgoal_switched"] else ""
             steps.append(f"{len(steps)}:{planner.next_action or 'final goal'}|{int(reward[0])}{switched}")
+            if args.positions and (len(steps) - 1) % args.positions == 0:
+                raw = {key: np.round(value[0], 2).tolist() for key, value in venv.get_original_obs().items()}
+                steps[-1] += (
+                    f"[at {raw['achieved_goal']} sub {raw['desired_goal']} a {np.round(action[0], 2).tolist()}]"
+                )
         successes.append(info["is_success"])
         progress.append(info["plan_progress"])
         if args.summary:
