@@ -3,8 +3,9 @@
 Each task needs two numbers, its episode length T and its observation size; the seed paper's
 settings follow from them (../shared/seed/README.md): gamma = 1 - 1/T, 3 hidden layers of 12 x
 the observation size, 15 gradient steps per 50 env steps, a buffer of 5000 episodes (capped at
-1M), and, as in the HER authors' code, the target critic kept in the returns' range [-T, 0]
-(``sb3_plan.policies``). The planner wrapper finds each env's domain from its id
+1M), and, as in the HER authors' code, the target critic kept in the returns' range
+[-1/(1 - gamma), 0] (``sb3_plan.policies``). The point's rooms discount as a 50-step task
+(gamma 0.98) instead of their 700-step episode: measured better there (docs/results.md). The planner wrapper finds each env's domain from its id
 (``sb3_plan.domains.ENV_DOMAINS``), and the domain says whether a reach needs its atoms. The
 plain-HER twin is the same entry without the planner.
 
@@ -24,6 +25,11 @@ class Task(NamedTuple):
     horizon: int  # episode length T
     observation: int  # values in the observation
     steps: float  # rl-zoo3's n_timesteps
+    discount_horizon: int | None = None  # gamma = 1 - 1/this (None: T)
+
+    @property
+    def gamma(self) -> float:
+        return round(1 - 1 / (self.discount_horizon or self.horizon), 5)
 
 
 TASKS = {
@@ -32,8 +38,8 @@ TASKS = {
     "sb3_plan/FetchStack2-v0": Task(100, 40, 2e5),
     "sb3_plan/FetchStack3-v0": Task(150, 55, 4e5),
     "sb3_plan/FetchStack4-v0": Task(200, 70, 4e5),
-    "sb3_plan/PointFourRooms-v0": Task(700, 4, 4e5),
-    "sb3_plan/PointRooms2x3-v0": Task(700, 4, 4e5),
+    "sb3_plan/PointFourRooms-v0": Task(700, 4, 4e5, discount_horizon=50),
+    "sb3_plan/PointRooms2x3-v0": Task(700, 4, 4e5, discount_horizon=50),
     "sb3_plan/FetchToolUse-v0": Task(100, 28, 2e5),
     "sb3_plan/AntFourRooms-v0": Task(700, 27, 4e5),
 }
@@ -57,7 +63,7 @@ def _common(task: Task, planned: bool, plans_inside: bool = False) -> dict:
         "monitor_kwargs": "dict(info_keywords=('is_success',))",
         "replay_buffer_class": "HerReplayBuffer",
         "replay_buffer_kwargs": "dict(goal_selection_strategy='future', n_sampled_goal=4)",
-        "gamma": round(1 - 1 / task.horizon, 5),
+        "gamma": task.gamma,
         "train_freq": [1, "episode"],
         "n_timesteps": task.steps,
         "learning_rate": 1e-3,
@@ -70,12 +76,13 @@ def _common(task: Task, planned: bool, plans_inside: bool = False) -> dict:
 
 def ddpg(task: Task, planned: bool = True, plans_inside: bool = False) -> dict:
     """The seed paper's DDPG: 12 x observation units in 3 layers, batch 256, Gaussian noise 0.2,
-    15 gradient steps per 50 env steps, the target critic clamped to [-T, 0]."""
+    15 gradient steps per 50 env steps, the target critic clamped to [-1/(1 - gamma), 0]."""
     width = 12 * task.observation
+    bound = task.discount_horizon or task.horizon
     return {
         **_common(task, planned, plans_inside),
         "policy": "sb3_plan.policies.TargetBoundedMultiInputPolicy",
-        "policy_kwargs": f"dict(net_arch=[{width}, {width}, {width}], target_q_bounds=(-{task.horizon}, 0))",
+        "policy_kwargs": f"dict(net_arch=[{width}, {width}, {width}], target_q_bounds=(-{bound}, 0))",
         "batch_size": 256,
         "noise_type": "normal",
         "noise_std": 0.2,

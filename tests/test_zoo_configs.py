@@ -24,7 +24,7 @@ def test_the_task_table_holds_each_envs_horizon_and_observation_size(env_id):
 
 
 @pytest.mark.parametrize(("name", "algo", "planned"), [("ddpg", "ddpg", True), ("ddpg_plain_her", "ddpg", False),
-                                                       ("tqc", "tqc", True)])  # fmt: skip
+                                                       ("td3", "td3", True), ("tqc", "tqc", True)])  # fmt: skip
 def test_each_config_file_is_the_generated_entries(name, algo, planned):
     """rl-zoo3 runs a .py config with exec and reads its ``hyperparams``; the file is the generator's."""
     assert runpy.run_path(str(CONFIGS / f"{name}.py"))["hyperparams"] == zoo.hyperparams(algo, planned)
@@ -42,9 +42,11 @@ def test_the_plain_twin_is_the_planned_entry_without_the_planner():
 
 
 def test_the_paper_settings_for_a_long_task():
-    entry = zoo.hyperparams("ddpg")["sb3_plan/PointFourRooms-v0"]
+    entry = zoo.hyperparams("ddpg")["sb3_plan/AntFourRooms-v0"]
     assert entry["gamma"] == 0.99857 and entry["gradient_steps"] == 210 and entry["buffer_size"] == 1_000_000
-    assert eval(entry["policy_kwargs"]) == {"net_arch": [48, 48, 48], "target_q_bounds": (-700, 0)}
+    assert eval(entry["policy_kwargs"]) == {"net_arch": [324, 324, 324], "target_q_bounds": (-700, 0)}
+    point = zoo.hyperparams("ddpg")["sb3_plan/PointFourRooms-v0"]  # discounted as a 50-step task
+    assert point["gamma"] == 0.98 and eval(point["policy_kwargs"])["target_q_bounds"] == (-50, 0)
     with pytest.raises(ValueError, match="no zoo entries for 'ppo'"):
         zoo.hyperparams("ppo")
 
@@ -62,3 +64,10 @@ def test_a_mixture_plans_inside_and_trains_every_50_steps():
     assert entry["env_wrapper"] == [] and entry["train_freq"] == [50, "step"] and entry["gradient_steps"] == 15
     assert entry["gamma"] == zoo.hyperparams("ddpg")["sb3_plan/FetchStack3-v0"]["gamma"]  # its largest count's
     assert "sb3_plan/FetchStackMix-v0" not in zoo.hyperparams("ddpg", planned=False)  # it cannot plan less
+
+
+def test_the_target_clamp_is_the_returns_range_of_the_discount():
+    for env_id, task in zoo.TASKS.items():
+        entry = zoo.hyperparams("ddpg")[env_id]
+        low = float(entry["policy_kwargs"].split("target_q_bounds=(")[1].split(",")[0])
+        assert low == pytest.approx(-1 / (1 - entry["gamma"]), rel=2e-3), env_id
