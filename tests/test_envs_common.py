@@ -23,6 +23,7 @@ def test_every_registered_env_pairs_with_a_domain():
         "sb3_plan/FetchStack4-v0",
         "sb3_plan/FetchToolUse-v0",
         "sb3_plan/PointFourRooms-v0",
+        "sb3_plan/PointRooms2x3-v0",
         "sb3_plan/AntFourRooms-v0",
     }
 
