@@ -182,3 +182,14 @@ def test_the_scripted_point_controller_solves_the_two_by_three_rooms():
 
     result = run("sb3_plan/PointRooms2x3-v0", episodes=10, seed=0)
     assert result["success_rate"] >= 0.9 and result["min_subgoals_reached"] >= 3
+
+
+def test_the_domain_plans_on_stock_ant_maze_from_its_own_maze():
+    raw = gym.make("AntMaze_UMaze-v5", maze_map=grid_rooms_map(cols=2, rows=1), continuing_task=True)
+    layout = RoomsLayout.from_maze(raw.unwrapped.maze)  # 4 m cells, read off the env
+    assert layout.rooms == ("00", "10") and list(layout.doors) == ["0010"]
+    env = PlannerSubgoalWrapper(raw, rooms.domain(layout=layout))
+    for seed in range(3):
+        obs, info = env.reset(seed=seed)
+        assert info["plan_found"] and env.subgoal.shape == (2,)
+        assert env.next_action.startswith("move_to_room_center_")
