@@ -24,12 +24,18 @@ $G --curriculum --entities fetch_blocks --variants entities --tag curriculum --c
 # the held twin is the default's earlier runs, ddpg-planned+reach_requires_atoms=True+clipq in the logs
 $G --num-cpus 3 --tasks FetchPickAndPlace-v4 --variants planned --seeds 0 1 2 --steps 150000 --wrapper-kwargs subgoal_slots=free
 
-# Why PointFourRooms unlearns: the discount of a 50-step horizon (0.98, clamp -50) for DDPG, and TD3 with DDPG's
-# settings (gamma 1 - 1/700); 3 seeds each, evaluations of 10 episodes every 10k steps as the earlier DDPG runs
-$G --num-cpus 3 --tasks sb3_plan/PointFourRooms-v0 --variants planned --seeds 0 1 2 --steps 300000 --eval-freq 10000 \
+# Why PointFourRooms unlearns: the discount of a 50-step horizon (0.98, clamp -50) for DDPG (run to 300k, killed
+# near 100k, resumed from the 100k checkpoints to 200k), TD3 with DDPG's settings (gamma 1 - 1/700; stopped at 100k),
+# and the first with 256x3 networks (stopped at 160k); 3 seeds each, evaluations of 10 episodes every 10k steps as
+# the earlier DDPG runs. gamma 0.98 is now the zoo's for the point's rooms: the first is the planned entry as it is.
+$G --num-cpus 3 --tasks sb3_plan/PointFourRooms-v0 --variants planned --seeds 0 1 2 --steps 200000 --eval-freq 10000 \
     --eval-episodes 10 --hyperparams gamma=0.98 "policy_kwargs=dict(net_arch=[48, 48, 48], target_q_bounds=(-50, 0))" --tag g98
+# (TD3 ran the zoo's entry of its day, gamma 1 - 1/700; today that takes --hyperparams gamma=0.99857
+# "policy_kwargs=dict(net_arch=[48, 48, 48], target_q_bounds=(-700, 0))" and a --tag)
 $G --num-cpus 3 --algo td3 --tasks sb3_plan/PointFourRooms-v0 --variants planned --seeds 0 1 2 --steps 300000 \
     --eval-freq 10000 --eval-episodes 10
+$G --num-cpus 3 --tasks sb3_plan/PointFourRooms-v0 --variants planned --seeds 0 1 2 --steps 200000 --eval-freq 10000 \
+    --eval-episodes 10 --hyperparams gamma=0.98 "policy_kwargs=dict(net_arch=[256, 256, 256], target_q_bounds=(-50, 0))" --tag g98+wide
 
 # Throughput of each policy, planned and plain, on an otherwise idle machine
 $PY benchmarks/throughput.py --env sb3_plan/FetchStack2-v0 --steps 6000 --out docs/results/throughput.json

@@ -4,12 +4,13 @@ Each task needs two numbers, its episode length T and its observation size; the 
 settings follow from them (../shared/seed/README.md): gamma = 1 - 1/T, 3 hidden layers of 12 x
 the observation size, 15 gradient steps per 50 env steps, a buffer of 5000 episodes (capped at
 1M), and, as in the HER authors' code, the target critic kept in the returns' range
-[-1/(1 - gamma), 0] (``sb3_plan.policies``). The point's rooms discount as a 50-step task
-(gamma 0.98) instead of their 700-step episode: measured better there (docs/results.md). The planner wrapper finds each env's domain from its id
+[-1/(1 - gamma), 0] (``sb3_plan.policies``). A task may discount as a shorter one
+(``discount_horizon``): the point's rooms discount as a 50-step task (gamma 0.98), not as their
+700-step episode (why: docs/results.md). The planner wrapper finds each env's domain from its id
 (``sb3_plan.domains.ENV_DOMAINS``), and the domain says whether a reach needs its atoms. The
 plain-HER twin is the same entry without the planner.
 
-``zoo_configs/ddpg.py``, ``ddpg_plain_her.py`` and ``tqc.py`` are rl-zoo3 config files built from
+``zoo_configs/ddpg.py``, ``ddpg_plain_her.py``, ``td3.py`` and ``tqc.py`` are rl-zoo3 config files built from
 :func:`hyperparams`::
 
     python -m rl_zoo3.train --algo ddpg --env FetchPickAndPlace-v4 --gym-packages gymnasium_robotics sb3_plan \\

@@ -177,7 +177,7 @@ class PlannerSubgoalWrapper(gym.Wrapper):
         self.stats.planner_time = 0.0
         achieved, final_goal, goal_changed = self._read(obs)  # read
         self.state = self.domain.abstraction.state(achieved, final_goal)  # abstract
-        reached = bool(self._reached(achieved, self.plan.subgoal, self.plan.mask))
+        reached = bool(self._reached(achieved, self.plan.subgoal, self._tested()))
         if reached:
             self.stats.reached(self.plan)
         switched = False
@@ -188,7 +188,7 @@ class PlannerSubgoalWrapper(gym.Wrapper):
                 np.array_equal(previous.subgoal, self.plan.subgoal) and np.array_equal(previous.mask, self.plan.mask)
             )
             if switched:
-                reached = bool(self._reached(achieved, self.plan.subgoal, self.plan.mask))
+                reached = bool(self._reached(achieved, self.plan.subgoal, self._tested()))
         reward = 0.0 if reached else -1.0  # == compute_reward(achieved_goal, desired_goal)
         info = self._info(info, achieved, final_goal, switched)
         return self._observation(obs, achieved), reward, terminated, truncated, info
@@ -266,6 +266,10 @@ class PlannerSubgoalWrapper(gym.Wrapper):
         else:
             mask = None
         return -(~self._reached(achieved_goal, desired_goal, mask)).astype(np.float32)[()]  # scalar for one goal
+
+    def _tested(self) -> np.ndarray | None:
+        """The active subgoal's slot mask; None with held slots (every slot tested, no masking)."""
+        return self.plan.mask if self.free_slots else None
 
     def _reached(self, achieved: np.ndarray, desired: np.ndarray, mask: np.ndarray | None) -> np.ndarray:
         reached = self.layout.reached(achieved, desired, mask)

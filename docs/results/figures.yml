@@ -43,6 +43,7 @@
              planned+reach_requires_atoms=True+clipq+g98+lr1e-4+focus+from_stack1]
 - suffix: slots
   tasks: [FetchPickAndPlace-v4]
+  kappas: [0]
   variants: [planned+reach_requires_atoms=True+clipq, planned+subgoal_slots=free]
 - suffix: learner
   tasks: [sb3_plan/PointFourRooms-v0]
