@@ -52,8 +52,7 @@ class RoomsLayout:
         self.room_cells = {name[label]: tuple(cells) for label, cells in labels.items()}
         self._centres = {name[label]: centre for label, centre in centres.items()}
         room_at = {rc: name[label] for label, cells in labels.items() for rc in cells}
-        self.doors: dict[str, tuple[str, str]] = {}
-        self._door_cells: dict[str, tuple[int, int]] = {}
+        found: dict[str, tuple[tuple[str, str], tuple[int, int]]] = {}  # door -> (its rooms, its cell)
         for r, c in door_cells:
             sides = [(r - 1, c), (r + 1, c)] if grid[r, c - 1] else [(r, c - 1), (r, c + 1)]
             joined = tuple(sorted({room_at.get(rc) for rc in sides} - {None}))
@@ -62,16 +61,13 @@ class RoomsLayout:
                     f"the doorway cell (row {r}, col {c}) does not join two rooms (it joins {list(joined)}); "
                     "a door is a one-cell gap in a wall between two rooms"
                 )
-            door = "".join(joined)
-            k = 1
-            while door in self.doors:  # a second door between the same rooms
+            door, k = "".join(joined), 1
+            while door in found:  # a second door between the same rooms
                 k += 1
                 door = "".join(joined) + f"_{k}"
-            self.doors[door] = joined
-            self._door_cells[door] = (r, c)
-        order = sorted(self.doors)
-        self.doors = {d: self.doors[d] for d in order}
-        self._door_cells = {d: self._door_cells[d] for d in order}
+            found[door] = (joined, (r, c))
+        self.doors = {door: found[door][0] for door in sorted(found)}
+        self._door_cells = {door: found[door][1] for door in sorted(found)}
         # membership[row, col, room]: a room's cells, its doorways, and walls next to it (noisy positions)
         self._membership = np.zeros((*grid.shape, len(self.rooms)), dtype=bool)
         for room, cells in self.room_cells.items():
