@@ -19,6 +19,7 @@ action every N steps (where the agent is stuck).
 from __future__ import annotations
 
 import argparse
+import json
 import pydoc
 from pathlib import Path
 
@@ -66,6 +67,14 @@ def widened_model(algo: str, entry: dict, venv: VecNormalize, model_path: Path, 
     return model
 
 
+def trial_env_kwargs(folder: Path) -> dict:
+    """The env arguments a run_grid.py trial (or one of its segments) ran with (its trial.json)."""
+    for candidate in (folder, folder.parent):
+        if (candidate / "trial.json").exists():
+            return json.loads((candidate / "trial.json").read_text()).get("env_kwargs", {})
+    return {}
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--trial", type=Path, required=True, help="a run_grid.py trial (or segment) folder")
@@ -96,19 +105,20 @@ def main() -> None:
         task_trial = args.task_from or args.trial
         task, entry = next(iter(yaml.safe_load((task_trial / "config.yml").read_text()).items()))
     override_planner_kwargs(entry, parse_key_values(args.wrapper_kwargs))
+    env_kwargs = {} if args.task else trial_env_kwargs(args.task_from or args.trial)
     wrap = get_wrapper_class(entry)
     gym.register_envs(__import__("gymnasium_robotics"))
     model_path, stats_path = checkpoint_files(args.trial, args.checkpoint)
     no_buffer = {"replay_buffer_class": None, "replay_buffer_kwargs": {}, "buffer_size": 1}  # not needed to act
     if args.widen:
-        venv = VecNormalize(DummyVecEnv([lambda: wrap(gym.make(task))]), training=False, norm_reward=False)
+        venv = VecNormalize(DummyVecEnv([lambda: wrap(gym.make(task, **env_kwargs))]), training=False, norm_reward=False)
         model = widened_model(args.algo, entry, venv, model_path, stats_path, args.widen)
     elif args.carry:
-        venv = VecNormalize(DummyVecEnv([lambda: wrap(gym.make(task))]), training=False, norm_reward=False)
+        venv = VecNormalize(DummyVecEnv([lambda: wrap(gym.make(task, **env_kwargs))]), training=False, norm_reward=False)
         carry_saved_normalization(stats_path, venv, args.carry)
         model = load_agent(ALGOS[args.algo], str(model_path), venv, custom_objects=no_buffer)
     else:
-        venv = VecNormalize.load(str(stats_path), DummyVecEnv([lambda: wrap(gym.make(task))]))
+        venv = VecNormalize.load(str(stats_path), DummyVecEnv([lambda: wrap(gym.make(task, **env_kwargs))]))
         venv.training, venv.norm_reward = False, False
         model = ALGOS[args.algo].load(model_path, env=venv, custom_objects=no_buffer)
     planner = venv.venv.envs[0]

@@ -2,7 +2,8 @@
 
 Goal: the point's xy (2 values); the goal lies in a room other than the start room. Success (and
 the sparse reward, 0 or -1) within 0.45 m of the goal, as in gymnasium-robotics' PointMaze. The
-episode runs its full length (no termination at the goal).
+episode runs its full length (no termination at the goal) unless ``continuing_task=False``: then it
+ends when the point reaches the goal (PointMaze's option).
 """
 
 from __future__ import annotations
@@ -21,12 +22,13 @@ SUCCESS_DISTANCE = 0.45
 
 class PointRoomsEnv(RoomCells, TorsoSubgoalMarker, PointMazeEnv):
     """The point mass in the rooms of ``maze_map`` (1 m cells; the four rooms by default); start and
-    goal rooms differ in every episode."""
+    goal rooms differ in every episode. ``kwargs`` go to PointMazeEnv (``continuing_task``: True)."""
 
     def __init__(self, render_mode: str | None = None, maze_map: Sequence[Sequence] | None = None, **kwargs):
         self.maze_map = [list(row) for row in (maze_map if maze_map is not None else four_rooms_map())]
         self.layout = RoomsLayout(self.maze_map, scaling=1.0)
-        super().__init__(maze_map=self.maze_map, render_mode=render_mode, continuing_task=True, **kwargs)
+        kwargs.setdefault("continuing_task", True)
+        super().__init__(maze_map=self.maze_map, render_mode=render_mode, **kwargs)
         self._index_room_cells()
 
     def reset(self, *, seed: int | None = None, options: dict | None = None):
