@@ -92,6 +92,24 @@ def test_xyz_domain_needs_a_torso_height():
         rooms.domain(dim=3)
 
 
+def test_an_episodic_point_ends_at_the_goal_and_a_continuing_one_runs_on():
+    for continuing in (True, False):
+        env = gym.make("sb3_plan/PointFourRooms-v0", continuing_task=continuing)
+        env.reset(seed=0)
+        point = env.unwrapped.point_env
+        qpos = point.data.qpos.copy()
+        qpos[:2] = env.unwrapped.goal
+        point.set_state(qpos, np.zeros_like(point.data.qvel))
+        _, reward, terminated, truncated, info = env.step(np.zeros(2))
+        assert reward == 0 and info["is_success"] == 1 and not truncated
+        assert terminated is (not continuing)
+
+
+def test_rooms_given_twice_are_refused():
+    with pytest.raises(ValueError, match="layout= or maze_map="):
+        rooms.domain(layout="ant", maze_map=four_rooms_map())
+
+
 ANT_ID = "sb3_plan/AntFourRooms-v0"
 
 

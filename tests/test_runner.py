@@ -260,3 +260,18 @@ def test_curriculum_carries_each_stage_to_the_next_and_counts_every_stage(tmp_pa
     traced = subprocess.run(zero_shot + ["--carry", "fetch_blocks", "--episodes", "1", "--summary"],
                             cwd=ROOT / "benchmarks", capture_output=True, text=True, timeout=300)  # fmt: skip
     assert traced.returncode == 0 and "sb3_plan/FetchStack3-v0: success" in traced.stdout, traced.stderr[-2000:]
+
+
+def test_env_kwargs_reach_the_env_and_need_a_tag(tmp_path):
+    command = [
+        *(sys.executable, str(ROOT / "benchmarks" / "run_grid.py"), "--tasks", "sb3_plan/PointFourRooms-v0"),
+        *("--seeds", "0", "--steps", "1100", "--eval-freq", "1000", "--eval-episodes", "1", "--num-cpus", "1"),
+        *("--checkpoint-freq", "0", "--out", str(tmp_path), "--env-kwargs", "continuing_task=false"),
+    ]
+    untagged = subprocess.run(command, cwd=ROOT, capture_output=True, text=True, timeout=120)
+    assert untagged.returncode == 2 and "--env-kwargs needs --tag" in untagged.stderr
+    tagged = subprocess.run([*command, "--tag", "episodic"], cwd=ROOT, capture_output=True, text=True, timeout=600)
+    assert tagged.returncode == 0, tagged.stdout[-2000:] + tagged.stderr[-2000:]
+    trial = tmp_path / "sb3_plan_PointFourRooms-v0" / "ddpg-planned+episodic" / "kappa0" / "seed0"
+    assert json.loads((trial / "trial.json").read_text())["env_kwargs"] == {"continuing_task": False}
+    assert "env_kwargs={'continuing_task': False}" in (trial / "train.log").read_text()

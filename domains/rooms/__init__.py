@@ -81,7 +81,7 @@ def strips_domain(layout: RoomsLayout) -> StripsDomain:
 
 
 def domain(
-    layout: str | RoomsLayout = "point",
+    layout: str | RoomsLayout | None = None,
     dim: int = 2,
     threshold: float = 0.45,
     torso_z: float | None = None,
@@ -91,16 +91,20 @@ def domain(
     """The rooms domain bound to an env whose goal is the torso position (gymnasium-robotics' mazes).
 
     Args:
-        layout: the rooms, by name (``"point"``, ``"ant"``: the four rooms of sb3-plan's envs) or as
-            a :class:`RoomsLayout`; ignored when ``maze_map`` is given.
-        maze_map, scaling: a gymnasium-robotics maze map and its metres per cell (PointMaze 1,
-            AntMaze 4): the layout is read off them.
+        layout: the rooms, by name (``"point"``, the default, or ``"ant"``: the four rooms of
+            sb3-plan's envs) or as a :class:`RoomsLayout`.
+        maze_map, scaling: instead of ``layout``, a gymnasium-robotics maze map and its metres per
+            cell (PointMaze 1, AntMaze 4): the layout is read off them.
         dim: 2 when the goal is the torso's xy, 3 when it is xyz (then ``torso_z`` is the height
             the door and room-centre subgoals ask for).
         threshold: reach tolerance (m) of every place atom and of the reward.
     """
+    if maze_map is not None and layout is not None:
+        raise ValueError("give the rooms once: layout= or maze_map=, not both")
     if maze_map is not None:
         geometry = RoomsLayout(maze_map, scaling)
+    elif layout is None:
+        geometry = LAYOUTS["point"]
     elif isinstance(layout, str):
         if layout not in LAYOUTS:
             raise ValueError(f"unknown rooms layout {layout!r}; known: {sorted(LAYOUTS)}, or pass maze_map=")
