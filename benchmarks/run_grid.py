@@ -424,7 +424,8 @@ def main() -> None:
         parser.error("--widen needs --init-from: it names how the source's inputs map onto this task's")
     if args.critic_warmup and not args.init_from:
         parser.error("--critic-warmup needs --init-from: from scratch the actor has nothing to keep")
-    for given, option in ((hyperparams, "--hyperparams"), (env_kwargs, "--env-kwargs"), (args.init_from, "--init-from")):
+    tagged = ((hyperparams, "--hyperparams"), (env_kwargs, "--env-kwargs"), (args.init_from, "--init-from"))
+    for given, option in tagged:
         if given and not args.tag:
             parser.error(f"{option} needs --tag: the variant's folder is named by it, so its runs stay apart")
     checkpoint_freq = (

@@ -110,15 +110,18 @@ def main() -> None:
     gym.register_envs(__import__("gymnasium_robotics"))
     model_path, stats_path = checkpoint_files(args.trial, args.checkpoint)
     no_buffer = {"replay_buffer_class": None, "replay_buffer_kwargs": {}, "buffer_size": 1}  # not needed to act
+    def make():
+        return wrap(gym.make(task, **env_kwargs))
+
     if args.widen:
-        venv = VecNormalize(DummyVecEnv([lambda: wrap(gym.make(task, **env_kwargs))]), training=False, norm_reward=False)
+        venv = VecNormalize(DummyVecEnv([make]), training=False, norm_reward=False)
         model = widened_model(args.algo, entry, venv, model_path, stats_path, args.widen)
     elif args.carry:
-        venv = VecNormalize(DummyVecEnv([lambda: wrap(gym.make(task, **env_kwargs))]), training=False, norm_reward=False)
+        venv = VecNormalize(DummyVecEnv([make]), training=False, norm_reward=False)
         carry_saved_normalization(stats_path, venv, args.carry)
         model = load_agent(ALGOS[args.algo], str(model_path), venv, custom_objects=no_buffer)
     else:
-        venv = VecNormalize.load(str(stats_path), DummyVecEnv([lambda: wrap(gym.make(task, **env_kwargs))]))
+        venv = VecNormalize.load(str(stats_path), DummyVecEnv([make]))
         venv.training, venv.norm_reward = False, False
         model = ALGOS[args.algo].load(model_path, env=venv, custom_objects=no_buffer)
     planner = venv.venv.envs[0]
