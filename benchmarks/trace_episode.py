@@ -110,6 +110,7 @@ def main() -> None:
     gym.register_envs(__import__("gymnasium_robotics"))
     model_path, stats_path = checkpoint_files(args.trial, args.checkpoint)
     no_buffer = {"replay_buffer_class": None, "replay_buffer_kwargs": {}, "buffer_size": 1}  # not needed to act
+
     def make():
         return wrap(gym.make(task, **env_kwargs))
 
