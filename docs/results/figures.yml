@@ -49,3 +49,11 @@
   tasks: [sb3_plan/PointFourRooms-v0]
   kappas: [0]
   variants: [ddpg-planned+clipq, ddpg-planned+clipq+tau, ddpg-planned+g98, td3-planned]
+- suffix: episodic
+  tasks: [sb3_plan/PointFourRooms-v0]
+  kappas: [0]
+  variants: [ddpg-planned+g98, ddpg-planned+episodic, ddpg-plain+episodic, ddpg-plain+clipq]
+- suffix: scratch
+  tasks: [sb3_plan/FetchStack1-v0]
+  kappas: [0]
+  variants: [planned+reach_requires_atoms=True+clipq, entities]
