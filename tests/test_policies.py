@@ -124,3 +124,51 @@ def test_without_random_actions_exploring_equals_deterministic():
 def test_a_share_of_random_actions_outside_0_1_is_refused(share):
     with pytest.raises(ValueError, match="random_action_prob must be in"):
         _model(random_action_prob=share)
+
+
+def test_the_smoothness_term_is_the_actors_change_under_observation_noise():
+    model = _model(action_smoothness=3.0, smoothness_std=0.2)
+    obs, _ = _observations_and_actions(model, 64)
+    actions = model.actor(obs)
+    th.manual_seed(1)
+    objective = model.critic.q1_forward(obs, actions)
+    th.manual_seed(1)
+    nearby = {key: value + 0.2 * th.randn_like(value) for key, value in obs.items()}
+    roughness = (model.actor(nearby) - actions).pow(2).mean(dim=1, keepdim=True)
+    th.testing.assert_close(objective, model.critic(obs, actions)[0] - 3.0 * roughness)
+    assert roughness.mean() > 0
+    assert model.critic_target.smoothness == 0.0
+    assert not any(p is q for p in model.critic.parameters() for q in model.actor.parameters())
+
+
+def test_smoothness_survives_save_load(tmp_path):
+    model = _model(action_smoothness=1.0, smoothness_std=0.05)
+    model.learn(150)
+    model.save(tmp_path / "model")
+    loaded = DDPG.load(tmp_path / "model", env=make_pick_and_place())
+    assert (loaded.critic.smoothness, loaded.critic.smoothness_std) == (1.0, 0.05)
+    assert loaded.critic._actor[0] is loaded.actor
+
+
+def test_the_actors_steps_on_a_strong_smoothness_term_flatten_it():
+    model = _model(action_smoothness=100.0, smoothness_std=0.5)
+    obs, _ = _observations_and_actions(model, 128)
+    obs = {key: value + th.randn_like(value) for key, value in obs.items()}  # states that differ
+
+    def roughness():
+        with th.no_grad():
+            nearby = {key: value + 0.5 * th.randn_like(value) for key, value in obs.items()}
+            return (model.actor(nearby) - model.actor(obs)).pow(2).mean().item()
+
+    before = roughness()
+    for _ in range(100):  # the actor's step of SB3's TD3/DDPG train, on a fixed batch
+        loss = -model.critic.q1_forward(obs, model.actor(obs)).mean()
+        model.actor.optimizer.zero_grad()
+        loss.backward()
+        model.actor.optimizer.step()
+    assert roughness() < 0.5 * before
+
+
+def test_a_negative_smoothness_is_refused():
+    with pytest.raises(ValueError, match="action_smoothness must be >= 0"):
+        _model(action_smoothness=-1.0)
