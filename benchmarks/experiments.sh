@@ -55,6 +55,11 @@ $G --num-cpus 3 --tasks sb3_plan/PointFourRooms-v0 --variants planned --seeds 0 
     --tag g98+rand30+l2
 $G --num-cpus 3 --tasks sb3_plan/PointFourRooms-v0 --variants plain --seeds 0 1 2 --steps 200000 --eval-freq 10000 \
     --hyperparams gamma=0.98 --tag g98
+# (4) CAPS's smoothness term in the actor's objective (sb3_plan.policies, action_smoothness), against the two-step
+# oscillation the collapsed agents were traced in; 150k
+$G --num-cpus 3 --tasks sb3_plan/PointFourRooms-v0 --variants planned --seeds 0 1 2 --steps 150000 --eval-freq 10000 \
+    --hyperparams "policy_kwargs=dict(net_arch=[48, 48, 48], target_q_bounds=(-50, 0), action_smoothness=1.0, smoothness_std=0.1)" \
+    --tag g98+smooth
 
 # FetchStack1 from scratch with the object-centric agent (deep set), 300k, beside the point runs above
 $G --num-cpus 3 --tasks sb3_plan/FetchStack1-v0 --variants entities --seeds 0 1 2 --steps 300000
