@@ -197,6 +197,16 @@ def first_reaching(trial: dict, level: float) -> int | None:
     return next((int(x) for x, y in zip(trial["eval_steps"], trial["eval_success"]) if y >= level - 1e-6), None)
 
 
+def dips_after_reaching(trial: dict, level: float = 0.9, floor: float = 0.7) -> list[int] | None:
+    """[evaluations below ``floor``, evaluations] after the trial's first at or above ``level``
+    (the issue's "held" test: none below 70 % after the first 90 %); None if it never got there."""
+    reached = first_reaching(trial, level)
+    if reached is None:
+        return None
+    after = [y for x, y in zip(trial["eval_steps"], trial["eval_success"]) if x > reached]
+    return [sum(y < floor - 1e-6 for y in after), len(after)]
+
+
 def summarise(trials: list[dict]) -> list[dict]:
     groups = defaultdict(list)
     for t in trials:
@@ -228,6 +238,8 @@ def summarise(trials: list[dict]) -> list[dict]:
                 "best_eval_success_median": float(np.median(best)) if best else None,
                 "final_progress_median": float(np.median(progress)) if progress else None,
                 "steps_to_90_per_seed": [first_reaching(t, 0.9) for t in evaluated],
+                "below_70_after_90_per_seed": [dips_after_reaching(t) for t in evaluated],
+                "last_5_mean_per_seed": [round(float(np.mean(t["eval_success"][-5:])), 3) for t in evaluated],
             }
         )
     return rows
@@ -300,8 +312,9 @@ def markdown_table(summary: list[dict]) -> str:
 
     lines = [
         "| task | variant | kappa | seeds | env steps | wall per seed | final eval success (median, IQR) | best eval "
-        "| first >= 90 % (by seed) | final plan steps done (median) |",
-        "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |",
+        "| first >= 90 % (by seed) | final plan steps done (median) | evaluations < 70 % after the first >= 90 % "
+        "| mean of the last 5 evaluations |",
+        "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |",
     ]
     for r in summary:
         steps = f"{r['env_steps'] // 1000}k" + (" *stopped*" if r["stopped_early"] else "")
@@ -315,9 +328,11 @@ def markdown_table(summary: list[dict]) -> str:
         reached = ", ".join("-" if x is None else f"{x // 1000}k" for x in r["steps_to_90_per_seed"]) or "-"
         seeds = ", ".join(map(str, r["seed_ids"]))
         progress = "-" if r.get("final_progress_median") is None else f"{r['final_progress_median']:.2f}"
+        dips = ", ".join("-" if d is None else f"{d[0]} of {d[1]}" for d in r.get("below_70_after_90_per_seed", []))
+        last = ", ".join(f"{x:.2f}" for x in r.get("last_5_mean_per_seed", []))
         lines.append(
             f"| {task} | {r['variant']} | {r['kappa']:g} | {seeds} | {steps} | {wall} | {final} | "
-            f"{pct(r['best_eval_success_median'])} | {reached} | {progress} |"
+            f"{pct(r['best_eval_success_median'])} | {reached} | {progress} | {dips or '-'} | {last or '-'} |"
         )
     return "\n".join(lines)
 

@@ -221,7 +221,21 @@ def test_bands_span_seeds_whose_episodes_end_at_different_steps_and_the_table_re
     early = [5.0] * 10  # outside the final window: must not count
     rows = summarise([trial(0, early + [1.0] * FINAL_EPISODES), trial(1, early + [2.0] * FINAL_EPISODES)])
     assert rows[0]["final_progress_median"] == 1.5
-    assert markdown_table(rows).splitlines()[-1].endswith("| -, - | 1.50 |")
+    assert markdown_table(rows).splitlines()[-1].endswith("| -, - | 1.50 | -, - | 0.00, 0.00 |")
+
+
+def test_held_counts_the_evaluations_below_70_after_the_first_90_and_the_last_five_are_averaged():
+    sys.path.insert(0, str(ROOT / "benchmarks"))
+    from plot_results import dips_after_reaching, summarise
+
+    success = [0.0, 0.5, 0.9, 0.6, 1.0, 0.65, 0.95, 0.7]
+    meta = {"task": "t", "algo": "ddpg", "variant": "planned", "kappa": 0.0, "steps": 80, "seed": 0, "wall_s": 1.0}
+    trial = meta | {"eval_steps": list(range(10, 90, 10)), "eval_success": success}
+    assert dips_after_reaching(trial) == [2, 5]  # 0.6 and 0.65 of the five after 0.9; 0.7 is not below
+    assert dips_after_reaching(trial | {"eval_success": [0.0, 0.8] + [0.0] * 6}) is None
+    row = summarise([trial])[0]
+    assert row["below_70_after_90_per_seed"] == [[2, 5]]
+    assert row["last_5_mean_per_seed"] == [pytest.approx(0.78)]
 
 
 def test_curriculum_carries_each_stage_to_the_next_and_counts_every_stage(tmp_path):
