@@ -37,11 +37,14 @@ $G --num-cpus 3 --algo td3 --tasks sb3_plan/PointFourRooms-v0 --variants planned
 $G --num-cpus 3 --tasks sb3_plan/PointFourRooms-v0 --variants planned --seeds 0 1 2 --steps 200000 --eval-freq 10000 \
     --eval-episodes 10 --hyperparams gamma=0.98 "policy_kwargs=dict(net_arch=[256, 256, 256], target_q_bounds=(-50, 0))" --tag g98+wide
 
-# Why the point still unlearns with gamma 0.98 (2026-12-16, 20-episode evaluations every 10k, 3 at a time beside
-# 3 FetchStack1 trials): (1) episodes that end at the goal (PointMaze's continuing_task=False), training every 10 steps
+# Why the point still unlearns with gamma 0.98 (2026-12-16; 20-episode evaluations every 10k; 3-9 trainings at a time on
+# the 2 cores). In order: (1) episodes that end at the goal (PointMaze's continuing_task=False), training every 10 steps
 # to keep 3 gradient steps per 10 env steps (stopped at 60-70k); (2) HER's future goals drawn from the next 50 steps
-# (sb3_plan.replay.WindowedHerReplayBuffer), planned and plain (stopped at 60-70k); (3) the authors' exploration and
-# action penalty (30 % random actions, action_l2 1); plain HER with the zoo's gamma 0.98 beside the planned g98 runs
+# (WindowedHerReplayBuffer, sb3_plan/replay.py at commit 1969c85, removed after), planned and plain (stopped at
+# 60-70k); (3) the authors' exploration and action penalty (30 % random actions, action_l2 1; stopped at 80k); plain HER
+# with the zoo's gamma 0.98, beside the planned g98 runs (200k); (4) CAPS's smoothness term in the actor's objective
+# (sb3_plan.policies' action_smoothness at commit bd1e27c, removed after), against the two-step oscillation the collapsed
+# agents were traced in (stopped at 60k)
 $G --num-cpus 3 --tasks sb3_plan/PointFourRooms-v0 --variants planned --seeds 0 1 2 --steps 200000 --eval-freq 10000 \
     --env-kwargs continuing_task=false --hyperparams "train_freq=[10, step]" gradient_steps=3 --tag episodic
 WINDOW=("replay_buffer_class=__import__('sb3_plan.replay', fromlist=['x']).WindowedHerReplayBuffer"
@@ -55,13 +58,14 @@ $G --num-cpus 3 --tasks sb3_plan/PointFourRooms-v0 --variants planned --seeds 0 
     --tag g98+rand30+l2
 $G --num-cpus 3 --tasks sb3_plan/PointFourRooms-v0 --variants plain --seeds 0 1 2 --steps 200000 --eval-freq 10000 \
     --hyperparams gamma=0.98 --tag g98
-# (4) CAPS's smoothness term in the actor's objective (sb3_plan.policies, action_smoothness), against the two-step
-# oscillation the collapsed agents were traced in; 150k
 $G --num-cpus 3 --tasks sb3_plan/PointFourRooms-v0 --variants planned --seeds 0 1 2 --steps 150000 --eval-freq 10000 \
     --hyperparams "policy_kwargs=dict(net_arch=[48, 48, 48], target_q_bounds=(-50, 0), action_smoothness=1.0, smoothness_std=0.1)" \
     --tag g98+smooth
+# The collapsed episodic agent at 50k, every 25th step (docs/results/traces/PointFourRooms-v0_planned+episodic_seed1_50k.txt)
+$PY benchmarks/trace_episode.py --trial runs/grid/sb3_plan_PointFourRooms-v0/ddpg-planned+episodic/kappa0/seed1 \
+    --checkpoint 50000 --episodes 6 --positions 25
 
-# FetchStack1 from scratch with the object-centric agent (deep set), 300k, beside the point runs above
+# FetchStack1 from scratch with the object-centric agent (deep set), 300k (stopped at 150k), beside the point runs above
 $G --num-cpus 3 --tasks sb3_plan/FetchStack1-v0 --variants entities --seeds 0 1 2 --steps 300000
 
 # Throughput of each policy, planned and plain, on an otherwise idle machine

@@ -8,12 +8,6 @@ loss, which keeps the tanh actor off its bounds; SB3's TD3/DDPG compute the acto
 nothing else, from the critic's ``q1_forward``, so subtracting the penalty there adds exactly that
 term. Their exploration adds a share of uniformly random actions (``random_eps`` 0.3); here that
 is the policy's non-deterministic ``predict``, which SB3's off-policy algorithms call only to explore.
-
-``action_smoothness`` adds the spatial term of CAPS (Mysore et al., "Regularizing Action Policies
-for Smooth Control", ICRA 2021) the same way: ``smoothness * mean((pi(s) - pi(s + eps))**2)``
-with ``eps ~ N(0, smoothness_std)`` in the (normalised) observation, which keeps the actor from
-reacting to a small change of state with a large change of action: a deterministic actor with
-that high a gain can lock into a two-step oscillation between its action bounds.
 """
 
 from __future__ import annotations
@@ -28,18 +22,12 @@ from stable_baselines3.td3.policies import MultiInputPolicy
 
 class BoundedCritic(ContinuousCritic):
     """A ``ContinuousCritic`` whose Q-values are clamped to ``q_bounds`` (None: not clamped) and
-    whose ``q1_forward``, the actor's objective, is less ``action_l2 * mean(actions**2)`` and,
-    given an actor (:meth:`penalise_roughness`), less its CAPS smoothness term."""
+    whose ``q1_forward``, the actor's objective, is less ``action_l2 * mean(actions**2)``."""
 
     def __init__(self, *args: Any, q_bounds: tuple[float, float] | None = None, action_l2: float = 0.0, **kwargs: Any):
         super().__init__(*args, **kwargs)
         self.q_bounds = q_bounds
         self.action_l2 = action_l2
-        self.smoothness, self.smoothness_std = 0.0, 0.0
-        self._actor: tuple[Any, ...] = ()  # a tuple, so the actor's weights are not the critic's parameters
-
-    def penalise_roughness(self, actor: Any, smoothness: float, std: float) -> None:
-        self._actor, self.smoothness, self.smoothness_std = (actor,), smoothness, std
 
     def forward(self, obs: th.Tensor, actions: th.Tensor) -> tuple[th.Tensor, ...]:
         q_values = super().forward(obs, actions)
@@ -49,20 +37,15 @@ class BoundedCritic(ContinuousCritic):
 
     def q1_forward(self, obs: th.Tensor, actions: th.Tensor) -> th.Tensor:
         q_value = super().q1_forward(obs, actions)
-        if self.action_l2:
-            q_value = q_value - self.action_l2 * actions.pow(2).mean(dim=1, keepdim=True)
-        if self.smoothness and self._actor:
-            nearby = {key: value + self.smoothness_std * th.randn_like(value) for key, value in obs.items()}
-            q_value = q_value - self.smoothness * (self._actor[0](nearby) - actions).pow(2).mean(dim=1, keepdim=True)
-        return q_value
+        if not self.action_l2:
+            return q_value
+        return q_value - self.action_l2 * actions.pow(2).mean(dim=1, keepdim=True)
 
 
 class TargetBoundedMultiInputPolicy(MultiInputPolicy):
     """SB3's ``MultiInputPolicy`` for DDPG/TD3 with the target critic clamped to ``target_q_bounds``,
     with ``action_l2`` > 0 the actor's loss raised by ``action_l2 * mean(a**2)`` (scaled actions),
-    with ``action_smoothness`` > 0 by that times ``mean((pi(s) - pi(s + eps))**2)``, ``eps`` of std
-    ``smoothness_std`` (see the module docstring), and with ``random_action_prob`` > 0 that share
-    of exploring actions drawn uniformly.
+    and with ``random_action_prob`` > 0 that share of exploring actions drawn uniformly.
 
     For a reward in [-1, 0] and discount gamma, pass ``target_q_bounds=(-1 / (1 - gamma), 0)``; the
     authors' ``action_l2`` is 1 and their share of random actions 0.3. The online critic is not
@@ -77,8 +60,6 @@ class TargetBoundedMultiInputPolicy(MultiInputPolicy):
         target_q_bounds: tuple[float, float] | None = None,
         action_l2: float = 0.0,
         random_action_prob: float = 0.0,
-        action_smoothness: float = 0.0,
-        smoothness_std: float = 0.1,
         **kwargs: Any,
     ):
         if target_q_bounds is not None:
@@ -90,14 +71,9 @@ class TargetBoundedMultiInputPolicy(MultiInputPolicy):
             raise ValueError(f"action_l2 must be >= 0, got {action_l2!r}")
         if not 0.0 <= random_action_prob <= 1.0:
             raise ValueError(f"random_action_prob must be in [0, 1], got {random_action_prob!r}")
-        if not (action_smoothness >= 0 and smoothness_std > 0):
-            raise ValueError(
-                f"action_smoothness must be >= 0 and smoothness_std > 0, got {action_smoothness!r}, {smoothness_std!r}"
-            )
         self.target_q_bounds = target_q_bounds  # before super().__init__, which builds the critics
         self.action_l2 = float(action_l2)
         self.random_action_prob = float(random_action_prob)
-        self.action_smoothness, self.smoothness_std = float(action_smoothness), float(smoothness_std)
         super().__init__(*args, **kwargs)
 
     def make_critic(self, features_extractor: BaseFeaturesExtractor | None = None) -> BoundedCritic:
@@ -108,8 +84,6 @@ class TargetBoundedMultiInputPolicy(MultiInputPolicy):
         super()._build(lr_schedule)
         self.critic_target.q_bounds = self.target_q_bounds
         self.critic.action_l2 = self.action_l2
-        if self.action_smoothness:
-            self.critic.penalise_roughness(self.actor, self.action_smoothness, self.smoothness_std)
 
     def _predict(self, observation: Any, deterministic: bool = False) -> th.Tensor:
         actions = super()._predict(observation, deterministic)
@@ -124,6 +98,4 @@ class TargetBoundedMultiInputPolicy(MultiInputPolicy):
             "target_q_bounds": self.target_q_bounds,
             "action_l2": self.action_l2,
             "random_action_prob": self.random_action_prob,
-            "action_smoothness": self.action_smoothness,
-            "smoothness_std": self.smoothness_std,
         }
