@@ -49,10 +49,15 @@
   tasks: [sb3_plan/PointFourRooms-v0]
   kappas: [0]
   variants: [ddpg-planned+clipq, ddpg-planned+clipq+tau, ddpg-planned+g98, td3-planned]
-- suffix: episodic
+- suffix: unlearning
   tasks: [sb3_plan/PointFourRooms-v0]
   kappas: [0]
-  variants: [ddpg-planned+g98, ddpg-planned+episodic, ddpg-plain+episodic, ddpg-plain+clipq]
+  variants: [ddpg-planned+g98, ddpg-planned+episodic, ddpg-planned+window50, ddpg-planned+g98+rand30+l2,
+             ddpg-planned+g98+smooth]
+- suffix: plain
+  tasks: [sb3_plan/PointFourRooms-v0]
+  kappas: [0]
+  variants: [ddpg-planned+g98, ddpg-plain+g98, ddpg-plain+window50, ddpg-plain+clipq]
 - suffix: scratch
   tasks: [sb3_plan/FetchStack1-v0]
   kappas: [0]
