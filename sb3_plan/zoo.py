@@ -29,8 +29,13 @@ class Task(NamedTuple):
     discount_horizon: int | None = None  # gamma = 1 - 1/this (None: T)
 
     @property
+    def discounted_steps(self) -> int:
+        """The horizon the discount and the target clamp are set by: ``discount_horizon``, else T."""
+        return self.discount_horizon or self.horizon
+
+    @property
     def gamma(self) -> float:
-        return round(1 - 1 / (self.discount_horizon or self.horizon), 5)
+        return round(1 - 1 / self.discounted_steps, 5)
 
 
 TASKS = {
@@ -79,11 +84,10 @@ def ddpg(task: Task, planned: bool = True, plans_inside: bool = False) -> dict:
     """The seed paper's DDPG: 12 x observation units in 3 layers, batch 256, Gaussian noise 0.2,
     15 gradient steps per 50 env steps, the target critic clamped to [-1/(1 - gamma), 0]."""
     width = 12 * task.observation
-    bound = task.discount_horizon or task.horizon
     return {
         **_common(task, planned, plans_inside),
         "policy": "sb3_plan.policies.TargetBoundedMultiInputPolicy",
-        "policy_kwargs": f"dict(net_arch=[{width}, {width}, {width}], target_q_bounds=(-{bound}, 0))",
+        "policy_kwargs": f"dict(net_arch=[{width}, {width}, {width}], target_q_bounds=(-{task.discounted_steps}, 0))",
         "batch_size": 256,
         "noise_type": "normal",
         "noise_std": 0.2,
