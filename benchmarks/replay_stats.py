@@ -30,7 +30,8 @@ def main() -> None:
     n = buffer.buffer_size if buffer.full else buffer.pos
     desired = buffer.observations["desired_goal"][:n, 0]
     achieved = buffer.next_observations["achieved_goal"][:n, 0]
-    last = desired[np.clip(buffer.ep_start[:n, 0] + buffer.ep_length[:n, 0] - 1, 0, n - 1)]
+    ends = (buffer.ep_start[:n, 0] + buffer.ep_length[:n, 0] - 1) % buffer.buffer_size  # a circular buffer, as SB3's
+    last = buffer.observations["desired_goal"][ends, 0]
     same_goal = np.abs(desired - last).max(axis=-1) < 1e-9
     at_goal = same_goal & (np.linalg.norm(achieved - last, axis=-1) <= args.threshold)
     shares = " ".join(f"{at_goal[i : i + args.block].mean():.2f}" for i in range(0, n, args.block))
