@@ -168,6 +168,7 @@ class Trial:
     wrapper_kwargs: dict = field(default_factory=dict)
     hyperparams: dict = field(default_factory=dict)
     env_kwargs: dict = field(default_factory=dict)  # the env's constructor arguments (rl-zoo3's --env-kwargs)
+    eval_env_kwargs: dict = field(default_factory=dict)  # the evaluation env's instead (empty: env_kwargs)
     tag: str = ""
     init_from: str = ""  # a trial folder ({seed} for the seed) to start a fresh trial from
     widen: str = ""  # sb3_plan.transfer's layout for a source of fewer blocks
@@ -273,8 +274,9 @@ def run_trial(trial: Trial, out: str, schedule: Schedule) -> dict:
         *("--n-eval-envs", "1"),
         *("-f", str(segment / "logs"), "--log-interval", "10", "--save-replay-buffer"),
     ]
-    if trial.env_kwargs:  # rl-zoo3 evaluates each value as Python; the evaluation env gets the same
-        command += ["--env-kwargs", *(f"{key}:{value!r}" for key, value in trial.env_kwargs.items())]
+    for option, kwargs in (("--env-kwargs", trial.env_kwargs), ("--eval-env-kwargs", trial.eval_env_kwargs)):
+        if kwargs:  # rl-zoo3 evaluates each value as Python; without --eval-env-kwargs it evaluates on env_kwargs
+            command += [option, *(f"{key}:{value!r}" for key, value in kwargs.items())]
     if checkpoint:
         command += ["-i", str(resume_input(checkpoint, segment, task))]
     elif source and not widen and not entities:
@@ -373,6 +375,14 @@ def main() -> None:
         metavar="KEY=VALUE",
         help="the env's constructor arguments (values parsed as YAML), e.g. continuing_task=false; needs --tag",
     )
+    parser.add_argument(
+        "--eval-env-kwargs",
+        nargs="*",
+        default=[],
+        metavar="KEY=VALUE",
+        help="the evaluation env's constructor arguments instead of --env-kwargs' (train on a wider task, "
+        "evaluate on the task), e.g. air_target_prob=0; needs --tag",
+    )
     parser.add_argument("--tag", default="", help="appended to the variant's name: planned+TAG")
     parser.add_argument(
         "--init-from",
@@ -418,13 +428,19 @@ def main() -> None:
         wrapper_kwargs = parse_key_values(args.wrapper_kwargs)
         hyperparams = parse_key_values(args.hyperparams, "--hyperparams")
         env_kwargs = parse_key_values(args.env_kwargs, "--env-kwargs")
+        eval_env_kwargs = parse_key_values(args.eval_env_kwargs, "--eval-env-kwargs")
     except ValueError as error:
         parser.error(str(error))
     if args.widen and not args.init_from:
         parser.error("--widen needs --init-from: it names how the source's inputs map onto this task's")
     if args.critic_warmup and not args.init_from:
         parser.error("--critic-warmup needs --init-from: from scratch the actor has nothing to keep")
-    tagged = ((hyperparams, "--hyperparams"), (env_kwargs, "--env-kwargs"), (args.init_from, "--init-from"))
+    tagged = (
+        (hyperparams, "--hyperparams"),
+        (env_kwargs, "--env-kwargs"),
+        (eval_env_kwargs, "--eval-env-kwargs"),
+        (args.init_from, "--init-from"),
+    )
     for given, option in tagged:
         if given and not args.tag:
             parser.error(f"{option} needs --tag: the variant's folder is named by it, so its runs stay apart")
@@ -452,7 +468,7 @@ def main() -> None:
     out = str(Path(args.out).resolve())
     schedule = Schedule(args.eval_freq, args.eval_episodes, checkpoint_freq)
     common = {"algo": args.algo, "wrapper_kwargs": wrapper_kwargs, "hyperparams": hyperparams, "env_kwargs": env_kwargs,
-              "tag": args.tag}  # fmt: skip
+              "eval_env_kwargs": eval_env_kwargs, "tag": args.tag}  # fmt: skip
     if args.curriculum:
         budgets = args.steps * len(args.tasks) if len(args.steps) == 1 else args.steps
         remote = ray.remote(num_cpus=args.cpus_per_trial)(run_curriculum)

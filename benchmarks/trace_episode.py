@@ -68,10 +68,11 @@ def widened_model(algo: str, entry: dict, venv: VecNormalize, model_path: Path, 
 
 
 def trial_env_kwargs(folder: Path) -> dict:
-    """The env arguments a run_grid.py trial (or one of its segments) ran with (its trial.json)."""
+    """The env arguments a run_grid.py trial (or one of its segments) was evaluated with (its trial.json)."""
     for candidate in (folder, folder.parent):
         if (candidate / "trial.json").exists():
-            return json.loads((candidate / "trial.json").read_text()).get("env_kwargs", {})
+            trial = json.loads((candidate / "trial.json").read_text())
+            return trial.get("eval_env_kwargs") or trial.get("env_kwargs", {})
     return {}
 
 

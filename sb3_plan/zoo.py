@@ -10,8 +10,8 @@ the observation size, 15 gradient steps per 50 env steps, a buffer of 5000 episo
 (``sb3_plan.domains.ENV_DOMAINS``), and the domain says whether a reach needs its atoms. The
 plain-HER twin is the same entry without the planner.
 
-``zoo_configs/ddpg.py``, ``ddpg_plain_her.py``, ``td3.py`` and ``tqc.py`` are rl-zoo3 config files built from
-:func:`hyperparams`::
+``zoo_configs/ddpg.py``, ``ddpg_plain_her.py``, ``td3.py``, ``sac.py`` and ``tqc.py`` are rl-zoo3
+config files built from :func:`hyperparams`::
 
     python -m rl_zoo3.train --algo ddpg --env FetchPickAndPlace-v4 --gym-packages gymnasium_robotics sb3_plan \\
         --conf-file zoo_configs/ddpg.py
@@ -51,7 +51,7 @@ TASKS = {
 }
 MIXTURES = {"sb3_plan/FetchStackMix-v0": "sb3_plan/FetchStack3-v0"}
 """Envs that plan inside (ObjectCountMixture): no planner wrapper, the settings of their largest count."""
-ALGOS = ("ddpg", "td3", "tqc")
+ALGOS = ("ddpg", "td3", "sac", "tqc")
 PLANNER = "sb3_plan.wrappers.PlannerSubgoalWrapper"
 NOISE = "sb3_plan.wrappers.ObservationNoiseWrapper"  # kappa 0 here; benchmarks/run_grid.py sets it
 
@@ -101,6 +101,16 @@ def td3(task: Task, planned: bool = True, plans_inside: bool = False) -> dict:
     return ddpg(task, planned, plans_inside)
 
 
+def sac(task: Task, planned: bool = True, plans_inside: bool = False) -> dict:
+    """SAC with DDPG's networks, batch, learning rate and update ratio: a stochastic actor whose
+    entropy bonus is tuned (``ent_coef`` auto) instead of DDPG's action noise, SB3's twin critics,
+    no target clamp (SB3's SAC policy has none)."""
+    entry = {k: v for k, v in ddpg(task, planned, plans_inside).items() if k not in ("noise_type", "noise_std")}
+    width = 12 * task.observation
+    return {**entry, "policy": "MultiInputPolicy", "policy_kwargs": f"dict(net_arch=[{width}, {width}, {width}])",
+            "ent_coef": "auto"}  # fmt: skip
+
+
 def tqc(task: Task, planned: bool = True, plans_inside: bool = False) -> dict:
     """TQC, an alternative with fewer gradient steps (1 per 5 env steps) chosen for the 2-core
     machine; reasoned, not tuned (on FetchPickAndPlace it has reached 15 %, docs/notebook.md)."""
@@ -116,7 +126,7 @@ def tqc(task: Task, planned: bool = True, plans_inside: bool = False) -> dict:
 
 def hyperparams(algo: str = "ddpg", planned: bool = True) -> dict[str, dict]:
     """rl-zoo3's ``hyperparams``: one entry per task of :data:`TASKS`."""
-    entries = {"ddpg": ddpg, "td3": td3, "tqc": tqc}
+    entries = {"ddpg": ddpg, "td3": td3, "sac": sac, "tqc": tqc}
     if algo not in entries:
         raise ValueError(f"no zoo entries for {algo!r}; written for {sorted(entries)}")
     found = {env_id: entries[algo](task, planned) for env_id, task in TASKS.items()}

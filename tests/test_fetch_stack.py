@@ -52,6 +52,29 @@ def test_goal_is_a_tower_away_from_the_blocks_and_the_gripper_goal(seed):
     assert goal[0, 2] >= tower[-1, 2]
 
 
+def test_air_targets_lift_the_block_goal_and_hold_the_gripper_above_it():
+    lifted = gym.make("sb3_plan/FetchStack1-v0", air_target_prob=1.0)
+    table = gym.make("sb3_plan/FetchStack1-v0")
+    heights = []
+    for seed in range(8):
+        goal = lifted.reset(seed=seed)[0]["desired_goal"].reshape(2, 3)
+        heights.append(goal[1, 2])
+        np.testing.assert_allclose(goal[0], goal[1] + [0.0, 0.0, 0.02])
+        assert table.reset(seed=seed)[0]["desired_goal"][5] == pytest.approx(blocks.FETCH_TABLE_Z, abs=1e-3)
+    assert min(heights) >= blocks.FETCH_TABLE_Z - 1e-3 and max(heights) > blocks.FETCH_TABLE_Z + 0.05
+    env = PlannerSubgoalWrapper(lifted, sb3_plan.domains.for_env("sb3_plan/FetchStack1-v0"))
+    env.reset(seed=0)
+    assert env.goal_atoms == {"(at_target o1)", "(gripper_at_target)"}
+
+
+@pytest.mark.parametrize("kwargs", [{"air_target_prob": 1.5}, {"air_target_prob": 0.5, "n_blocks": 2}])
+def test_air_targets_refuse_a_bad_share_or_a_tower(kwargs):
+    from sb3_plan.envs.fetch_stack import FetchStackEnv
+
+    with pytest.raises(ValueError, match="air"):
+        FetchStackEnv(**kwargs)
+
+
 def test_tower_order_is_shuffled():
     env = gym.make("sb3_plan/FetchStack3-v0")
     orders = set()

@@ -276,7 +276,7 @@ def test_curriculum_carries_each_stage_to_the_next_and_counts_every_stage(tmp_pa
     assert traced.returncode == 0 and "sb3_plan/FetchStack3-v0: success" in traced.stdout, traced.stderr[-2000:]
 
 
-def test_env_kwargs_reach_the_env_and_need_a_tag(tmp_path):
+def test_env_kwargs_reach_the_env_and_eval_env_kwargs_the_evaluations(tmp_path):
     command = [
         *(sys.executable, str(ROOT / "benchmarks" / "run_grid.py"), "--tasks", "sb3_plan/PointFourRooms-v0"),
         *("--seeds", "0", "--steps", "1100", "--eval-freq", "1000", "--eval-episodes", "1", "--num-cpus", "1"),
@@ -284,8 +284,12 @@ def test_env_kwargs_reach_the_env_and_need_a_tag(tmp_path):
     ]
     untagged = subprocess.run(command, cwd=ROOT, capture_output=True, text=True, timeout=120)
     assert untagged.returncode == 2 and "--env-kwargs needs --tag" in untagged.stderr
-    tagged = subprocess.run([*command, "--tag", "episodic"], cwd=ROOT, capture_output=True, text=True, timeout=600)
-    assert tagged.returncode == 0, tagged.stdout[-2000:] + tagged.stderr[-2000:]
+    tagged = [*command, "--eval-env-kwargs", "continuing_task=true", "--tag", "episodic"]
+    ran = subprocess.run(tagged, cwd=ROOT, capture_output=True, text=True, timeout=600)
+    assert ran.returncode == 0, ran.stdout[-2000:] + ran.stderr[-2000:]
     trial = tmp_path / "sb3_plan_PointFourRooms-v0" / "ddpg-planned+episodic" / "kappa0" / "seed0"
-    assert json.loads((trial / "trial.json").read_text())["env_kwargs"] == {"continuing_task": False}
-    assert "env_kwargs={'continuing_task': False}" in (trial / "train.log").read_text()
+    written = json.loads((trial / "trial.json").read_text())
+    assert written["env_kwargs"] == {"continuing_task": False}
+    assert written["eval_env_kwargs"] == {"continuing_task": True}
+    log = (trial / "train.log").read_text()
+    assert "env_kwargs={'continuing_task': False}" in log and "eval_env_kwargs={'continuing_task': True}" in log

@@ -24,7 +24,8 @@ def test_the_task_table_holds_each_envs_horizon_and_observation_size(env_id):
 
 
 @pytest.mark.parametrize(("name", "algo", "planned"), [("ddpg", "ddpg", True), ("ddpg_plain_her", "ddpg", False),
-                                                       ("td3", "td3", True), ("tqc", "tqc", True)])  # fmt: skip
+                                                       ("td3", "td3", True), ("sac", "sac", True),
+                                                       ("tqc", "tqc", True)])  # fmt: skip
 def test_each_config_file_is_the_generated_entries(name, algo, planned):
     """rl-zoo3 runs a .py config with exec and reads its ``hyperparams``; the file is the generator's."""
     assert runpy.run_path(str(CONFIGS / f"{name}.py"))["hyperparams"] == zoo.hyperparams(algo, planned)

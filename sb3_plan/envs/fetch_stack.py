@@ -8,7 +8,10 @@ the finger velocities. For n = 1 the layout equals FetchPickAndPlace's 25 values
 
 Each episode shuffles the tower order, samples the tower position (at least ``target_min_distance``,
 0.1 m by default, from every block's start, in xy) and a gripper goal at least 0.1 m from the
-tower (in xy) and above it. Success: every slot within 0.025 m of its goal.
+tower (in xy) and above it. With one block, ``air_target_prob`` puts that share of the targets up
+to 0.45 m above the table, as FetchPickAndPlace puts half of its, with the gripper goal where the
+gripper holds the block there (the block cannot stay in the air alone). Success: every slot within
+0.025 m of its goal.
 """
 
 from __future__ import annotations
@@ -23,6 +26,8 @@ from sb3_plan.envs.fetch_slots import FetchSlotsEnv
 BLOCK_SIZE = 0.05
 THRESHOLD = 0.025
 MIN_SEPARATION = 0.1
+AIR_HEIGHT = 0.45  # FetchPickAndPlace's highest target above the table
+GRASP_HEIGHT = 0.02  # how far above a held block's centre the gripper is
 
 
 def block_xml(n_blocks: int) -> str:
@@ -43,13 +48,23 @@ class FetchStackEnv(FetchSlotsEnv, EzPickle):
     """Fetch with ``n_blocks`` blocks to stack; see the module docstring for spaces and success."""
 
     def __init__(
-        self, n_blocks: int = 2, reward_type: str = "sparse", target_min_distance: float = MIN_SEPARATION, **kwargs
+        self,
+        n_blocks: int = 2,
+        reward_type: str = "sparse",
+        target_min_distance: float = MIN_SEPARATION,
+        air_target_prob: float = 0.0,
+        **kwargs,
     ):
         if not 1 <= n_blocks <= 5:
             raise ValueError(f"n_blocks must be between 1 and 5, got {n_blocks}")
         if not 0.0 <= target_min_distance <= 0.2:
             raise ValueError(f"target_min_distance must be in [0, 0.2] m, got {target_min_distance!r}")
+        if not 0.0 <= air_target_prob <= 1.0:
+            raise ValueError(f"air_target_prob must be in [0, 1], got {air_target_prob!r}")
+        if air_target_prob and n_blocks != 1:
+            raise ValueError(f"air targets need one block (a tower cannot stand in the air); got n_blocks={n_blocks}")
         self.n_blocks = n_blocks
+        self.air_target_prob = float(air_target_prob)
         self.target_min_distance = float(target_min_distance)
         self.slot_names = ["gripper"] + [f"o{i + 1}" for i in range(n_blocks)]
         self.thresholds = np.full(1 + n_blocks, THRESHOLD)
@@ -63,7 +78,12 @@ class FetchStackEnv(FetchSlotsEnv, EzPickle):
         objects_qpos = {f"object{i}:joint": [1.25, 0.53 + 0.1 * i, 0.4, 1.0, 0.0, 0.0, 0.0] for i in range(n_blocks)}
         FetchSlotsEnv.__init__(self, model_file(body, f"fetch_stack{n_blocks}"), objects_qpos, reward_type, **kwargs)
         EzPickle.__init__(
-            self, n_blocks=n_blocks, reward_type=reward_type, target_min_distance=target_min_distance, **kwargs
+            self,
+            n_blocks=n_blocks,
+            reward_type=reward_type,
+            target_min_distance=target_min_distance,
+            air_target_prob=air_target_prob,
+            **kwargs,
         )
 
     # Simulation --------------------------------------------------------------------------------
@@ -139,4 +159,7 @@ class FetchStackEnv(FetchSlotsEnv, EzPickle):
         gripper_xy = self._sample_xy(origin, avoid=[base])
         tower_top = self.height_offset + self.n_blocks * BLOCK_SIZE
         goal[0] = [gripper_xy[0], gripper_xy[1], tower_top + self.np_random.uniform(0.0, 0.15)]
+        if self.air_target_prob and self.np_random.uniform() < self.air_target_prob:
+            goal[1, 2] += self.np_random.uniform(0.0, AIR_HEIGHT)
+            goal[0] = goal[1] + [0.0, 0.0, GRASP_HEIGHT]
         return goal.ravel()
