@@ -105,6 +105,24 @@ def test_an_episodic_point_ends_at_the_goal_and_a_continuing_one_runs_on():
         assert terminated is (not continuing)
 
 
+def test_action_repeat_applies_each_action_for_k_physics_steps():
+    once = gym.make("sb3_plan/PointFourRooms-v0")
+    repeated = gym.make("sb3_plan/PointFourRooms-v0", action_repeat=4, max_episode_steps=175)
+    once.reset(seed=3)
+    start = repeated.reset(seed=3)[0]["observation"]
+    action = np.array([1.0, -0.5])
+    for _ in range(4):
+        expected = once.step(action)[0]["observation"]
+    np.testing.assert_allclose(repeated.step(action)[0]["observation"], expected)
+    assert not np.allclose(expected, start)
+    steps = 2  # the step above and the one that truncates
+    while not repeated.step(action)[3]:
+        steps += 1
+    assert steps == 175  # the episode keeps its 700 physics steps
+    with pytest.raises(ValueError, match="action_repeat"):
+        gym.make("sb3_plan/PointFourRooms-v0", action_repeat=0)
+
+
 def test_rooms_given_twice_are_refused():
     with pytest.raises(ValueError, match="layout= or maze_map="):
         rooms.domain(layout="ant", maze_map=four_rooms_map())

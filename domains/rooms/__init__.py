@@ -103,9 +103,8 @@ def domain(
         raise ValueError("give the rooms once: layout= or maze_map=, not both")
     if maze_map is not None:
         geometry = RoomsLayout(maze_map, scaling)
-    elif layout is None:
-        geometry = LAYOUTS["point"]
-    elif isinstance(layout, str):
+    elif layout is None or isinstance(layout, str):
+        layout = "point" if layout is None else layout
         if layout not in LAYOUTS:
             raise ValueError(f"unknown rooms layout {layout!r}; known: {sorted(LAYOUTS)}, or pass maze_map=")
         geometry = LAYOUTS[layout]
