@@ -67,13 +67,18 @@ def widened_model(algo: str, entry: dict, venv: VecNormalize, model_path: Path, 
     return model
 
 
-def trial_env_kwargs(folder: Path) -> dict:
-    """The env arguments a run_grid.py trial (or one of its segments) was evaluated with (its trial.json)."""
+def trial_record(folder: Path) -> dict:
+    """The trial.json of a run_grid.py trial or of the trial a segment folder is in ({} if none)."""
     for candidate in (folder, folder.parent):
         if (candidate / "trial.json").exists():
-            trial = json.loads((candidate / "trial.json").read_text())
-            return trial.get("eval_env_kwargs") or trial.get("env_kwargs", {})
+            return json.loads((candidate / "trial.json").read_text())
     return {}
+
+
+def trial_env_kwargs(folder: Path) -> dict:
+    """The env arguments a run_grid.py trial (or one of its segments) was evaluated with."""
+    trial = trial_record(folder)
+    return trial.get("eval_env_kwargs") or trial.get("env_kwargs", {})
 
 
 def main() -> None:

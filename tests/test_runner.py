@@ -293,3 +293,10 @@ def test_env_kwargs_reach_the_env_and_eval_env_kwargs_the_evaluations(tmp_path):
     assert written["eval_env_kwargs"] == {"continuing_task": True}
     log = (trial / "train.log").read_text()
     assert "env_kwargs={'continuing_task': False}" in log and "eval_env_kwargs={'continuing_task': True}" in log
+    probe = [sys.executable, "critic_probe.py", "--trial", str(trial), "--episodes", "1", "--every", "50"]
+    probed = subprocess.run([*probe, "--levels", "3", "--out", str(tmp_path / "probe.json")], cwd=ROOT / "benchmarks",
+                            capture_output=True, text=True, timeout=300)  # fmt: skip
+    assert probed.returncode == 0, probed.stderr[-2000:]
+    result = json.loads((tmp_path / "probe.json").read_text())
+    assert result["states"] > 0 and result["episodes"] == 1
+    assert 0 <= result["controller_beats_median"] <= 1 and result["action_gap_median"] >= 0
