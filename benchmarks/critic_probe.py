@@ -3,13 +3,14 @@
     python benchmarks/critic_probe.py --trial runs/grid/sb3_plan_PointFourRooms-v0/ddpg-planned+g98/kappa0/seed1 \\
         --checkpoint 50000 --episodes 6
 
-Runs the agent's deterministic episodes through the trial's task (as ``trace_episode.py`` builds it)
-and, every ``--every`` steps where the subgoal is not reached, evaluates the critic on a grid of
-actions (``--levels`` per action dimension) at the visited state. It prints, over the probed states: the best Q, the action gap
-(best minus worst Q over the grid), and where the task's scripted controller (``controllers.py``,
-which solves every task from the wrapper's subgoals) ranks: the share of grid actions its action
-beats. A critic that ranks the controller's action low while the agent fails has learnt the wrong
-action ordering; a gap that is small beside the Q values is easily outweighed by the critic's error.
+Runs the agent's deterministic episodes through the trial's evaluation task (as ``trace_episode.py``
+builds it) and, every ``--every`` steps where the subgoal is not reached, evaluates the critic on a
+grid of actions (``--levels`` per action dimension) at the visited state. It prints, over the
+probed states: the best Q, the action gap (best minus worst Q over the grid), and where the task's
+scripted controller (``controllers.py``, which solves every task from the wrapper's subgoals)
+ranks: the share of grid actions its action beats. A critic that ranks the controller's action low
+while the agent fails has learnt the wrong action ordering; a gap that is small beside the Q values
+is easily outweighed by the critic's error.
 """
 
 from __future__ import annotations
@@ -23,13 +24,14 @@ import gymnasium as gym
 import numpy as np
 import torch as th
 import yaml
-from controllers import CONTROLLERS
 from rl_zoo3 import ALGOS
 from rl_zoo3.utils import get_wrapper_class
 from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
 from trace_episode import checkpoint_files, trial_env_kwargs, trial_record
 
 import sb3_plan  # noqa: F401  (registers the sb3_plan/ envs)
+
+from controllers import CONTROLLERS
 
 
 def action_grid(dim: int, levels: int) -> np.ndarray:
