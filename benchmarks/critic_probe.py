@@ -10,7 +10,8 @@ probed states: the best Q, the action gap (best minus worst Q over the grid), an
 scripted controller (``controllers.py``, which solves every task from the wrapper's subgoals)
 ranks: the share of grid actions its action beats. A critic that ranks the controller's action low
 while the agent fails has learnt the wrong action ordering; a gap that is small beside the Q values
-is easily outweighed by the critic's error.
+is easily outweighed by the critic's error. ``--summary FILE...`` prints earlier results instead,
+with the rank correlation (Spearman) of success and the controller's rank over them.
 """
 
 from __future__ import annotations
@@ -79,15 +80,46 @@ def probe(model, venv: VecNormalize, controller, episodes: int, every: int, leve
     }
 
 
+def ranks(values: list[float]) -> np.ndarray:
+    """Ranks from 1, ties given their mean rank (as Spearman's coefficient takes them)."""
+    values = np.asarray(values, dtype=float)
+    order = values.argsort(kind="stable")
+    ranked = np.empty(len(values))
+    ranked[order] = np.arange(1, len(values) + 1)
+    for value in np.unique(values):
+        ranked[values == value] = ranked[values == value].mean()
+    return ranked
+
+
+def summary(files: list[Path]) -> str:
+    results = [json.loads(f.read_text()) for f in files]
+    lines = [
+        f"{Path(r['trial']).parts[-3]} {Path(r['trial']).name} {r['checkpoint']}: success {r['success']:.2f}, "
+        f"controller beats {r['controller_beats_median']:.2f} of the grid, gap/|Q| {r['gap_over_abs_q_median']:.3f}"
+        for r in results
+    ]
+    success, beats = ranks([r["success"] for r in results]), ranks([r["controller_beats_median"] for r in results])
+    if success.std() > 0 and beats.std() > 0:  # else the correlation is undefined
+        rho = np.corrcoef(success, beats)[0, 1]
+        lines.append(f"Spearman's rank correlation of success and the controller's rank over {len(results)}: {rho:.2f}")
+    return "\n".join(lines)
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--trial", type=Path, required=True, help="a run_grid.py trial (or segment) folder")
+    parser.add_argument("--trial", type=Path, help="a run_grid.py trial (or segment) folder")
+    parser.add_argument("--summary", type=Path, nargs="+", metavar="FILE", help="print these results (--out files)")
     parser.add_argument("--checkpoint", default="final", help="env step of a checkpoint, or 'final'")
     parser.add_argument("--episodes", type=int, default=6)
     parser.add_argument("--every", type=int, default=10, help="probe every N-th step")
     parser.add_argument("--levels", type=int, default=11, help="grid values per action dimension")
     parser.add_argument("--out", type=Path, default=None, help="also write the result here as JSON")
     args = parser.parse_args()
+    if args.summary:
+        print(summary(args.summary))
+        return
+    if args.trial is None:
+        parser.error("give --trial (or --summary FILE...)")
     task, entry = next(iter(yaml.safe_load((args.trial / "config.yml").read_text()).items()))
     if task not in CONTROLLERS:
         parser.error(f"no scripted controller for {task}; known: {sorted(CONTROLLERS)}")

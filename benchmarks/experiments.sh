@@ -75,3 +75,36 @@ $PY benchmarks/throughput.py --env sb3_plan/FetchStack2-v0 --steps 6000 --out do
 # extractor with one attention layer (then its default; now EntityExtractor(attention_layers=1)), whose
 # committed logs are docs/results/logs/*/ddpg-attention*; a rerun would pass that in --hyperparams policy_kwargs.
 $PY benchmarks/plot_results.py --runs runs/grid runs/stopped_grid --unfinished --figures docs/results/figures.yml
+
+# Session 10 (2026-12-16). FetchStack1 from scratch, the MLP, trained with FetchPickAndPlace's targets (half of them up
+# to 0.45 m in the air, none kept 0.1 m from the block) and evaluated on FetchStack1's own; SAC with DDPG's networks
+# and update ratio on PointFourRooms (zoo_configs/sac.py), beside it
+$G --num-cpus 3 --tasks sb3_plan/FetchStack1-v0 --variants planned --seeds 0 1 2 --steps 300000 \
+    --env-kwargs air_target_prob=0.5 target_min_distance=0 --eval-env-kwargs air_target_prob=0 target_min_distance=0.1 \
+    --tag pnp_targets
+$G --num-cpus 3 --algo sac --tasks sb3_plan/PointFourRooms-v0 --variants planned --seeds 0 1 2 --steps 200000 --eval-freq 10000
+# How each point agent's critic ranks the scripted controller's action among an 11 x 11 grid of actions, at the
+# 50k/100k checkpoints of the DDPG/TD3 variants above and of SAC (docs/results/critic_probe/; SAC's 50k ones while it
+# ran: a finished trial keeps only its final save, probed with --checkpoint final into *_200000.json)
+for v in ddpg-planned+episodic ddpg-planned+window50 ddpg-planned+g98+rand30+l2 ddpg-planned+g98+wide td3-planned sac-planned; do
+  for s in 0 1 2; do for c in 50000 100000; do
+    T=runs/grid/sb3_plan_PointFourRooms-v0/$v/kappa0/seed$s
+    [ -f $T/checkpoints/rl_model_${c}_steps.zip ] && (cd benchmarks && OMP_NUM_THREADS=1 ../$PY critic_probe.py --trial ../$T \
+      --checkpoint $c --out ../docs/results/critic_probe/PointFourRooms-v0_${v}_seed${s}_${c}.json)
+  done; done
+done
+for s in 0 1 2; do (cd benchmarks && OMP_NUM_THREADS=1 ../$PY critic_probe.py --checkpoint final \
+  --trial ../runs/grid/sb3_plan_PointFourRooms-v0/sac-planned/kappa0/seed$s \
+  --out ../docs/results/critic_probe/PointFourRooms-v0_sac-planned_seed${s}_200000.json); done
+# The rank correlation over the DDPG and TD3 checkpoints of success and the controller's rank in the critic
+$PY benchmarks/critic_probe.py --summary $(ls docs/results/critic_probe/*.json | grep -v sac-)
+# Plain HER with the same SAC, beside it
+$G --num-cpus 3 --algo sac --tasks sb3_plan/PointFourRooms-v0 --variants plain --seeds 0 1 2 --steps 200000 --eval-freq 10000
+# DDPG deciding every 4th physics step (PointRoomsEnv(action_repeat=4), 175 decisions an episode, 52 gradient steps an
+# episode as the zoo's 15 per 50 steps), 60k decisions (343 episodes; +g98's 200k steps are 286), evaluations every 2500
+$G --num-cpus 3 --tasks sb3_plan/PointFourRooms-v0 --variants planned --seeds 0 1 2 --steps 60000 --eval-freq 2500 \
+    --env-kwargs action_repeat=4 max_episode_steps=175 --hyperparams gradient_steps=52 --tag repeat4
+# The object-centric agent (deep set) with the same training targets, from scratch (stopped at the session's end)
+$G --num-cpus 3 --tasks sb3_plan/FetchStack1-v0 --variants entities --seeds 0 1 2 --steps 300000 \
+    --env-kwargs air_target_prob=0.5 target_min_distance=0 --eval-env-kwargs air_target_prob=0 target_min_distance=0.1 \
+    --tag pnp_targets

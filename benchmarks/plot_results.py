@@ -311,9 +311,9 @@ def markdown_table(summary: list[dict]) -> str:
         return "-" if x is None else f"{100 * x:.0f} %"
 
     lines = [
-        "| task | variant | kappa | seeds | env steps | wall per seed | final eval success (median, IQR) | best eval "
-        "| first >= 90 % (by seed) | final plan steps done (median) | evaluations < 70 % after the first >= 90 % "
-        "| mean of the last 5 evaluations |",
+        "| task | algo-variant | kappa | seeds | env steps | wall per seed | final eval success (median, IQR) "
+        "| best eval | first >= 90 % (by seed) | final plan steps done (median) "
+        "| evaluations < 70 % after the first >= 90 % | mean of the last 5 evaluations |",
         "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |",
     ]
     for r in summary:
@@ -331,7 +331,7 @@ def markdown_table(summary: list[dict]) -> str:
         dips = ", ".join("-" if d is None else f"{d[0]} of {d[1]}" for d in r.get("below_70_after_90_per_seed", []))
         last = ", ".join(f"{x:.2f}" for x in r.get("last_5_mean_per_seed", []))
         lines.append(
-            f"| {task} | {r['variant']} | {r['kappa']:g} | {seeds} | {steps} | {wall} | {final} | "
+            f"| {task} | {r['algo']}-{r['variant']} | {r['kappa']:g} | {seeds} | {steps} | {wall} | {final} | "
             f"{pct(r['best_eval_success_median'])} | {reached} | {progress} | {dips or '-'} | {last or '-'} |"
         )
     return "\n".join(lines)

@@ -8,6 +8,7 @@ import sys
 import time
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 ROOT = Path(__file__).parents[1]
@@ -300,3 +301,13 @@ def test_env_kwargs_reach_the_env_and_eval_env_kwargs_the_evaluations(tmp_path):
     result = json.loads((tmp_path / "probe.json").read_text())
     assert result["states"] > 0 and result["episodes"] == 1
     assert 0 <= result["controller_beats_median"] <= 1 and result["action_gap_median"] >= 0
+    summary = subprocess.run([*probe[:2], "--summary", *[str(tmp_path / "probe.json")] * 3], cwd=ROOT / "benchmarks",
+                             capture_output=True, text=True, timeout=120)  # fmt: skip
+    assert summary.returncode == 0 and summary.stdout.count("controller beats") == 3, summary.stderr[-2000:]
+
+
+def test_spearman_ranks_give_ties_their_mean_rank():
+    sys.path.insert(0, str(ROOT / "benchmarks"))
+    from critic_probe import ranks
+
+    np.testing.assert_array_equal(ranks([0.5, 0.1, 0.5, 0.9]), [2.5, 1, 2.5, 4])

@@ -62,3 +62,15 @@
   tasks: [sb3_plan/FetchStack1-v0]
   kappas: [0]
   variants: [planned+reach_requires_atoms=True+clipq, entities]
+- suffix: sac
+  tasks: [sb3_plan/PointFourRooms-v0]
+  kappas: [0]
+  variants: [ddpg-planned+g98, ddpg-plain+g98, sac-planned, sac-plain]
+- suffix: pnp_targets
+  tasks: [sb3_plan/FetchStack1-v0]
+  kappas: [0]
+  variants: [planned+reach_requires_atoms=True+clipq, entities, planned+pnp_targets, entities+pnp_targets]
+- suffix: repeat
+  tasks: [sb3_plan/PointFourRooms-v0]
+  kappas: [0]
+  variants: [ddpg-planned+g98, ddpg-planned+repeat4]
