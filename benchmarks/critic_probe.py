@@ -25,10 +25,9 @@ import gymnasium as gym
 import numpy as np
 import torch as th
 import yaml
-from rl_zoo3 import ALGOS
 from rl_zoo3.utils import get_wrapper_class
-from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
-from trace_episode import checkpoint_files, trial_env_kwargs, trial_record
+from stable_baselines3.common.vec_env import VecNormalize
+from trace_episode import checkpoint_files, load_normalised, trial_env_kwargs, trial_record
 
 import sb3_plan  # noqa: F401  (registers the sb3_plan/ envs)
 
@@ -126,10 +125,8 @@ def main() -> None:
     gym.register_envs(__import__("gymnasium_robotics"))
     wrap, env_kwargs = get_wrapper_class(entry), trial_env_kwargs(args.trial)
     model_path, stats_path = checkpoint_files(args.trial, args.checkpoint)
-    venv = VecNormalize.load(str(stats_path), DummyVecEnv([lambda: wrap(gym.make(task, **env_kwargs))]))
-    venv.training, venv.norm_reward = False, False
-    no_buffer = {"replay_buffer_class": None, "replay_buffer_kwargs": {}, "buffer_size": 1}  # not needed to act
-    model = ALGOS[trial_record(args.trial).get("algo", "ddpg")].load(model_path, env=venv, custom_objects=no_buffer)
+    algo = trial_record(args.trial).get("algo", "ddpg")
+    model, venv = load_normalised(algo, model_path, stats_path, lambda: wrap(gym.make(task, **env_kwargs)))
     result = {"trial": str(args.trial), "checkpoint": args.checkpoint}
     result |= probe(model, venv, CONTROLLERS[task], args.episodes, args.every, args.levels)
     print(json.dumps(result, indent=1))

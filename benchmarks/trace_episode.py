@@ -67,6 +67,17 @@ def widened_model(algo: str, entry: dict, venv: VecNormalize, model_path: Path, 
     return model
 
 
+NO_BUFFER = {"replay_buffer_class": None, "replay_buffer_kwargs": {}, "buffer_size": 1}
+"""custom_objects that load an agent without its replay buffer (not needed to act)."""
+
+
+def load_normalised(algo: str, model_path: Path, stats_path: Path, make) -> tuple:
+    """A saved agent and its VecNormalize statistics on one env from ``make``, frozen for acting."""
+    venv = VecNormalize.load(str(stats_path), DummyVecEnv([make]))
+    venv.training, venv.norm_reward = False, False
+    return ALGOS[algo].load(model_path, env=venv, custom_objects=NO_BUFFER), venv
+
+
 def trial_record(folder: Path) -> dict:
     """The trial.json of a run_grid.py trial or of the trial a segment folder is in ({} if none)."""
     for candidate in (folder, folder.parent):
@@ -115,7 +126,6 @@ def main() -> None:
     wrap = get_wrapper_class(entry)
     gym.register_envs(__import__("gymnasium_robotics"))
     model_path, stats_path = checkpoint_files(args.trial, args.checkpoint)
-    no_buffer = {"replay_buffer_class": None, "replay_buffer_kwargs": {}, "buffer_size": 1}  # not needed to act
 
     def make():
         return wrap(gym.make(task, **env_kwargs))
@@ -126,11 +136,9 @@ def main() -> None:
     elif args.carry:
         venv = VecNormalize(DummyVecEnv([make]), training=False, norm_reward=False)
         carry_saved_normalization(stats_path, venv, args.carry)
-        model = load_agent(ALGOS[args.algo], str(model_path), venv, custom_objects=no_buffer)
+        model = load_agent(ALGOS[args.algo], str(model_path), venv, custom_objects=NO_BUFFER)
     else:
-        venv = VecNormalize.load(str(stats_path), DummyVecEnv([make]))
-        venv.training, venv.norm_reward = False, False
-        model = ALGOS[args.algo].load(model_path, env=venv, custom_objects=no_buffer)
+        model, venv = load_normalised(args.algo, model_path, stats_path, make)
     planner = venv.venv.envs[0]
     while not isinstance(planner, PlannerSubgoalWrapper):
         planner = planner.env

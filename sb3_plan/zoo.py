@@ -34,6 +34,11 @@ class Task(NamedTuple):
         return self.discount_horizon or self.horizon
 
     @property
+    def width(self) -> int:
+        """The paper's hidden units per layer: 12 x the observation size."""
+        return 12 * self.observation
+
+    @property
     def gamma(self) -> float:
         return round(1 - 1 / self.discounted_steps, 5)
 
@@ -83,7 +88,7 @@ def _common(task: Task, planned: bool, plans_inside: bool = False) -> dict:
 def ddpg(task: Task, planned: bool = True, plans_inside: bool = False) -> dict:
     """The seed paper's DDPG: 12 x observation units in 3 layers, batch 256, Gaussian noise 0.2,
     15 gradient steps per 50 env steps, the target critic clamped to [-1/(1 - gamma), 0]."""
-    width = 12 * task.observation
+    width = task.width
     return {
         **_common(task, planned, plans_inside),
         "policy": "sb3_plan.policies.TargetBoundedMultiInputPolicy",
@@ -106,7 +111,7 @@ def sac(task: Task, planned: bool = True, plans_inside: bool = False) -> dict:
     entropy bonus is tuned (``ent_coef`` auto) instead of DDPG's action noise, SB3's twin critics,
     no target clamp (SB3's SAC policy has none)."""
     entry = {k: v for k, v in ddpg(task, planned, plans_inside).items() if k not in ("noise_type", "noise_std")}
-    width = 12 * task.observation
+    width = task.width
     return {**entry, "policy": "MultiInputPolicy", "policy_kwargs": f"dict(net_arch=[{width}, {width}, {width}])",
             "ent_coef": "auto"}  # fmt: skip
 
