@@ -108,3 +108,12 @@ $G --num-cpus 3 --tasks sb3_plan/PointFourRooms-v0 --variants planned --seeds 0 
 $G --num-cpus 3 --tasks sb3_plan/FetchStack1-v0 --variants entities --seeds 0 1 2 --steps 300000 \
     --env-kwargs air_target_prob=0.5 target_min_distance=0 --eval-env-kwargs air_target_prob=0 target_min_distance=0.1 \
     --tag pnp_targets
+# Session 11. FetchStack2 from the lifted-target FetchStack1 MLPs above (their 200k saves, widened; the budget counts
+# those 200k): on FetchStack2 alone, and on the one- and two-block mixture that keeps lifted one-block episodes in the
+# buffer (FetchStackMix2-v0, evaluated on two blocks only), checkpoints every 25k
+SRC='runs/grid/sb3_plan_FetchStack1-v0/ddpg-planned+pnp_targets/kappa0/seed{seed}'
+$G --num-cpus 3 --tasks sb3_plan/FetchStack2-v0 --variants planned --seeds 0 1 2 --steps 800000 --checkpoint-freq 25000 \
+    --init-from "$SRC" --widen fetch_blocks --tag from_pnp_targets
+$G --num-cpus 3 --tasks sb3_plan/FetchStackMix2-v0 --variants planned --seeds 0 1 2 --steps 800000 --checkpoint-freq 25000 \
+    --init-from "$SRC" --widen fetch_blocks --env-kwargs "count_env_kwargs={1: {air_target_prob: 0.5, target_min_distance: 0}}" \
+    --eval-env-kwargs "counts=[2]" --tag mix_from_pnp_targets

@@ -13,7 +13,7 @@ done.json. A killed trial resumes from its latest checkpoint, a finished one ask
 --wrapper-kwargs and --hyperparams override PlannerSubgoalWrapper arguments and rl-zoo3 entries.
 --init-from TRIAL starts each fresh trial from another trial's furthest save (model and VecNormalize
 statistics, an empty replay buffer): ``--init-from 'runs/grid/FetchPickAndPlace-v4/ddpg-planned/kappa0/seed{seed}'``
-fine-tunes each seed's pick-and-place agent on the task; its steps are not counted in the trial's.
+fine-tunes each seed's pick-and-place agent on the task; the trial's env_steps_total and curves count its steps.
 With --widen fetch_blocks the source may have fewer blocks (FetchStack1 -> FetchStack2): its networks
 are widened onto the task's inputs (sb3_plan.transfer.InitFromCallback, written into config.yml);
 --critic-warmup STEPS trains the critic alone for a fine-tuned trial's first STEPS steps.
@@ -240,9 +240,9 @@ def run_trial(trial: Trial, out: str, schedule: Schedule) -> dict:
             origin["widen"] = widen
         if entities:
             origin["entities"] = entities
-            source_done = source_trial / "done.json"  # a curriculum counts every stage's steps
-            if source_done.exists():
-                origin["init_from_env_steps"] = json.loads(source_done.read_text()).get("env_steps_total", source.step)
+        source_done = source_trial / "done.json"  # a trial counts its source's steps too, every stage
+        source_record = json.loads(source_done.read_text()) if source_done.exists() else {}
+        origin["init_from_env_steps"] = source_record.get("env_steps_total", source.step)
         if critic_warmup:
             origin["critic_warmup"] = critic_warmup
         record.write_text(json.dumps(origin))

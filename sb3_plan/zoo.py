@@ -6,7 +6,8 @@ the observation size, 15 gradient steps per 50 env steps, a buffer of 5000 episo
 1M), and, as in the HER authors' code, the target critic kept in the returns' range
 [-1/(1 - gamma), 0] (``sb3_plan.policies``). A task may discount as a shorter one
 (``discount_horizon``): the point's rooms discount as a 50-step task (gamma 0.98), not as their
-700-step episode (why: docs/results.md). The planner wrapper finds each env's domain from its id
+700-step episode (why: docs/results.md). A task's training env may take other arguments than its
+evaluation env (:data:`TRAINING_ENV_KWARGS`). The planner wrapper finds each env's domain from its id
 (``sb3_plan.domains.ENV_DOMAINS``), and the domain says whether a reach needs its atoms. The
 plain-HER twin is the same entry without the planner.
 
@@ -54,8 +55,15 @@ TASKS = {
     "sb3_plan/FetchToolUse-v0": Task(100, 28, 2e5),
     "sb3_plan/AntFourRooms-v0": Task(700, 27, 4e5),
 }
-MIXTURES = {"sb3_plan/FetchStackMix-v0": "sb3_plan/FetchStack3-v0"}
+MIXTURES = {
+    "sb3_plan/FetchStackMix-v0": "sb3_plan/FetchStack3-v0",
+    "sb3_plan/FetchStackMix2-v0": "sb3_plan/FetchStack2-v0",
+}
 """Envs that plan inside (ObjectCountMixture): no planner wrapper, the settings of their largest count."""
+TRAINING_ENV_KWARGS = {"sb3_plan/FetchStack1-v0": {"air_target_prob": 0.5, "target_min_distance": 0.0}}
+"""Arguments of a task's training env (rl-zoo3's ``env_kwargs`` entry; its evaluation env keeps the
+task's own): FetchStack1 trains on FetchPickAndPlace's targets, half of them lifted, none kept from
+the block, which a one-block agent needs to learn the grasp (docs/results.md, session 10)."""
 ALGOS = ("ddpg", "td3", "sac", "tqc")
 PLANNER = "sb3_plan.wrappers.PlannerSubgoalWrapper"
 NOISE = "sb3_plan.wrappers.ObservationNoiseWrapper"  # kappa 0 here; benchmarks/run_grid.py sets it
@@ -135,6 +143,8 @@ def hyperparams(algo: str = "ddpg", planned: bool = True) -> dict[str, dict]:
     if algo not in entries:
         raise ValueError(f"no zoo entries for {algo!r}; written for {sorted(entries)}")
     found = {env_id: entries[algo](task, planned) for env_id, task in TASKS.items()}
+    for env_id, env_kwargs in TRAINING_ENV_KWARGS.items():
+        found[env_id]["env_kwargs"] = dict(env_kwargs)
     if planned:  # a mixture's episodes vary in length: train every 50 steps instead of every episode
         for env_id, largest in MIXTURES.items():
             entry = entries[algo](TASKS[largest], planned, plans_inside=True)

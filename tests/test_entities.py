@@ -235,3 +235,14 @@ def test_the_registered_mixture_trains_an_entity_agent_with_her_on_both_counts()
     second_block = FETCH_BLOCKS.resolve(env.observation_space).observation[2]
     one_block_steps = (stored[:, second_block] == 0.0).all(axis=1)  # block 2 padded
     assert 0 < one_block_steps.sum() < len(stored)
+
+
+def test_a_mixture_gives_each_count_its_own_env_arguments_and_names_a_stray_count():
+    import gymnasium as gym
+
+    env = gym.make("sb3_plan/FetchStackMix2-v0", count_env_kwargs={1: {"air_target_prob": 1.0}})
+    one, two = (wrapped.unwrapped for wrapped in env.unwrapped.envs)
+    assert (one.air_target_prob, two.air_target_prob) == (1.0, 0.0)
+    assert env.observation_space == env.unwrapped.envs[1].observation_space  # the two-block layout
+    with pytest.raises(ValueError, match=r"counts \[3\] that are not among counts \(1, 2\)"):
+        gym.make("sb3_plan/FetchStackMix2-v0", count_env_kwargs={3: {}})

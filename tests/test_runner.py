@@ -147,6 +147,7 @@ def test_killed_trial_resumes_from_its_checkpoint_and_a_finished_one_extends(tmp
     tuned_trial = trial.parents[2] / "ddpg-planned+tuned" / "kappa0" / "seed0"
     done = json.loads((tuned_trial / "done.json").read_text())
     assert done["init_from"] == str(trial.resolve()) and done["init_from_step"] == 2000 and done["segments"] == [0]
+    assert done["env_steps_total"] == 2000 + 600  # the source's steps count in the budget
     log = (tuned_trial / "train.log").read_text()
     assert "Loading pretrained agent" in log and "Loading replay buffer" not in log
     extended = subprocess.run(
@@ -154,7 +155,7 @@ def test_killed_trial_resumes_from_its_checkpoint_and_a_finished_one_extends(tmp
     )
     assert extended.returncode == 0, extended.stdout[-2000:] + extended.stderr[-2000:]
     done = json.loads((tuned_trial / "done.json").read_text())  # resumed from its own save, source kept
-    assert done["init_from_step"] == 2000 and done["segments"] == [0, 600]
+    assert done["init_from_step"] == 2000 and done["segments"] == [0, 600] and done["env_steps_total"] == 2700
     assert "Loading replay buffer" in (tuned_trial / "from600" / "train.log").read_text()
 
     # A two-block task starts from the one-block agent, widened (rl-zoo3's -i cannot load it).
@@ -169,7 +170,7 @@ def test_killed_trial_resumes_from_its_checkpoint_and_a_finished_one_extends(tmp
     widened_trial = out / "sb3_plan_FetchStack2-v0" / "ddpg-planned+from1" / "kappa0" / "seed0"
     done = json.loads((widened_trial / "done.json").read_text())
     assert done["init_from"] == str(trial.resolve()) and done["widen"] == "fetch_blocks"
-    assert done["critic_warmup"] == 300
+    assert done["critic_warmup"] == 300 and done["env_steps_total"] == 2000 + 600
     log = (widened_trial / "train.log").read_text()
     assert "InitFromCallback: started from" in log and "Loading pretrained agent" not in log
     assert "CriticWarmupCallback: the actor trains from step 300" in log

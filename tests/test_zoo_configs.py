@@ -65,6 +65,8 @@ def test_a_mixture_plans_inside_and_trains_every_50_steps():
     assert entry["env_wrapper"] == [] and entry["train_freq"] == [50, "step"] and entry["gradient_steps"] == 15
     assert entry["gamma"] == zoo.hyperparams("ddpg")["sb3_plan/FetchStack3-v0"]["gamma"]  # its largest count's
     assert "sb3_plan/FetchStackMix-v0" not in zoo.hyperparams("ddpg", planned=False)  # it cannot plan less
+    two = zoo.hyperparams("ddpg")["sb3_plan/FetchStackMix2-v0"]  # one and two blocks: FetchStack2's settings
+    assert two["gamma"] == zoo.hyperparams("ddpg")["sb3_plan/FetchStack2-v0"]["gamma"] and two["gradient_steps"] == 15
 
 
 def test_the_target_clamp_is_the_returns_range_of_the_discount():
@@ -72,3 +74,17 @@ def test_the_target_clamp_is_the_returns_range_of_the_discount():
         entry = zoo.hyperparams("ddpg")[env_id]
         low = float(entry["policy_kwargs"].split("target_q_bounds=(")[1].split(",")[0])
         assert low == pytest.approx(-1 / (1 - entry["gamma"]), rel=2e-3), env_id
+
+
+def test_fetchstack1_trains_on_lifted_targets_and_evaluates_on_its_own(tmp_path):
+    """rl-zoo3 gives an entry's env_kwargs to the training env only; its evaluation env keeps the defaults."""
+    import argparse
+
+    from rl_zoo3.exp_manager import ExperimentManager
+
+    manager = ExperimentManager(argparse.Namespace(), "ddpg", "sb3_plan/FetchStack1-v0", str(tmp_path),
+                                config=str(CONFIGS / "ddpg.py"), n_timesteps=100)  # fmt: skip
+    manager._preprocess_hyperparams(manager.read_hyperparameters()[0])
+    training, evaluation = manager.create_envs(1, no_log=True), manager.create_envs(1, eval_env=True, no_log=True)
+    assert training.get_attr("air_target_prob") == [0.5] and training.get_attr("target_min_distance") == [0.0]
+    assert evaluation.get_attr("air_target_prob") == [0.0] and evaluation.get_attr("target_min_distance") == [0.1]

@@ -12,7 +12,7 @@ the table.
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from typing import Any
 
 import gymnasium as gym
@@ -113,13 +113,23 @@ class ObjectCountMixture(gym.Env):
             env.close()
 
 
-def fetch_stack_mixture(counts: Sequence[int] = (1, 2, 3), weights: Sequence[float] | None = None, **wrapper_kwargs):
-    """sb3_plan/FetchStackMix-v0: FetchStack with each count of ``counts`` through its planner."""
+def fetch_stack_mixture(
+    counts: Sequence[int] = (1, 2, 3),
+    weights: Sequence[float] | None = None,
+    count_env_kwargs: Mapping[int, Mapping[str, Any]] | None = None,
+    **wrapper_kwargs,
+):
+    """sb3_plan/FetchStackMix-v0 (and -Mix2-v0, one and two blocks): FetchStack with each count of
+    ``counts`` through its planner; ``count_env_kwargs`` gives a count's env its constructor
+    arguments (``{1: {"air_target_prob": 0.5}}``: one-block episodes with lifted targets)."""
     from sb3_plan.wrappers import PlannerSubgoalWrapper
 
+    count_env_kwargs = dict(count_env_kwargs or {})
+    if unknown := sorted(set(count_env_kwargs) - set(counts)):
+        raise ValueError(f"count_env_kwargs names counts {unknown} that are not among counts {tuple(counts)}")
     envs = [
         PlannerSubgoalWrapper(
-            gym.make(f"sb3_plan/FetchStack{n}-v0"), "blocks",
+            gym.make(f"sb3_plan/FetchStack{n}-v0", **count_env_kwargs.get(n, {})), "blocks",
             domain_kwargs={"n_blocks": n, "gripper_in_goal": True}, **wrapper_kwargs,
         )
         for n in counts

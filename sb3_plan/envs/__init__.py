@@ -52,12 +52,13 @@ _register(
     domain=("rooms", {"layout": "ant", "dim": 3, "threshold": 0.4, "torso_z": 0.55}),
 )
 
-if "sb3_plan/FetchStackMix-v0" not in registry:  # planner-wrapped already: no paired domain to add
-    register(
-        id="sb3_plan/FetchStackMix-v0",
-        entry_point="sb3_plan.wrappers.object_count_mixture:fetch_stack_mixture",
-        kwargs={"counts": (1, 2, 3)},
-    )
+for _mixture, _counts in (("sb3_plan/FetchStackMix-v0", (1, 2, 3)), ("sb3_plan/FetchStackMix2-v0", (1, 2))):
+    if _mixture not in registry:  # planner-wrapped already: no paired domain to add
+        register(
+            id=_mixture,
+            entry_point="sb3_plan.wrappers.object_count_mixture:fetch_stack_mixture",
+            kwargs={"counts": _counts},
+        )
 
 _register(
     "sb3_plan/FetchToolUse-v0",
