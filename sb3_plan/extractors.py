@@ -3,10 +3,11 @@
 The flat MLP over a fixed vector sees every block count as a new input layout. Here each entity
 (the robot, each object) is one token built from its own values: its part of the observation, its
 achieved and desired goal slots and their difference, and a one-hot of its kind (robot, rake, ...;
-all repeated objects share one kind). A linear embedding, ``attention_layers`` self-attention
-layers (none by default: a deep set) and a pooling (the first token, the mean and the max over
-tokens) give the features, with weights that do not depend on the number of objects: an agent
-saved on FetchStack1 loads unchanged into FetchStack2 or FetchStack3.
+all repeated objects share one kind); with ``robot_context`` the robot's token is appended to each.
+A per-token network (one linear layer by default; ``token_layers`` adds hidden ones),
+``attention_layers`` self-attention layers (none by default: a deep set) and a pooling (the first
+token, the mean and the max over tokens) give the features, with weights that do not depend on the
+number of objects: an agent saved on FetchStack1 loads unchanged into FetchStack2 or FetchStack3.
 
 Which values belong to which entity comes from an :class:`sb3_plan.entities.EntitySpec` (by name
 or as fields), not from the env's class. Use it for DDPG, TD3, SAC or TQC::
@@ -16,6 +17,8 @@ or as fields), not from the env's class. Use it for DDPG, TD3, SAC or TQC::
 """
 
 from __future__ import annotations
+
+from collections.abc import Sequence
 
 import numpy as np
 import torch as th
@@ -63,6 +66,10 @@ class EntityExtractor(BaseFeaturesExtractor):
             :data:`sb3_plan.entities.SPECS` (``"fetch_blocks"``).
         embed_dim, attention_layers, n_heads: the width of a token, the number of attention layers
             (pre-norm transformer encoder layers with a feed-forward of twice the width), their heads.
+        token_layers: the hidden widths of the per-token network before the embedding (none: one
+            linear layer).
+        robot_context: append the first entity's (the robot's) values to every token, so that the
+            per-token network can relate each object to the robot and its goal slots.
     """
 
     def __init__(
@@ -72,13 +79,22 @@ class EntityExtractor(BaseFeaturesExtractor):
         embed_dim: int = 64,
         attention_layers: int = 0,
         n_heads: int = 4,
+        token_layers: Sequence[int] = (),
+        robot_context: bool = False,
     ):
         spec = EntitySpec.from_kwargs(entities)
         layout = check_spec(spec, observation_space)
-        if embed_dim <= 0 or attention_layers < 0 or n_heads <= 0 or embed_dim % n_heads:
+        token_layers = tuple(int(width) for width in token_layers)
+        if (
+            embed_dim <= 0
+            or attention_layers < 0
+            or n_heads <= 0
+            or embed_dim % n_heads
+            or min(token_layers, default=1) <= 0
+        ):
             raise ValueError(
                 f"embed_dim ({embed_dim}) must be > 0 and divisible by n_heads ({n_heads}), "
-                f"attention_layers ({attention_layers}) >= 0"
+                f"attention_layers ({attention_layers}) >= 0, every token_layers width ({token_layers}) > 0"
             )
         super().__init__(observation_space, features_dim=3 * embed_dim)
         kinds = list(dict.fromkeys(layout.kinds))  # the named entities, then the objects' "*"
@@ -93,7 +109,13 @@ class EntityExtractor(BaseFeaturesExtractor):
         for row, kind in enumerate(layout.kinds):
             one_hot[row, kinds.index(kind)] = 1.0
         self.register_buffer("kind", one_hot, persistent=False)
-        self.embed = nn.Linear(obs_width + 3 * goal_width + len(kinds), embed_dim)
+        self.robot_context = bool(robot_context)
+        width = (obs_width + 3 * goal_width + len(kinds)) * (2 if robot_context else 1)
+        widths = (*token_layers, embed_dim)
+        self.embed = nn.Linear(width, widths[0])  # then ReLU; the further layers of the per-token network:
+        self.token_net = nn.Sequential(
+            *(layer for a, b in zip(widths, widths[1:]) for layer in (nn.Linear(a, b), nn.ReLU()))
+        )
         self.attention = nn.ModuleList(SelfAttentionBlock(embed_dim, n_heads) for _ in range(attention_layers))
         self.norm = nn.LayerNorm(embed_dim)
 
@@ -108,10 +130,13 @@ class EntityExtractor(BaseFeaturesExtractor):
         desired = gather(observations["desired_goal"], self.goal_index)
         obs = gather(observations["observation"], self.obs_index)
         kind = self.kind.expand(obs.shape[0], -1, -1)
-        return th.cat([obs, achieved, desired, desired - achieved, kind], dim=2)
+        tokens = th.cat([obs, achieved, desired, desired - achieved, kind], dim=2)
+        if self.robot_context:
+            tokens = th.cat([tokens, tokens[:, :1].expand_as(tokens)], dim=2)
+        return tokens
 
     def forward(self, observations: dict[str, th.Tensor]) -> th.Tensor:
-        x = th.relu(self.embed(self.tokens(observations)))
+        x = self.token_net(th.relu(self.embed(self.tokens(observations))))
         for layer in self.attention:
             x = layer(x)
         x = self.norm(x)

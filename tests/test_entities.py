@@ -74,10 +74,13 @@ def test_heterogeneous_entities_each_get_their_kind():
     assert extractor(batch(space)).shape == (5, extractor.features_dim)
 
 
-@pytest.mark.parametrize("attention_layers", [0, 1])
-def test_features_ignore_the_order_of_the_objects(attention_layers):
+RELATIONAL = {"token_layers": (32,), "robot_context": True}
+
+
+@pytest.mark.parametrize("kwargs", [{}, {"attention_layers": 1}, RELATIONAL])
+def test_features_ignore_the_order_of_the_objects(kwargs):
     space = fetch_space(3)
-    extractor = EntityExtractor(space, attention_layers=attention_layers)
+    extractor = EntityExtractor(space, **kwargs)
     obs = batch(space)
     order = [2, 0, 1]
     permuted = {key: value[:, block_index(3, order)[key]] for key, value in obs.items()}
@@ -86,12 +89,24 @@ def test_features_ignore_the_order_of_the_objects(attention_layers):
     assert not th.allclose(extractor(obs), extractor(moved))
 
 
-@pytest.mark.parametrize("attention_layers", [0, 1, 2])
-def test_the_same_weights_serve_every_object_count(attention_layers):
-    one = EntityExtractor(fetch_space(1), attention_layers=attention_layers)
-    three = EntityExtractor(fetch_space(3), attention_layers=attention_layers)
+@pytest.mark.parametrize("kwargs", [{}, {"attention_layers": 1}, {"attention_layers": 2}, RELATIONAL])
+def test_the_same_weights_serve_every_object_count(kwargs):
+    one = EntityExtractor(fetch_space(1), **kwargs)
+    three = EntityExtractor(fetch_space(3), **kwargs)
     three.load_state_dict(one.state_dict())  # strict: the same parameters, whatever the count
     assert one(batch(fetch_space(1))).shape == three(batch(fetch_space(3))).shape
+
+
+def test_robot_context_gives_every_token_the_robots_values_and_bad_widths_are_named():
+    space = fetch_space(2)
+    plain, relational = EntityExtractor(space), EntityExtractor(space, **RELATIONAL)
+    obs = batch(space)
+    tokens, own = relational.tokens(obs), plain.tokens(obs)
+    assert th.equal(tokens[..., : own.shape[2]], own)
+    assert all(th.equal(tokens[:, i, own.shape[2] :], own[:, 0]) for i in range(3))  # the robot's, in each
+    assert [layer.out_features for layer in relational.token_net if isinstance(layer, th.nn.Linear)] == [64]
+    with pytest.raises(ValueError, match=r"every token_layers width \(\(0,\)\) > 0"):
+        EntityExtractor(space, token_layers=(0,))
 
 
 def test_map_per_entity_repeats_the_last_object_for_new_ones():
