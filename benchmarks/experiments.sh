@@ -117,3 +117,23 @@ $G --num-cpus 3 --tasks sb3_plan/FetchStack2-v0 --variants planned --seeds 0 1 2
 $G --num-cpus 3 --tasks sb3_plan/FetchStackMix2-v0 --variants planned --seeds 0 1 2 --steps 800000 --checkpoint-freq 25000 \
     --init-from "$SRC" --widen fetch_blocks --env-kwargs "count_env_kwargs={1: {air_target_prob: 0.5, target_min_distance: 0}}" \
     --eval-env-kwargs "counts=[2]" --tag mix_from_pnp_targets
+# (both stopped at 20-30k, the MLP line closed: docs/results.md, session 11). Why the widened MLP stalls: it traced on
+# FetchStack2 before any fine-tuning, 10 episodes per seed (docs/results/zero_shot/FetchStack2-v0_widened_*)
+for s in 0 1 2; do (cd benchmarks && OMP_NUM_THREADS=1 ../$PY trace_episode.py --checkpoint 200000 --episodes 10 \
+  --trial ../runs/grid/sb3_plan_FetchStack1-v0/ddpg-planned+pnp_targets/kappa0/seed$s --task sb3_plan/FetchStack2-v0 \
+  --widen fetch_blocks > ../docs/results/zero_shot/FetchStack2-v0_widened_from_FetchStack1_pnp_targets_seed${s}_200000.txt); done
+# The object-centric agent with a per-token network that relates each object to the robot (EntityExtractor
+# token_layers=(256,), embed_dim=128, robot_context=True; 256x2 heads), FetchStack1 from scratch with the lifted
+# targets: DDPG as the zoo's (stopped at 30k: its actor saturated), with the HER authors' action_l2=1, and SAC
+X="features_extractor_class=__import__('sb3_plan.extractors', fromlist=['x']).EntityExtractor, features_extractor_kwargs=dict(token_layers=(256,), embed_dim=128, robot_context=True)"
+TK="--env-kwargs air_target_prob=0.5 target_min_distance=0 --eval-env-kwargs air_target_prob=0 target_min_distance=0.1"
+$G --num-cpus 3 --tasks sb3_plan/FetchStack1-v0 --variants entities --seeds 0 1 2 --steps 300000 --checkpoint-freq 25000 $TK \
+    --hyperparams "policy_kwargs=dict(net_arch=[256, 256], target_q_bounds=(-50, 0), $X)" --tag relational+pnp_targets
+$G --num-cpus 3 --tasks sb3_plan/FetchStack1-v0 --variants entities --seeds 0 1 2 --steps 300000 --checkpoint-freq 25000 $TK \
+    --hyperparams "policy_kwargs=dict(net_arch=[256, 256], target_q_bounds=(-50, 0), action_l2=1.0, $X)" --tag relational+l2+pnp_targets
+$G --num-cpus 3 --algo sac --tasks sb3_plan/FetchStack1-v0 --variants entities --seeds 0 1 2 --steps 300000 --checkpoint-freq 25000 $TK \
+    --hyperparams "policy_kwargs=dict(net_arch=[256, 256], $X)" --tag relational+pnp_targets
+# The saturated actor of the first (seeds 0, 1 at their 25k checkpoints; seed 2 stopped before its first)
+for s in 0 1; do (cd benchmarks && OMP_NUM_THREADS=1 ../$PY trace_episode.py --checkpoint 25000 --episodes 3 --actions \
+  --trial ../runs/grid/sb3_plan_FetchStack1-v0/ddpg-entities+relational+pnp_targets/kappa0/seed$s \
+  > ../docs/results/traces/FetchStack1-v0_entities+relational+pnp_targets_seed${s}_25000.txt); done

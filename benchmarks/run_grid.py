@@ -59,11 +59,13 @@ VARIANTS = {  # name: (through the planner, the policy's features)
 EXTRACTOR = "__import__('sb3_plan.extractors', fromlist=['x']).EntityExtractor"
 
 
-def entity_policy_kwargs(mlp_kwargs: str, net_arch: str = "[256, 256]") -> str:
-    """An entry's policy_kwargs with the EntityExtractor (its default "fetch_blocks" spec)
-    and a smaller head in place of the entry's MLP; the rest (the target clamp) kept."""
+def entity_policy_kwargs(mlp_kwargs: str, net_arch: str = "[256, 256]", extractor_kwargs: str = "") -> str:
+    """An entry's policy_kwargs with the EntityExtractor (its default "fetch_blocks" spec, or
+    ``extractor_kwargs``, a ``dict(...)`` of its arguments) and a smaller head in place of the
+    entry's MLP; the rest (the target clamp) kept."""
     kwargs = re.sub(r"net_arch=\[[^\]]*\]", f"net_arch={net_arch}", mlp_kwargs)
-    return kwargs[:-1] + f", features_extractor_class={EXTRACTOR})"
+    extractor = f", features_extractor_kwargs={extractor_kwargs}" if extractor_kwargs else ""
+    return kwargs[:-1] + f", features_extractor_class={EXTRACTOR}{extractor})"
 
 
 def trial_dir(out: Path, task: str, algo: str, variant: str, kappa: float, seed: int) -> Path:

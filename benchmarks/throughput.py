@@ -3,10 +3,11 @@
     python benchmarks/throughput.py --env sb3_plan/FetchStack2-v0 --steps 6000
 
 Each cell is an rl-zoo3 training of the task's sb3_plan.zoo entry, planned or plain (without the
-planner), with the entry's own MLP ("mlp") or the object-centric
-EntityExtractor ("entities"), one thread, no evaluation; steps/s is the last ``fps``
-SB3 logs (its gradient steps included; the first learning_starts steps are random and cheap, so
-use a budget several times larger). Prints a table and writes JSON with --out.
+planner), with the entry's own MLP ("mlp"), the object-centric EntityExtractor ("entities", a
+deep set) or the same with a per-token network over each object and the robot ("relational"),
+one thread, no evaluation; steps/s is the last ``fps`` SB3 logs (its gradient steps included; the
+first learning_starts steps are random and cheap, so use a budget several times larger). Prints a
+table and writes JSON with --out.
 """
 
 from __future__ import annotations
@@ -26,6 +27,8 @@ from run_grid import entity_policy_kwargs
 from sb3_plan import zoo
 
 ROOT = Path(__file__).resolve().parents[1]
+RELATIONAL = "dict(token_layers=(256,), embed_dim=128, robot_context=True)"
+"""The EntityExtractor with a per-token network that relates each object to the robot."""
 
 
 def measure(env_id: str, algo: str, planned: bool, steps: int, policy_kwargs: str | None) -> float:
@@ -62,7 +65,12 @@ def main() -> None:
     rows = []
     for variant, planned in (("planned", True), ("plain", False)):
         mlp_kwargs = zoo.hyperparams(args.algo, planned)[args.env]["policy_kwargs"]
-        for policy, kwargs in (("mlp", None), ("entities", entity_policy_kwargs(mlp_kwargs))):
+        policies = {
+            "mlp": None,
+            "entities": entity_policy_kwargs(mlp_kwargs),
+            "relational": entity_policy_kwargs(mlp_kwargs, extractor_kwargs=RELATIONAL),
+        }
+        for policy, kwargs in policies.items():
             steps_per_s = measure(args.env, args.algo, planned, args.steps, kwargs)
             rows.append({"env": args.env, "variant": variant, "policy": policy, "steps_per_s": steps_per_s})
             print(f"{args.env:28s} {variant:8s} {policy:9s} {steps_per_s:6.0f} env steps/s", flush=True)

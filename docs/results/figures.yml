@@ -74,3 +74,12 @@
   tasks: [sb3_plan/PointFourRooms-v0]
   kappas: [0]
   variants: [ddpg-planned+g98, ddpg-planned+repeat4]
+- suffix: relational
+  tasks: [sb3_plan/FetchStack1-v0]
+  kappas: [0]
+  variants: [ddpg-planned+pnp_targets, ddpg-entities+pnp_targets, ddpg-entities+relational+pnp_targets,
+             ddpg-entities+relational+l2+pnp_targets, sac-entities+relational+pnp_targets]
+- suffix: from_pnp_targets
+  tasks: [sb3_plan/FetchStack2-v0, sb3_plan/FetchStackMix2-v0]
+  kappas: [0]
+  variants: [ddpg-planned+from_pnp_targets, ddpg-planned+mix_from_pnp_targets]
