@@ -137,3 +137,7 @@ $G --num-cpus 3 --algo sac --tasks sb3_plan/FetchStack1-v0 --variants entities -
 for s in 0 1; do (cd benchmarks && OMP_NUM_THREADS=1 ../$PY trace_episode.py --checkpoint 25000 --episodes 3 --actions \
   --trial ../runs/grid/sb3_plan_FetchStack1-v0/ddpg-entities+relational+pnp_targets/kappa0/seed$s \
   > ../docs/results/traces/FetchStack1-v0_entities+relational+pnp_targets_seed${s}_25000.txt); done
+# The relational + action_l2 agent that stayed at 0 % (seed 2), traced at 150k: it grasps and loses the block
+(cd benchmarks && OMP_NUM_THREADS=1 ../$PY trace_episode.py --checkpoint 150000 --episodes 4 --actions \
+  --trial ../runs/grid/sb3_plan_FetchStack1-v0/ddpg-entities+relational+l2+pnp_targets/kappa0/seed2 \
+  > ../docs/results/traces/FetchStack1-v0_entities+relational+l2+pnp_targets_seed2_150000.txt)

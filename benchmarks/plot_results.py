@@ -91,7 +91,8 @@ def _unfinished_meta(trial: Path, steps: int) -> dict:
     origin = trial / "init_from.json"  # where a fine-tuned or curriculum trial started (its curves are offset by it)
     if origin.exists():
         meta.update(json.loads(origin.read_text()))
-    return {**meta, "steps": steps, "wall_s": wall_seconds(trial), "stopped_early": True}
+    total = meta.get("init_from_env_steps", 0) + steps  # as run_grid's done.json counts it
+    return {**meta, "steps": steps, "env_steps_total": total, "wall_s": wall_seconds(trial), "stopped_early": True}
 
 
 def load_trials(logs: Path = LOGS) -> list[dict]:

@@ -104,3 +104,15 @@ def test_cyclic_targets_raise():
     }
     with pytest.raises(GroundingError, match="a_above_b.*b_above_a"):
         ground_subgoal(layout, preds, set(preds), np.zeros(6), np.zeros(6))
+
+
+@pytest.mark.xfail(strict=True, reason="blocks domain: a block with another on it can be moved")
+def test_the_planner_does_not_move_a_block_from_under_another():
+    """Found by the property test above: o2 on o1, o3 on o2, o1's spot within the threshold of the
+    tower's base; the plan moves o1 onto o3 while o2 sits on o1, through a state with a cycle of on atoms."""
+    domain = DOMAINS[(3, False)]
+    achieved = np.array([1.154, 0.5317, 0.4447, 1.154, 0.5317, 0.4247, 1.154, 0.5317, 0.4747, 1.154, 0.5317, 0.5247])
+    final = np.array([1.154, 0.5317, 0.4447, 1.1475, 0.5203, 0.5247, 1.1475, 0.5203, 0.4247, 1.1475, 0.5203, 0.4747])
+    plan = PLANNERS[(3, False)].plan(domain.abstraction.state(achieved, final), domain.abstraction.goal(final))
+    for state in plan.states:
+        assert not {"(on o1 o3)", "(on o2 o1)", "(on o3 o2)"} <= state

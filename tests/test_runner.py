@@ -312,3 +312,19 @@ def test_spearman_ranks_give_ties_their_mean_rank():
     from critic_probe import ranks
 
     np.testing.assert_array_equal(ranks([0.5, 0.1, 0.5, 0.9]), [2.5, 1, 2.5, 4])
+
+
+def test_an_unfinished_fine_tuned_trial_counts_its_sources_steps(tmp_path):
+    sys.path.insert(0, str(ROOT / "benchmarks"))
+    from plot_results import _unfinished_meta
+
+    trial = tmp_path / "seed0"
+    trial.mkdir()
+    record = {"task": "sb3_plan/FetchStack2-v0", "algo": "ddpg", "variant": "planned", "kappa": 0.0, "seed": 0,
+              "wrapper_kwargs": {}, "tag": "from1"}  # fmt: skip
+    (trial / "trial.json").write_text(json.dumps(record))
+    (trial / "init_from.json").write_text(json.dumps({"init_from_step": 2000, "init_from_env_steps": 2000}))
+    for name in ("config.yml", "train.log"):
+        (trial / name).write_text("")
+    meta = _unfinished_meta(trial, 500)
+    assert (meta["variant"], meta["steps"], meta["env_steps_total"]) == ("planned+from1", 500, 2500)
