@@ -106,7 +106,6 @@ def test_cyclic_targets_raise():
         ground_subgoal(layout, preds, set(preds), np.zeros(6), np.zeros(6))
 
 
-@pytest.mark.xfail(strict=True, reason="blocks domain: a block with another on it can be moved")
 def test_the_planner_does_not_move_a_block_from_under_another():
     """Found by the property test above: o2 on o1, o3 on o2, o1's spot within the threshold of the
     tower's base; the plan moves o1 onto o3 while o2 sits on o1, through a state with a cycle of on atoms."""

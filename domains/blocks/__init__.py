@@ -5,11 +5,13 @@ Targets and thresholds follow the authors' implementation: ``gripper_at oX`` = b
 ``on oA oB`` = B + 5 cm z, ``at_target oX`` = the goal's x, y at table-top height,
 ``gripper_at_target`` = the gripper goal; eps = 0.025 m everywhere.
 
-Two changes go beyond the paper's listing, both so that every plan state can be grounded:
+Three changes go beyond the paper's listing, all so that every plan state can be grounded:
 placing a block on another or at the target deletes the block's other location atoms (a block
 is in one place; else a state may hold ``(at_target o1)`` and ``(on o1 o2)``), and a block may
 only go to the target, or onto another block, while no other block is there (negative
-preconditions, compiled to STRIPS; else two blocks are grounded into one spot).
+preconditions, compiled to STRIPS; else two blocks are grounded into one spot), and only a block
+with nothing on it moves (else a plan can pass through a cycle of ``on`` atoms: the gripper reads
+as at ``o1`` while ``o2`` sits on it, ``o1`` goes onto ``o3`` on top of ``o2``).
 """
 
 from __future__ import annotations
@@ -40,6 +42,7 @@ def strips_domain(n_blocks: int) -> StripsDomain:
     actions = []
     for o in objs:
         others = [x for x in objs if x != o]
+        carried = tuple(f"(on {x} {o})" for x in others)  # a block with another on it stays put
         actions.append(
             StripsAction(
                 f"move_gripper_to_{o}",
@@ -53,7 +56,7 @@ def strips_domain(n_blocks: int) -> StripsDomain:
             StripsAction(
                 f"move_{o}_to_target",
                 pre=(f"(gripper_at {o})",),
-                neg_pre=tuple(f"(at_target {x})" for x in others),
+                neg_pre=tuple(f"(at_target {x})" for x in others) + carried,
                 add=(f"(at_target {o})",),
                 delete=tuple(f"(on {o} {x})" for x in others),
             )
@@ -63,7 +66,7 @@ def strips_domain(n_blocks: int) -> StripsDomain:
                 StripsAction(
                     f"move_{o}_on_{under}",
                     pre=(f"(gripper_at {o})",),
-                    neg_pre=tuple(f"(on {x} {under})" for x in others if x != under),
+                    neg_pre=tuple(f"(on {x} {under})" for x in others if x != under) + carried,
                     add=(f"(on {o} {under})",),
                     delete=(f"(on {under} {o})", f"(at_target {o})")
                     + tuple(f"(on {o} {x})" for x in others if x != under),
