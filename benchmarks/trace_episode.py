@@ -35,6 +35,7 @@ from trial_logs import saves
 import sb3_plan  # noqa: F401  (registers the sb3_plan/ envs)
 from sb3_plan import zoo
 from sb3_plan.curriculum import carry_saved_normalization, load_agent
+from sb3_plan.slots import OBS_KEYS
 from sb3_plan.transfer import LAYOUTS, InitFromCallback
 from sb3_plan.wrappers import PlannerSubgoalWrapper
 
@@ -130,11 +131,11 @@ def main() -> None:
     def make():
         return wrap(gym.make(task, **env_kwargs))
 
+    if args.widen or args.carry:  # a mixture's object_mask stays as it is
+        venv = VecNormalize(DummyVecEnv([make]), training=False, norm_reward=False, norm_obs_keys=list(OBS_KEYS))
     if args.widen:
-        venv = VecNormalize(DummyVecEnv([make]), training=False, norm_reward=False)
         model = widened_model(args.algo, entry, venv, model_path, stats_path, args.widen)
     elif args.carry:
-        venv = VecNormalize(DummyVecEnv([make]), training=False, norm_reward=False)
         carry_saved_normalization(stats_path, venv, args.carry)
         model = load_agent(ALGOS[args.algo], str(model_path), venv, custom_objects=NO_BUFFER)
     else:

@@ -11,6 +11,9 @@ lie, once for any number of objects:
   Goal vectors that carry a slot mask after their values (``PlannerSubgoalWrapper(subgoal_slots="free")``)
   give each slot's owner its mask value too.
 
+An observation that pads absent objects (:class:`sb3_plan.wrappers.ObjectCountMixture`) says which
+objects are real in its ``object_mask`` key (:data:`OBJECT_MASK`): one value per object, 1 real, 0 padding.
+
 The number of objects follows from the observation's size. A Fetch block task (FetchStack1-3,
 FetchPickAndPlace) is ``"fetch_blocks"``: the same spec serves 1, 2 or 3 blocks; FetchToolUse
 (robot, rake and block) is ``"fetch_tool_use"``.
@@ -24,6 +27,7 @@ import numpy as np
 from gymnasium import spaces
 
 REPEATED = "*"
+OBJECT_MASK = "object_mask"  # the observation key of a padded layout: 1 for each real object, 0 for padding
 SLOT = 3  # the goal vectors are xyz slots
 
 
@@ -186,4 +190,10 @@ def check_spec(spec: EntitySpec, space: spaces.Space) -> EntityLayout:
             "an entity layout needs a goal env's Dict observation (observation, achieved_goal, "
             f"desired_goal); got {space}"
         )
-    return spec.resolve(space)
+    layout = spec.resolve(space)
+    if OBJECT_MASK in space.spaces and space[OBJECT_MASK].shape != (layout.n_objects,):
+        raise ValueError(
+            f"the observation's {OBJECT_MASK!r} has shape {space[OBJECT_MASK].shape}; it needs one value per "
+            f"object, ({layout.n_objects},) for this layout"
+        )
+    return layout

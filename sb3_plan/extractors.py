@@ -8,6 +8,9 @@ A per-token network (one linear layer by default; ``token_layers`` adds hidden o
 ``attention_layers`` self-attention layers (none by default: a deep set) and a pooling (the first
 token, the mean and the max over tokens) give the features, with weights that do not depend on the
 number of objects: an agent saved on FetchStack1 loads unchanged into FetchStack2 or FetchStack3.
+Where the observation pads absent objects and says so in its ``object_mask``
+(:class:`sb3_plan.wrappers.ObjectCountMixture`), the padded tokens are left out of the attention
+and the pooling, so a padded episode gives the features of its own object count.
 
 Which values belong to which entity comes from an :class:`sb3_plan.entities.EntitySpec` (by name
 or as fields), not from the env's class. Use it for DDPG, TD3, SAC or TQC::
@@ -26,7 +29,7 @@ from gymnasium import spaces
 from stable_baselines3.common.torch_layers import BaseFeaturesExtractor
 from torch import nn
 
-from sb3_plan.entities import EntitySpec, check_spec
+from sb3_plan.entities import OBJECT_MASK, EntitySpec, check_spec
 
 
 def _padded_index(indices: tuple[np.ndarray, ...], width: int, pad: int) -> th.Tensor:
@@ -48,10 +51,14 @@ class SelfAttentionBlock(nn.Module):
         self.qkv, self.out = nn.Linear(dim, 3 * dim), nn.Linear(dim, dim)
         self.feed_forward = nn.Sequential(nn.Linear(dim, 2 * dim), nn.ReLU(), nn.Linear(2 * dim, dim))
 
-    def forward(self, x: th.Tensor) -> th.Tensor:
+    def forward(self, x: th.Tensor, present: th.Tensor | None = None) -> th.Tensor:
+        """``present``: (batch, tokens) bools; absent tokens are attended by none."""
         batch, n, dim = x.shape
         q, k, v = self.qkv(self.norm1(x)).view(batch, n, 3, self.n_heads, dim // self.n_heads).unbind(2)
-        weights = (th.einsum("bihd,bjhd->bhij", q, k) * q.shape[-1] ** -0.5).softmax(dim=-1)
+        logits = th.einsum("bihd,bjhd->bhij", q, k) * q.shape[-1] ** -0.5
+        if present is not None:
+            logits = logits.masked_fill(~present[:, None, None, :], float("-inf"))
+        weights = logits.softmax(dim=-1)
         x = x + self.out(th.einsum("bhij,bjhd->bihd", weights, v).reshape(batch, n, dim))
         return x + self.feed_forward(self.norm2(x))
 
@@ -109,6 +116,8 @@ class EntityExtractor(BaseFeaturesExtractor):
         for row, kind in enumerate(layout.kinds):
             one_hot[row, kinds.index(kind)] = 1.0
         self.register_buffer("kind", one_hot, persistent=False)
+        self.masked = OBJECT_MASK in observation_space.spaces
+        self.n_named = len(layout.names) - layout.n_objects  # the named entities come first, the objects last
         self.robot_context = bool(robot_context)
         width = (obs_width + 3 * goal_width + len(kinds)) * (2 if robot_context else 1)
         widths = (*token_layers, embed_dim)
@@ -135,9 +144,23 @@ class EntityExtractor(BaseFeaturesExtractor):
             tokens = th.cat([tokens, tokens[:, :1].expand_as(tokens)], dim=2)
         return tokens
 
+    def present(self, observations: dict[str, th.Tensor]) -> th.Tensor | None:
+        """(batch, entities) bools from the ``object_mask``, the named entities always present; None
+        without a mask."""
+        if not self.masked:
+            return None
+        objects = observations[OBJECT_MASK] > 0.5
+        return th.cat([objects.new_ones(objects.shape[0], self.n_named), objects], dim=1)
+
     def forward(self, observations: dict[str, th.Tensor]) -> th.Tensor:
         x = self.token_net(th.relu(self.embed(self.tokens(observations))))
+        present = self.present(observations)
         for layer in self.attention:
-            x = layer(x)
+            x = layer(x, present)
         x = self.norm(x)
-        return th.cat([x[:, 0], x.mean(dim=1), x.max(dim=1).values], dim=1)
+        if present is None:
+            return th.cat([x[:, 0], x.mean(dim=1), x.max(dim=1).values], dim=1)
+        weight = present.unsqueeze(-1).to(x.dtype)
+        mean = (x * weight).sum(dim=1) / weight.sum(dim=1)
+        top = x.masked_fill(~present.unsqueeze(-1), float("-inf")).max(dim=1).values
+        return th.cat([x[:, 0], mean, top], dim=1)

@@ -64,6 +64,10 @@ TRAINING_ENV_KWARGS = {"sb3_plan/FetchStack1-v0": {"air_target_prob": 0.5, "targ
 """Arguments of a task's training env (rl-zoo3's ``env_kwargs`` entry; its evaluation env keeps the
 task's own): FetchStack1 trains on FetchPickAndPlace's targets, half of them lifted, none kept from
 the block, which a one-block agent needs to learn the grasp (docs/results.md, session 10)."""
+MIXTURE_NORMALIZE = (
+    "{'norm_obs': True, 'norm_reward': False, 'norm_obs_keys': ['observation', 'achieved_goal', 'desired_goal']}"
+)
+"""A mixture's VecNormalize: its ``object_mask`` stays 0 or 1."""
 ALGOS = ("ddpg", "td3", "sac", "tqc")
 PLANNER = "sb3_plan.wrappers.PlannerSubgoalWrapper"
 NOISE = "sb3_plan.wrappers.ObservationNoiseWrapper"  # kappa 0 here; benchmarks/run_grid.py sets it
@@ -152,5 +156,6 @@ def hyperparams(algo: str = "ddpg", planned: bool = True) -> dict[str, dict]:
                 **entry,
                 "train_freq": [50, "step"],
                 "gradient_steps": entry["gradient_steps"] * 50 // TASKS[largest].horizon,
+                "normalize": MIXTURE_NORMALIZE,
             }
     return found

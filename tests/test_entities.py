@@ -14,6 +14,7 @@ from sb3_plan.curriculum import CarryAgentCallback, StopOnSuccessCallback, carry
 from sb3_plan.entities import FETCH_BLOCKS, EntitySpec, map_per_entity
 from sb3_plan.envs.fetch_layout import block_index
 from sb3_plan.extractors import EntityExtractor
+from sb3_plan.wrappers import ObjectCountMixture
 
 from stub_envs import FetchShapedEnv
 
@@ -201,40 +202,96 @@ def test_the_tool_use_spec_fits_the_tool_use_env():
     env.close()
 
 
-def test_the_mixture_lays_each_count_into_the_largest_layout_and_rewards_as_its_own_planner():
+def _planned_stack(n):
     import gymnasium as gym
 
-    from sb3_plan.wrappers import ObjectCountMixture, PlannerSubgoalWrapper
+    from sb3_plan.wrappers import PlannerSubgoalWrapper
 
-    def planned(n):
-        kwargs = {"n_blocks": n, "gripper_in_goal": True}
-        env = gym.make(f"sb3_plan/FetchStack{n}-v0")
-        return PlannerSubgoalWrapper(env, "blocks", kwargs, reach_requires_atoms=True)
+    kwargs = {"n_blocks": n, "gripper_in_goal": True}
+    return PlannerSubgoalWrapper(gym.make(f"sb3_plan/FetchStack{n}-v0"), "blocks", kwargs, reach_requires_atoms=True)
 
-    mixture = ObjectCountMixture([planned(1), planned(3)], weights=[1.0, 0.0], pad=-7.0)
-    assert mixture.observation_space == mixture.envs[1].observation_space
+
+def _one_block_episode(mixture, twin, steps=50, seed=0):
+    """The mixture's padded observations and the one-block env's own, side by side, for random actions."""
+    padded, own = [mixture.reset(seed=seed)[0]], [twin.reset(seed=seed)[0]]
+    for action in np.random.default_rng(seed).uniform(-1, 1, (steps, 4)).astype(np.float32):
+        padded.append(mixture.step(action)[0])
+        own.append(twin.step(action)[0])
+    return padded, own
+
+
+def test_the_mixture_repeats_the_last_object_for_absent_ones_and_masks_them():
+    from sb3_plan.entities import OBJECT_MASK
+
+    mixture = ObjectCountMixture([_planned_stack(1), _planned_stack(3)], weights=[1.0, 0.0])
+    assert set(mixture.observation_space.spaces) == {"observation", "achieved_goal", "desired_goal", OBJECT_MASK}
+    assert mixture.observation_space[OBJECT_MASK].shape == (3,)
     _, info = mixture.reset(seed=0)
     padded = mixture.step(np.zeros(4, dtype=np.float32))[0]
-    twin = planned(1)  # the mixture seeds its first env with the seed itself
+    twin = _planned_stack(1)  # the mixture seeds its first env with the seed itself
     twin.reset(seed=0)
     own = twin.step(np.zeros(4, dtype=np.float32))[0]
-    assert info["n_objects"] == 1
+    assert info["n_objects"] == 1 and padded[OBJECT_MASK].tolist() == [1.0, 0.0, 0.0]
     one, three = (FETCH_BLOCKS.resolve(env.observation_space) for env in mixture.envs)
     for key in ("observation", "achieved_goal", "desired_goal"):
         field = "observation" if key == "observation" else "goal"
         for name in one.names:  # the robot's and block 1's values where the three-block layout has them
             source, target = (getattr(lay, field)[lay.names.index(name)] for lay in (one, three))
             assert np.array_equal(padded[key][target], own[key][source]), (key, name)
-        for name in ("object1", "object2"):
-            assert (padded[key][getattr(three, field)[three.names.index(name)]] == -7.0).all()
-    # the padded goals are rewarded as the one-block planner rewards the unpadded ones
-    rng = np.random.default_rng(0)
-    achieved, desired = rng.normal(1.0, 0.02, (64, 6)), rng.normal(1.0, 0.02, (64, 6))
-    desired[::2] = achieved[::2] + 0.001
-    pad = lambda goal: np.concatenate([goal, np.full((len(goal), 6), -7.0)], axis=1)  # noqa: E731
-    one_block = twin.compute_reward(achieved, desired)
-    assert np.array_equal(mixture.compute_reward(pad(achieved), pad(desired)), one_block)
-    assert 16 <= (one_block == 0).sum() < 64  # some reached, some not
+        block = getattr(one, field)[one.names.index("object0")]
+        for name in ("object1", "object2"):  # the absent blocks repeat block 1
+            assert np.array_equal(padded[key][getattr(three, field)[three.names.index(name)]], own[key][block])
+
+
+def test_padded_goals_are_rewarded_as_the_one_block_planner_rewards_them_under_her_relabelling():
+    mixture = ObjectCountMixture([_planned_stack(1), _planned_stack(2)], weights=[1.0, 0.0])
+    twin = _planned_stack(1)
+    padded, own = _one_block_episode(mixture, twin)
+    rng = np.random.default_rng(1)
+    t = rng.integers(0, len(own) - 1, 200)
+    future = np.minimum(t + rng.integers(0, 10, 200), len(own) - 1)  # HER's "future" goals, and the real ones
+    for goals in (padded, own):
+        goals.append({"desired": np.stack([goals[i]["achieved_goal"] for i in future])})
+    achieved = lambda goals: np.stack([goals[i]["achieved_goal"] for i in t + 1])  # noqa: E731
+    real = lambda goals: np.stack([goals[i]["desired_goal"] for i in t])  # noqa: E731
+    for desired in (lambda g: g[-1]["desired"], real):
+        ours = mixture.compute_reward(achieved(padded), desired(padded))
+        theirs = twin.compute_reward(achieved(own), desired(own))
+        assert np.array_equal(ours, theirs)
+    assert 0 < (mixture.compute_reward(achieved(padded), padded[-1]["desired"]) == 0).sum() < 200
+
+
+@pytest.mark.parametrize("attention_layers", [0, 1])
+def test_masked_objects_leave_the_features_as_the_one_block_env_gives_them(attention_layers):
+    mixture = ObjectCountMixture([_planned_stack(1), _planned_stack(3)], weights=[1.0, 0.0])
+    twin = _planned_stack(1)
+    padded, own = _one_block_episode(mixture, twin, steps=5)
+    as_batch = lambda obs: {k: th.as_tensor(np.stack([o[k] for o in obs]), dtype=th.float32) for k in obs[0]}  # noqa: E731
+    kwargs = dict(attention_layers=attention_layers, token_layers=(32,), embed_dim=16, robot_context=True)
+    th.manual_seed(0)
+    on_one = EntityExtractor(twin.observation_space, **kwargs)
+    on_mixture = EntityExtractor(mixture.observation_space, **kwargs)
+    on_mixture.load_state_dict(on_one.state_dict())
+    expected = on_one(as_batch(own))
+    th.testing.assert_close(on_mixture(as_batch(padded)), expected)
+    unmasked = {k: v for k, v in as_batch(padded).items() if k != "object_mask"}  # the repeats counted as blocks
+    on_unmasked = EntityExtractor(spaces.Dict({k: mixture.observation_space[k] for k in unmasked}), **kwargs)
+    on_unmasked.load_state_dict(on_one.state_dict())
+    assert not th.allclose(on_unmasked(unmasked), expected)
+
+
+def test_a_mask_of_the_wrong_size_and_a_normalised_mask_are_named():
+    from sb3_plan.entities import check_spec
+
+    space = spaces.Dict({**fetch_space(2).spaces, "object_mask": spaces.Box(0, 1, (3,))})
+    with pytest.raises(ValueError, match="object_mask.*one value per object, \\(2,\\)"):
+        check_spec(FETCH_BLOCKS, space)
+    mixture = ObjectCountMixture([_planned_stack(1), _planned_stack(2)])
+    source = VecNormalize(DummyVecEnv([lambda: _planned_stack(1)]))
+    with pytest.raises(ValueError, match="norm_obs_keys"):
+        carry_normalization(source, VecNormalize(DummyVecEnv([lambda: mixture])), "fetch_blocks")
+    keys = ["observation", "achieved_goal", "desired_goal"]
+    carry_normalization(source, VecNormalize(DummyVecEnv([lambda: mixture]), norm_obs_keys=keys), "fetch_blocks")
 
 
 def test_the_registered_mixture_trains_an_entity_agent_with_her_on_both_counts():
@@ -246,10 +303,9 @@ def test_the_registered_mixture_trains_an_entity_agent_with_her_on_both_counts()
     model = DDPG("MultiInputPolicy", env, replay_buffer_class=HerReplayBuffer, policy_kwargs=policy_kwargs,
                  learning_starts=100, train_freq=(1, "episode"), gradient_steps=2, seed=0)  # fmt: skip
     model.learn(400)
-    stored = model.replay_buffer.observations["observation"][: model.replay_buffer.pos, 0]
-    second_block = FETCH_BLOCKS.resolve(env.observation_space).observation[2]
-    one_block_steps = (stored[:, second_block] == 0.0).all(axis=1)  # block 2 padded
-    assert 0 < one_block_steps.sum() < len(stored)
+    stored = model.replay_buffer.observations["object_mask"][: model.replay_buffer.pos, 0]
+    one_block_steps = stored[:, 1] == 0.0  # block 2 absent
+    assert 0 < one_block_steps.sum() < len(stored) and (stored[:, 0] == 1.0).all()
 
 
 def test_a_mixture_gives_each_count_its_own_env_arguments_and_names_a_stray_count():
@@ -258,6 +314,7 @@ def test_a_mixture_gives_each_count_its_own_env_arguments_and_names_a_stray_coun
     env = gym.make("sb3_plan/FetchStackMix2-v0", count_env_kwargs={1: {"air_target_prob": 1.0}})
     one, two = (wrapped.unwrapped for wrapped in env.unwrapped.envs)
     assert (one.air_target_prob, two.air_target_prob) == (1.0, 0.0)
-    assert env.observation_space == env.unwrapped.envs[1].observation_space  # the two-block layout
+    two_blocks = env.unwrapped.envs[1].observation_space
+    assert all(env.observation_space[key] == space for key, space in two_blocks.items())  # the two-block layout
     with pytest.raises(ValueError, match=r"counts \[3\] that are not among counts \(1, 2\)"):
         gym.make("sb3_plan/FetchStackMix2-v0", count_env_kwargs={3: {}})

@@ -126,14 +126,14 @@ def test_entity_tokens_carry_each_slot_mask_and_weights_serve_both_counts():
     assert features.shape == (1, large.features_dim)
 
 
-def test_the_mixture_pads_absent_objects_as_free_slots():
+def test_the_mixture_repeats_the_last_objects_slot_and_mask_for_absent_objects():
     mixture = ObjectCountMixture([stack(1), stack(2)], entities="fetch_blocks")
     for seed in range(6):
         obs, info = mixture.reset(seed=seed)
         if info["n_objects"] == 1:
             break
     assert info["n_objects"] == 1
-    assert obs["desired_goal"][-1] == 0.0  # the absent block's mask: free, so always reached
+    assert obs["desired_goal"][-1] == obs["desired_goal"][-2]  # the absent block's mask repeats block 1's
     for action in np.random.default_rng(0).uniform(-1, 1, (30, 4)).astype(np.float32):
         obs, reward, *_ = mixture.step(action)  # the one-block env's own reward
         assert mixture.compute_reward(obs["achieved_goal"], obs["desired_goal"]) == reward

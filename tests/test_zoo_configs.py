@@ -69,6 +69,20 @@ def test_a_mixture_plans_inside_and_trains_every_50_steps():
     assert two["gamma"] == zoo.hyperparams("ddpg")["sb3_plan/FetchStack2-v0"]["gamma"] and two["gradient_steps"] == 15
 
 
+def test_a_mixtures_normalisation_leaves_its_object_mask_as_it_is():
+    import ast
+
+    from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
+
+    normalize = ast.literal_eval(zoo.hyperparams("ddpg")["sb3_plan/FetchStackMix2-v0"]["normalize"])
+    venv = VecNormalize(DummyVecEnv([lambda: gym.make("sb3_plan/FetchStackMix2-v0")]), **normalize)
+    masks = [venv.reset()["object_mask"][0].tolist()]
+    for _ in range(3):
+        venv.seed(len(masks))
+        masks.append(venv.reset()["object_mask"][0].tolist())
+    assert {tuple(mask) for mask in masks} <= {(1.0, 0.0), (1.0, 1.0)}
+
+
 def test_the_target_clamp_is_the_returns_range_of_the_discount():
     for env_id, task in zoo.TASKS.items():
         entry = zoo.hyperparams("ddpg")[env_id]

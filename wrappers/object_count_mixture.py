@@ -2,12 +2,14 @@
 
 A curriculum can also train one agent on every count at once. HER's replay buffer takes one
 observation space, so each count's (planner-wrapped) env is laid into the largest count's layout,
-value by value as an :class:`sb3_plan.entities.EntitySpec` assigns them; the objects an episode
-lacks hold ``pad`` in every value (observation and both goals). The reward of the padded goals is
-the largest count's wrapper's: a padded slot equals itself in both goals, so it is always reached,
-and no atom of the domain holds for it in one goal and not the other. An object-centric policy
-(:class:`sb3_plan.extractors.EntityExtractor`) then sees the padded objects as objects far off
-the table.
+value by value as an :class:`sb3_plan.entities.EntitySpec` assigns them. An object an episode
+lacks repeats the episode's last object in every value (observation and both goals), so running
+statistics such as VecNormalize's keep each object's range, and the reward of the padded goals is
+the episode's own: a repeated slot is reached exactly when the slot it repeats is. The observation's
+``object_mask`` (:data:`sb3_plan.entities.OBJECT_MASK`) says which objects are real (1) or repeats
+(0); :class:`sb3_plan.extractors.EntityExtractor` leaves the repeats out of its pooling, so a
+one-object episode gives the same features as the one-object env. Normalise only the goal env's
+three keys (VecNormalize's ``norm_obs_keys``; ``sb3_plan.zoo`` does) and leave the mask as it is.
 """
 
 from __future__ import annotations
@@ -17,14 +19,15 @@ from typing import Any
 
 import gymnasium as gym
 import numpy as np
+from gymnasium import spaces
 
-from sb3_plan.entities import EntitySpec, check_spec
+from sb3_plan.entities import OBJECT_MASK, EntitySpec, check_spec, map_per_entity
 from sb3_plan.slots import OBS_KEYS
 
 
 class ObjectCountMixture(gym.Env):
     """Each episode one of ``envs`` (goal envs of one kind with 1..N objects), drawn with ``weights``,
-    its observations laid into the layout of the env with the most objects.
+    its observations laid into the layout of the env with the most objects, with an ``object_mask``.
 
     Example::
 
@@ -34,7 +37,7 @@ class ObjectCountMixture(gym.Env):
         ...                               domain_kwargs={"n_blocks": n, "gripper_in_goal": True}) for n in (1, 2)]
         >>> mixture = ObjectCountMixture(envs, entities="fetch_blocks")
         >>> obs, info = mixture.reset(seed=0)
-        >>> obs["observation"].shape, info["n_objects"] in (1, 2)
+        >>> obs["observation"].shape, obs["object_mask"].sum() == info["n_objects"]
         ((40,), True)
 
     Args:
@@ -42,7 +45,6 @@ class ObjectCountMixture(gym.Env):
             is the largest one's.
         entities: the spec that lays out every env's values (a name in ``sb3_plan.entities.SPECS``).
         weights: the chance of each env per episode (uniform by default).
-        pad: the value of every entry of an object an episode lacks.
     """
 
     def __init__(
@@ -50,7 +52,6 @@ class ObjectCountMixture(gym.Env):
         envs: Sequence[gym.Env],
         entities: EntitySpec | dict | str = "fetch_blocks",
         weights: Sequence[float] | None = None,
-        pad: float = 0.0,
     ):
         if not envs:
             raise ValueError("ObjectCountMixture needs at least one env")
@@ -63,30 +64,25 @@ class ObjectCountMixture(gym.Env):
         weights = np.full(len(envs), 1.0 / len(envs)) if weights is None else np.asarray(weights, dtype=np.float64)
         if weights.shape != (len(envs),) or (weights < 0).any() or not weights.sum() > 0:
             raise ValueError(f"weights must be {len(envs)} values >= 0, not all 0; got {weights}")
-        self.envs, self.weights, self.pad = list(envs), weights / weights.sum(), float(pad)
-        self.observation_space = envs[self.largest].observation_space
-        self.action_space = envs[0].action_space
+        largest_space = envs[self.largest].observation_space
+        if OBJECT_MASK in largest_space.spaces:
+            raise ValueError(f"the mixture's envs already have an {OBJECT_MASK!r} observation; the mixture writes it")
+        self.envs, self.weights = list(envs), weights / weights.sum()
         self.n_objects = [layout.n_objects for layout in layouts]
-        # per env and key: where each of its values goes in the largest layout
-        self._places = []
-        for layout in layouts:
-            places = {}
-            for key in OBS_KEYS:
-                field = "observation" if key == "observation" else "goal"
-                by_name = dict(zip(target.names, getattr(target, field)))
-                places[key] = np.concatenate(
-                    [by_name[name] for name in layout.names], dtype=np.int64
-                )[np.argsort(np.concatenate(getattr(layout, field)))]  # fmt: skip
-            self._places.append(places)
+        n_max = self.n_objects[self.largest]
+        mask_space = spaces.Box(0.0, 1.0, (n_max,), dtype=np.float32)
+        self.observation_space = spaces.Dict({**largest_space.spaces, OBJECT_MASK: mask_space})
+        self.action_space = envs[0].action_space
+        # per env and key: which of its values each value of the largest layout takes
+        self._sources = [{key: map_per_entity(layout, target, key) for key in OBS_KEYS} for layout in layouts]
+        self._masks = [(np.arange(n_max) < n).astype(np.float32) for n in self.n_objects]
         self.current = self.largest
         self._seeds: list[int | None] = [None] * len(self.envs)
 
     def _pad(self, obs: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
-        out = {}
-        for key in OBS_KEYS:
-            values = np.full(self.observation_space[key].shape, self.pad, dtype=self.observation_space[key].dtype)
-            values[self._places[self.current][key]] = obs[key]
-            out[key] = values
+        sources = self._sources[self.current]
+        out = {key: obs[key][sources[key]] for key in OBS_KEYS}
+        out[OBJECT_MASK] = self._masks[self.current].copy()
         return out
 
     def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None):
@@ -103,6 +99,7 @@ class ObjectCountMixture(gym.Env):
         return self._pad(obs), reward, terminated, truncated, {**info, "n_objects": self.n_objects[self.current]}
 
     def compute_reward(self, achieved_goal: np.ndarray, desired_goal: np.ndarray, info: Any = None) -> np.ndarray:
+        """The largest env's reward, which on padded goals is the episode's own (module docstring)."""
         return self.envs[self.largest].compute_reward(achieved_goal, desired_goal, info)
 
     def render(self):
