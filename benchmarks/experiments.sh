@@ -141,3 +141,23 @@ for s in 0 1; do (cd benchmarks && OMP_NUM_THREADS=1 ../$PY trace_episode.py --c
 (cd benchmarks && OMP_NUM_THREADS=1 ../$PY trace_episode.py --checkpoint 150000 --episodes 4 --actions \
   --trial ../runs/grid/sb3_plan_FetchStack1-v0/ddpg-entities+relational+l2+pnp_targets/kappa0/seed2 \
   > ../docs/results/traces/FetchStack1-v0_entities+relational+l2+pnp_targets_seed2_150000.txt)
+
+# Session 12. The relational + action_l2 FetchStack1 agents resumed to their 300k budget (the command above, rerun).
+# Zero-shot, the 300k agents on FetchStack2 (never trained on two blocks), on their own FetchStack1, and on
+# FetchStackMix2's one-block episodes (padded to two blocks, the absent block masked: the features of FetchStack1)
+R=runs/grid/sb3_plan_FetchStack1-v0/ddpg-entities+relational+l2+pnp_targets/kappa0
+for s in 0 1 2; do (cd benchmarks && for t in FetchStack2-v0 FetchStack1-v0; do OMP_NUM_THREADS=1 ../$PY trace_episode.py \
+  --trial ../$R/seed$s --checkpoint final --episodes 20 --task sb3_plan/$t --carry fetch_blocks --summary \
+  > ../docs/results/zero_shot/${t}_relational$([ $t = FetchStack2-v0 ] && echo _from_FetchStack1)_seed${s}_300000.txt; done
+  OMP_NUM_THREADS=1 ../$PY trace_episode.py --trial ../$R/seed$s --checkpoint final --episodes 20 --carry fetch_blocks \
+  --task sb3_plan/FetchStackMix2-v0 --env-kwargs "weights=[1,0]" --summary \
+  > ../docs/results/zero_shot/FetchStackMix2-v0_one_block_masked_relational_seed${s}_300000.txt); done
+# FetchStack2 from the 300k relational agents carried unchanged (weights, VecNormalize statistics, gamma 0.98 and the
+# clamp of a 50-step task), on FetchStackMix2 with lifted one-block episodes, evaluated on two blocks; 1M in all.
+# (+mix_from_stack1, run before the object_mask existed, padded absent blocks with zeros: stopped at 10-15k)
+SRC='runs/grid/sb3_plan_FetchStack1-v0/ddpg-entities+relational+l2+pnp_targets/kappa0/seed{seed}'
+$G --num-cpus 3 --tasks sb3_plan/FetchStackMix2-v0 --variants entities --seeds 0 1 2 --steps 700000 --checkpoint-freq 25000 \
+    --init-from "$SRC" --entities fetch_blocks --env-kwargs "count_env_kwargs={1: {air_target_prob: 0.5, target_min_distance: 0}}" \
+    --eval-env-kwargs "counts=[2]" \
+    --hyperparams gamma=0.98 "policy_kwargs=dict(net_arch=[256, 256], target_q_bounds=(-50, 0), action_l2=1.0, $X)" \
+    --tag relational+l2+masked_mix_from_stack1

@@ -37,7 +37,7 @@ from sb3_plan import zoo
 from sb3_plan.curriculum import carry_saved_normalization, load_agent
 from sb3_plan.slots import OBS_KEYS
 from sb3_plan.transfer import LAYOUTS, InitFromCallback
-from sb3_plan.wrappers import PlannerSubgoalWrapper
+from sb3_plan.wrappers import ObjectCountMixture, PlannerSubgoalWrapper
 
 
 def checkpoint_files(trial: Path, which: str) -> tuple[Path, Path]:
@@ -100,6 +100,9 @@ def main() -> None:
     parser.add_argument("--episodes", type=int, default=3)
     parser.add_argument("--algo", default="ddpg")
     parser.add_argument("--wrapper-kwargs", nargs="*", default=[], metavar="KEY=VALUE")
+    parser.add_argument(
+        "--env-kwargs", nargs="*", default=[], metavar="KEY=VALUE", help="env constructor arguments (over the trial's)"
+    )
     parser.add_argument("--actions", action="store_true", help="also print the share of saturated actions")
     parser.add_argument("--task-from", type=Path, default=None, help="a trial whose task (env and wrappers) to run on")
     parser.add_argument("--summary", action="store_true", help="print only success and plan progress over episodes")
@@ -124,6 +127,7 @@ def main() -> None:
         task, entry = next(iter(yaml.safe_load((task_trial / "config.yml").read_text()).items()))
     override_planner_kwargs(entry, parse_key_values(args.wrapper_kwargs))
     env_kwargs = {} if args.task else trial_env_kwargs(args.task_from or args.trial)
+    env_kwargs.update(parse_key_values(args.env_kwargs, "--env-kwargs"))
     wrap = get_wrapper_class(entry)
     gym.register_envs(__import__("gymnasium_robotics"))
     model_path, stats_path = checkpoint_files(args.trial, args.checkpoint)
@@ -140,9 +144,14 @@ def main() -> None:
         model = load_agent(ALGOS[args.algo], str(model_path), venv, custom_objects=NO_BUFFER)
     else:
         model, venv = load_normalised(args.algo, model_path, stats_path, make)
-    planner = venv.venv.envs[0]
-    while not isinstance(planner, PlannerSubgoalWrapper):
-        planner = planner.env
+
+    def planner() -> PlannerSubgoalWrapper:
+        """The wrapper planning this episode (a mixture's current count's)."""
+        env = venv.venv.envs[0]
+        while not isinstance(env, PlannerSubgoalWrapper):
+            env = env.envs[env.current] if isinstance(env, ObjectCountMixture) else env.env
+        return env
+
     successes, progress = [], []
     for episode in range(args.episodes):
         venv.seed(episode)
@@ -153,7 +162,7 @@ def main() -> None:
             obs, reward, done, infos = venv.step(action)
             info = infos[0]
             switched = "*" if info["subgoal_switched"] else ""
-            steps.append(f"{len(steps)}:{planner.next_action or 'final goal'}|{int(reward[0])}{switched}")
+            steps.append(f"{len(steps)}:{planner().next_action or 'final goal'}|{int(reward[0])}{switched}")
             if args.positions and (len(steps) - 1) % args.positions == 0:
                 raw = {key: np.round(value[0], 2).tolist() for key, value in venv.get_original_obs().items()}
                 steps[-1] += (
