@@ -11,7 +11,9 @@ scripted controller (``controllers.py``, which solves every task from the wrappe
 ranks: the share of grid actions its action beats. A critic that ranks the controller's action low
 while the agent fails has learnt the wrong action ordering; a gap that is small beside the Q values
 is easily outweighed by the critic's error. ``--summary FILE...`` prints earlier results instead,
-with the rank correlation (Spearman) of success and the controller's rank over them.
+with the rank correlation (Spearman) of success and the controller's rank over them. ``--task TASK
+--carry SPEC`` probes an object-centric agent on another object count's task (its planned zoo entry),
+as ``trace_episode.py --carry`` runs it.
 """
 
 from __future__ import annotations
@@ -27,9 +29,10 @@ import torch as th
 import yaml
 from rl_zoo3.utils import get_wrapper_class
 from stable_baselines3.common.vec_env import VecNormalize
-from trace_episode import checkpoint_files, load_normalised, trial_env_kwargs, trial_record
+from trace_episode import checkpoint_files, load_carried, load_normalised, trial_env_kwargs, trial_record
 
 import sb3_plan  # noqa: F401  (registers the sb3_plan/ envs)
+from sb3_plan import zoo
 
 from controllers import CONTROLLERS
 
@@ -113,21 +116,33 @@ def main() -> None:
     parser.add_argument("--every", type=int, default=10, help="probe every N-th step")
     parser.add_argument("--levels", type=int, default=11, help="grid values per action dimension")
     parser.add_argument("--out", type=Path, default=None, help="also write the result here as JSON")
+    parser.add_argument("--task", default=None, help="an sb3_plan.zoo task to probe on (with --carry)")
+    parser.add_argument("--carry", default="", metavar="SPEC", help="the entity spec to carry the agent by")
     args = parser.parse_args()
     if args.summary:
         print(summary(args.summary))
         return
     if args.trial is None:
         parser.error("give --trial (or --summary FILE...)")
-    task, entry = next(iter(yaml.safe_load((args.trial / "config.yml").read_text()).items()))
+    if bool(args.task) != bool(args.carry):
+        parser.error("--task and --carry go together: the task of another object count, and how to carry the agent")
+    algo = trial_record(args.trial).get("algo", "ddpg")
+    if args.task:
+        task, entry, env_kwargs = args.task, zoo.hyperparams(algo)[args.task], {}
+    else:
+        task, entry = next(iter(yaml.safe_load((args.trial / "config.yml").read_text()).items()))
+        env_kwargs = trial_env_kwargs(args.trial)
     if task not in CONTROLLERS:
         parser.error(f"no scripted controller for {task}; known: {sorted(CONTROLLERS)}")
     gym.register_envs(__import__("gymnasium_robotics"))
-    wrap, env_kwargs = get_wrapper_class(entry), trial_env_kwargs(args.trial)
+    wrap = get_wrapper_class(entry)
     model_path, stats_path = checkpoint_files(args.trial, args.checkpoint)
-    algo = trial_record(args.trial).get("algo", "ddpg")
-    model, venv = load_normalised(algo, model_path, stats_path, lambda: wrap(gym.make(task, **env_kwargs)))
-    result = {"trial": str(args.trial), "checkpoint": args.checkpoint}
+    make = lambda: wrap(gym.make(task, **env_kwargs))  # noqa: E731
+    if args.carry:
+        model, venv = load_carried(algo, model_path, stats_path, make, args.carry)
+    else:
+        model, venv = load_normalised(algo, model_path, stats_path, make)
+    result = {"trial": str(args.trial), "checkpoint": args.checkpoint, "task": task}
     result |= probe(model, venv, CONTROLLERS[task], args.episodes, args.every, args.levels)
     print(json.dumps(result, indent=1))
     if args.out:

@@ -79,6 +79,14 @@ def load_normalised(algo: str, model_path: Path, stats_path: Path, make) -> tupl
     return ALGOS[algo].load(model_path, env=venv, custom_objects=NO_BUFFER), venv
 
 
+def load_carried(algo: str, model_path: Path, stats_path: Path, make, entities: str) -> tuple:
+    """A saved object-centric agent on one env from ``make`` with another object count (its weights
+    unchanged, its VecNormalize statistics carried by the entity spec ``entities``), frozen for acting."""
+    venv = VecNormalize(DummyVecEnv([make]), training=False, norm_reward=False, norm_obs_keys=list(OBS_KEYS))
+    carry_saved_normalization(stats_path, venv, entities)
+    return load_agent(ALGOS[algo], str(model_path), venv, custom_objects=NO_BUFFER), venv
+
+
 def trial_record(folder: Path) -> dict:
     """The trial.json of a run_grid.py trial or of the trial a segment folder is in ({} if none)."""
     for candidate in (folder, folder.parent):
@@ -135,13 +143,11 @@ def main() -> None:
     def make():
         return wrap(gym.make(task, **env_kwargs))
 
-    if args.widen or args.carry:  # a mixture's object_mask stays as it is
-        venv = VecNormalize(DummyVecEnv([make]), training=False, norm_reward=False, norm_obs_keys=list(OBS_KEYS))
     if args.widen:
+        venv = VecNormalize(DummyVecEnv([make]), training=False, norm_reward=False)
         model = widened_model(args.algo, entry, venv, model_path, stats_path, args.widen)
     elif args.carry:
-        carry_saved_normalization(stats_path, venv, args.carry)
-        model = load_agent(ALGOS[args.algo], str(model_path), venv, custom_objects=NO_BUFFER)
+        model, venv = load_carried(args.algo, model_path, stats_path, make, args.carry)
     else:
         model, venv = load_normalised(args.algo, model_path, stats_path, make)
 

@@ -83,3 +83,8 @@
   tasks: [sb3_plan/FetchStack2-v0, sb3_plan/FetchStackMix2-v0]
   kappas: [0]
   variants: [ddpg-planned+from_pnp_targets, ddpg-planned+mix_from_pnp_targets]
+- suffix: relational_mix
+  tasks: [sb3_plan/FetchStackMix2-v0]
+  kappas: [0]
+  variants: [ddpg-planned+mix_from_pnp_targets, ddpg-entities+relational+l2+mix_from_stack1,
+             ddpg-entities+relational+l2+masked_mix_from_stack1]
