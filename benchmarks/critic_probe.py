@@ -96,7 +96,8 @@ def ranks(values: list[float]) -> np.ndarray:
 def summary(files: list[Path]) -> str:
     results = [json.loads(f.read_text()) for f in files]
     lines = [
-        f"{Path(r['trial']).parts[-3]} {Path(r['trial']).name} {r['checkpoint']}: success {r['success']:.2f}, "
+        f"{Path(r['trial']).parts[-3]} {Path(r['trial']).name} {r['checkpoint']}"
+        f"{' on ' + r['task'] if 'task' in r else ''}: success {r['success']:.2f}, "
         f"controller beats {r['controller_beats_median']:.2f} of the grid, gap/|Q| {r['gap_over_abs_q_median']:.3f}"
         for r in results
     ]

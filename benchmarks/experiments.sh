@@ -161,3 +161,18 @@ $G --num-cpus 3 --tasks sb3_plan/FetchStackMix2-v0 --variants entities --seeds 0
     --eval-env-kwargs "counts=[2]" \
     --hyperparams gamma=0.98 "policy_kwargs=dict(net_arch=[256, 256], target_q_bounds=(-50, 0), action_l2=1.0, $X)" \
     --tag relational+l2+masked_mix_from_stack1
+# (stopped at 60-65k: the two-block episodes fell to 0-0.2 plan steps). Its critic, and the source's, on FetchStack1
+# and FetchStack2 (docs/results/critic/relational_*.json; summary: critic_probe.py --summary docs/results/critic/relational_*)
+M=runs/grid/sb3_plan_FetchStackMix2-v0/ddpg-entities+relational+l2+masked_mix_from_stack1/kappa0
+for s in 0 1 2; do for t in FetchStack1-v0 FetchStack2-v0; do (cd benchmarks
+  OMP_NUM_THREADS=1 ../$PY critic_probe.py --trial ../$R/seed$s --checkpoint final --task sb3_plan/$t --carry fetch_blocks \
+    --episodes 4 --levels 5 --out ../docs/results/critic/relational_source_seed${s}_300000_on_$t.json
+  for c in 25000 50000; do OMP_NUM_THREADS=1 ../$PY critic_probe.py --trial ../$M/seed$s --checkpoint $c --task sb3_plan/$t \
+    --carry fetch_blocks --episodes 4 --levels 5 --out ../docs/results/critic/relational_masked_mix_seed${s}_${c}_on_$t.json; done); done; done
+# The same with real samples bootstrapping on their own subgoal (sb3_plan.replay.SubgoalHerReplayBuffer)
+$G --num-cpus 3 --tasks sb3_plan/FetchStackMix2-v0 --variants entities --seeds 0 1 2 --steps 700000 --checkpoint-freq 25000 \
+    --init-from "$SRC" --entities fetch_blocks --env-kwargs "count_env_kwargs={1: {air_target_prob: 0.5, target_min_distance: 0}}" \
+    --eval-env-kwargs "counts=[2]" \
+    --hyperparams gamma=0.98 "policy_kwargs=dict(net_arch=[256, 256], target_q_bounds=(-50, 0), action_l2=1.0, $X)" \
+    "replay_buffer_class=__import__('sb3_plan.replay', fromlist=['x']).SubgoalHerReplayBuffer" \
+    --tag relational+l2+subgoal_her+masked_mix_from_stack1
