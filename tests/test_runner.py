@@ -328,3 +328,17 @@ def test_an_unfinished_fine_tuned_trial_counts_its_sources_steps(tmp_path):
         (trial / name).write_text("")
     meta = _unfinished_meta(trial, 500)
     assert (meta["variant"], meta["steps"], meta["env_steps_total"]) == ("planned+from1", 500, 2500)
+
+
+def test_progress_by_count_tells_a_mixture_episodes_count_from_its_length():
+    sys.path.insert(0, str(ROOT / "benchmarks"))
+    from progress_by_count import by_count
+
+    rows = [  # a two-block episode, a one-block one, then two-block ones in the next window
+        {"timesteps": "100", "plan_progress": "2", "success": "0"},
+        {"timesteps": "150", "plan_progress": "3", "success": "1"},
+        {"timesteps": "250", "plan_progress": "5", "success": "1"},
+        {"timesteps": "350", "plan_progress": "1", "success": "0"},
+    ]
+    expected = {0: {1: (3.0, 1.0, 1), 2: (2.0, 0.0, 1)}, 200: {2: (3.0, 0.5, 2)}}
+    assert by_count(rows, window=200, steps_per_object=50) == expected
