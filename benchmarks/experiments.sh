@@ -176,3 +176,9 @@ $G --num-cpus 3 --tasks sb3_plan/FetchStackMix2-v0 --variants entities --seeds 0
     --hyperparams gamma=0.98 "policy_kwargs=dict(net_arch=[256, 256], target_q_bounds=(-50, 0), action_l2=1.0, $X)" \
     "replay_buffer_class=__import__('sb3_plan.replay', fromlist=['x']).SubgoalHerReplayBuffer" \
     --tag relational+l2+subgoal_her+masked_mix_from_stack1
+# Its two-block episodes traced at 125k (seed 0): a loop at the grasp, the fingers never close under "o1 on o2"
+(cd benchmarks && OMP_NUM_THREADS=1 ../$PY trace_episode.py --checkpoint 125000 --episodes 3 --positions 1 --carry fetch_blocks \
+  --trial ../runs/grid/sb3_plan_FetchStackMix2-v0/ddpg-entities+relational+l2+subgoal_her+masked_mix_from_stack1/kappa0/seed0 \
+  --task sb3_plan/FetchStack2-v0 > ../docs/results/traces/FetchStack2-v0_relational+l2+subgoal_her+masked_mix_seed0_125000.txt)
+# Plan steps per training episode by block count (the tables of results.md, session 12)
+$PY benchmarks/progress_by_count.py --window 20000 runs/grid/sb3_plan_FetchStackMix2-v0/ddpg-entities+relational+l2+*/kappa0/seed*
