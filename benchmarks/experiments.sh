@@ -182,3 +182,16 @@ $G --num-cpus 3 --tasks sb3_plan/FetchStackMix2-v0 --variants entities --seeds 0
   --task sb3_plan/FetchStack2-v0 > ../docs/results/traces/FetchStack2-v0_relational+l2+subgoal_her+masked_mix_seed0_125000.txt)
 # Plan steps per training episode by block count (the tables of results.md, session 12)
 $PY benchmarks/progress_by_count.py --window 20000 runs/grid/sb3_plan_FetchStackMix2-v0/ddpg-entities+relational+l2+*/kappa0/seed*
+# The 300k relational FetchStack1 agent traced on FetchStack2 (seed 1, two episodes)
+(cd benchmarks && OMP_NUM_THREADS=1 ../$PY trace_episode.py --trial ../$R/seed1 --checkpoint final --episodes 2 \
+  --task sb3_plan/FetchStack2-v0 --carry fetch_blocks --positions 10 \
+  > ../docs/results/zero_shot/FetchStack2-v0_relational_from_FetchStack1_seed1_300000_trace.txt)
+# Zero-shot on 2-4 blocks, the 225k agents of the SubgoalHerReplayBuffer arm
+T=runs/grid/sb3_plan_FetchStackMix2-v0/ddpg-entities+relational+l2+subgoal_her+masked_mix_from_stack1/kappa0
+for s in 0 1 2; do for n in 2 3 4; do (cd benchmarks && OMP_NUM_THREADS=1 ../$PY trace_episode.py --trial ../$T/seed$s \
+  --checkpoint 225000 --episodes 20 --task sb3_plan/FetchStack$n-v0 --carry fetch_blocks --summary \
+  > ../docs/results/zero_shot/FetchStack${n}-v0_relational+subgoal_her+masked_mix_seed${s}_225000.txt); done; done
+# The masked mixture with SB3's buffer traced at 50k (seed 1): it goes to neither block
+(cd benchmarks && OMP_NUM_THREADS=1 ../$PY trace_episode.py --checkpoint 50000 --episodes 2 --positions 4 --actions \
+  --trial ../runs/grid/sb3_plan_FetchStackMix2-v0/ddpg-entities+relational+l2+masked_mix_from_stack1/kappa0/seed1 \
+  --task sb3_plan/FetchStack2-v0 --carry fetch_blocks > ../docs/results/traces/FetchStack2-v0_relational+l2+masked_mix_seed1_50000.txt)

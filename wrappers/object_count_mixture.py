@@ -37,7 +37,7 @@ class ObjectCountMixture(gym.Env):
         ...                               domain_kwargs={"n_blocks": n, "gripper_in_goal": True}) for n in (1, 2)]
         >>> mixture = ObjectCountMixture(envs, entities="fetch_blocks")
         >>> obs, info = mixture.reset(seed=0)
-        >>> obs["observation"].shape, obs["object_mask"].sum() == info["n_objects"]
+        >>> obs["observation"].shape, bool(obs["object_mask"].sum() == info["n_objects"])
         ((40,), True)
 
     Args:
