@@ -28,6 +28,7 @@ from stable_baselines3.common.save_util import load_from_zip_file
 from stable_baselines3.common.vec_env import VecEnv, VecNormalize
 
 from sb3_plan.entities import OBJECT_MASK, EntitySpec, check_spec, map_per_entity
+from sb3_plan.slots import OBS_KEYS
 
 
 def carry_normalization(source: VecNormalize, target: VecNormalize, entities: EntitySpec | dict | str) -> None:
@@ -39,7 +40,7 @@ def carry_normalization(source: VecNormalize, target: VecNormalize, entities: En
     if OBJECT_MASK in target.obs_rms:
         raise ValueError(
             f"the target VecNormalize normalises {OBJECT_MASK!r}, which must stay 0 or 1: "
-            "give it norm_obs_keys=['observation', 'achieved_goal', 'desired_goal']"
+            f"give it norm_obs_keys={list(OBS_KEYS)}"
         )
     for key, rms in target.obs_rms.items():
         index = map_per_entity(source_layout, target_layout, key)

@@ -30,19 +30,16 @@ class SubgoalHerReplayBuffer(HerReplayBuffer):
     def _get_real_samples(
         self, batch_indices: np.ndarray, env_indices: np.ndarray, env: VecNormalize | None = None
     ) -> DictReplayBufferSamples:
-        obs = {key: values[batch_indices, env_indices, :] for key, values in self.observations.items()}
-        next_obs = {key: values[batch_indices, env_indices, :] for key, values in self.next_observations.items()}
-        next_obs["desired_goal"] = obs["desired_goal"]
+        samples = super()._get_real_samples(batch_indices, env_indices, env)
         assert self.env is not None, "SubgoalHerReplayBuffer needs its VecEnv to compute the rewards of its samples"
         rewards = self.env.env_method(
-            "compute_reward", next_obs["achieved_goal"], obs["desired_goal"], [{}] * len(batch_indices), indices=[0]
+            "compute_reward",
+            self.next_observations["achieved_goal"][batch_indices, env_indices],
+            self.observations["desired_goal"][batch_indices, env_indices],
+            [{}] * len(batch_indices),
+            indices=[0],
         )[0].astype(np.float32)
-        obs, next_obs = self._normalize_obs(obs, env), self._normalize_obs(next_obs, env)
-        timeouts = self.timeouts[batch_indices, env_indices]
-        return DictReplayBufferSamples(
-            observations={key: self.to_torch(values) for key, values in obs.items()},
-            actions=self.to_torch(self.actions[batch_indices, env_indices]),
-            next_observations={key: self.to_torch(values) for key, values in next_obs.items()},
-            dones=self.to_torch(self.dones[batch_indices, env_indices] * (1 - timeouts)).reshape(-1, 1),
-            rewards=self.to_torch(self._normalize_reward(rewards.reshape(-1, 1), env)),
+        own_goal = {**samples.next_observations, "desired_goal": samples.observations["desired_goal"]}
+        return samples._replace(
+            next_observations=own_goal, rewards=self.to_torch(self._normalize_reward(rewards.reshape(-1, 1), env))
         )

@@ -22,6 +22,8 @@ from __future__ import annotations
 
 from typing import NamedTuple
 
+from sb3_plan.slots import OBS_KEYS
+
 
 class Task(NamedTuple):
     horizon: int  # episode length T
@@ -64,9 +66,7 @@ TRAINING_ENV_KWARGS = {"sb3_plan/FetchStack1-v0": {"air_target_prob": 0.5, "targ
 """Arguments of a task's training env (rl-zoo3's ``env_kwargs`` entry; its evaluation env keeps the
 task's own): FetchStack1 trains on FetchPickAndPlace's targets, half of them lifted, none kept from
 the block, which a one-block agent needs to learn the grasp (docs/results.md, session 10)."""
-MIXTURE_NORMALIZE = (
-    "{'norm_obs': True, 'norm_reward': False, 'norm_obs_keys': ['observation', 'achieved_goal', 'desired_goal']}"
-)
+MIXTURE_NORMALIZE = f"{{'norm_obs': True, 'norm_reward': False, 'norm_obs_keys': {list(OBS_KEYS)}}}"
 """A mixture's VecNormalize: its ``object_mask`` stays 0 or 1."""
 ALGOS = ("ddpg", "td3", "sac", "tqc")
 PLANNER = "sb3_plan.wrappers.PlannerSubgoalWrapper"
