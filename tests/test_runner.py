@@ -342,3 +342,33 @@ def test_progress_by_count_tells_a_mixture_episodes_count_from_its_length():
     ]
     expected = {0: {1: (3.0, 1.0, 1), 2: (2.0, 0.0, 1)}, 200: {2: (3.0, 0.5, 2)}}
     assert by_count(rows, window=200, steps_per_object=50) == expected
+
+
+def test_grasp_probe_finds_the_steps_at_the_block_and_the_scripted_grasp_closes_there():
+    sys.path.insert(0, str(ROOT / "benchmarks"))
+    import gymnasium as gym
+    from grasp_probe import probe
+    from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
+
+    from sb3_plan.slots import OBS_KEYS
+
+    from controllers import fetch_blocks
+
+    venv = VecNormalize(
+        DummyVecEnv([lambda: gym.make("sb3_plan/FetchStackMix2-v0", counts=[2])]), norm_obs_keys=OBS_KEYS
+    )
+    venv.training = False
+
+    class Scripted:  # acts on the raw observation, so masking the other block changes nothing
+        def predict(self, obs, deterministic=True):
+            raw = {key: value[0] for key, value in venv.get_original_obs().items()}
+            return fetch_blocks(raw)[None], None
+
+    fingers, heading = probe(Scripted(), venv, episodes=1)
+    kinds = {kind for kind, _ in fingers}
+    assert kinds == {"on another block, 1 other block(s)", "to its target, 1 other block(s)"}
+    for values in fingers.values():
+        seen, alone = np.array(values).T
+        assert np.array_equal(seen, alone) and (seen < 0).mean() > 0.5  # it closes on the block it moves
+    assert {kind for kind, _ in heading} == kinds  # it carries each block
+    assert all(-1 <= seen <= 1 and seen == alone for values in heading.values() for seen, alone in values)

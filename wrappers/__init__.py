@@ -3,5 +3,6 @@
 from sb3_plan.wrappers.object_count_mixture import ObjectCountMixture
 from sb3_plan.wrappers.observation_noise import ObservationNoiseWrapper
 from sb3_plan.wrappers.planner_subgoal import PlannerSubgoalWrapper
+from sb3_plan.wrappers.subgoal_object_mask import SubgoalObjectMask
 
-__all__ = ["ObjectCountMixture", "ObservationNoiseWrapper", "PlannerSubgoalWrapper"]
+__all__ = ["ObjectCountMixture", "ObservationNoiseWrapper", "PlannerSubgoalWrapper", "SubgoalObjectMask"]
