@@ -195,3 +195,30 @@ for s in 0 1 2; do for n in 2 3 4; do (cd benchmarks && OMP_NUM_THREADS=1 ../$PY
 (cd benchmarks && OMP_NUM_THREADS=1 ../$PY trace_episode.py --checkpoint 50000 --episodes 2 --positions 4 --actions \
   --trial ../runs/grid/sb3_plan_FetchStackMix2-v0/ddpg-entities+relational+l2+masked_mix_from_stack1/kappa0/seed1 \
   --task sb3_plan/FetchStack2-v0 --carry fetch_blocks > ../docs/results/traces/FetchStack2-v0_relational+l2+masked_mix_seed1_50000.txt)
+
+# Session 13. What the 225k agents of the SubgoalHerReplayBuffer arm do at the block the plan moves, as observed and
+# with the other block masked (docs/results/grasp/), and their two-block episodes with SubgoalObjectMask added unchanged
+for s in 0 1 2; do (cd benchmarks
+  OMP_NUM_THREADS=1 ../$PY grasp_probe.py --trial ../$T/seed$s --checkpoint 225000 --episodes 20 \
+    > ../docs/results/grasp/FetchStackMix2-v0_two_blocks_subgoal_her_seed${s}_225000.md
+  OMP_NUM_THREADS=1 ../$PY trace_episode.py --trial ../$T/seed$s --checkpoint 225000 --episodes 20 --summary \
+    > ../docs/results/zero_shot/FetchStackMix2-v0_two_blocks_subgoal_her_seed${s}_225000.txt
+  OMP_NUM_THREADS=1 ../$PY trace_episode.py --trial ../$T/seed$s --checkpoint 225000 --episodes 20 --summary \
+    --add-wrapper sb3_plan.wrappers.SubgoalObjectMask \
+    > ../docs/results/zero_shot/FetchStackMix2-v0_two_blocks_subgoal_her+object_focus_seed${s}_225000.txt); done
+# The SubgoalHerReplayBuffer mixture from the 300k FetchStack1 agents again, one change each:
+# the seed paper's 30 % uniformly random exploring actions (the policy's random_action_prob) ...
+$G --num-cpus 3 --tasks sb3_plan/FetchStackMix2-v0 --variants entities --seeds 0 1 2 --steps 700000 --checkpoint-freq 25000 \
+    --init-from "$SRC" --entities fetch_blocks --env-kwargs "count_env_kwargs={1: {air_target_prob: 0.5, target_min_distance: 0}}" \
+    --eval-env-kwargs "counts=[2]" \
+    --hyperparams gamma=0.98 "policy_kwargs=dict(net_arch=[256, 256], target_q_bounds=(-50, 0), action_l2=1.0, random_action_prob=0.3, $X)" \
+    "replay_buffer_class=__import__('sb3_plan.replay', fromlist=['x']).SubgoalHerReplayBuffer" \
+    --tag relational+l2+subgoal_her+rand30+masked_mix_from_stack1
+# ... and the agent attending only the blocks its subgoal is about (sb3_plan.wrappers.SubgoalObjectMask)
+$G --num-cpus 3 --tasks sb3_plan/FetchStackMix2-v0 --variants entities --seeds 0 1 2 --steps 700000 --checkpoint-freq 25000 \
+    --init-from "$SRC" --entities fetch_blocks --env-kwargs "count_env_kwargs={1: {air_target_prob: 0.5, target_min_distance: 0}}" \
+    --eval-env-kwargs "counts=[2]" \
+    --hyperparams gamma=0.98 "policy_kwargs=dict(net_arch=[256, 256], target_q_bounds=(-50, 0), action_l2=1.0, $X)" \
+    "replay_buffer_class=__import__('sb3_plan.replay', fromlist=['x']).SubgoalHerReplayBuffer" \
+    "env_wrapper=[sb3_plan.wrappers.SubgoalObjectMask]" \
+    --tag relational+l2+subgoal_her+object_focus+masked_mix_from_stack1

@@ -11,7 +11,8 @@ layout: FetchPickAndPlace-v4 and FetchStack1-v0; with ``--widen fetch_blocks`` a
 the agent widened as ``run_grid.py --widen`` starts it, before any fine-tuning); ``--task ENV_ID``
 runs it on that task as sb3_plan.zoo configures it. ``--carry SPEC`` runs an object-centric agent
 unchanged on a task of another object count (its VecNormalize statistics carried by the entity
-spec, as a curriculum stage starts: a zero-shot test). ``--summary`` prints only the success rate
+spec, as a curriculum stage starts: a zero-shot test). ``--add-wrapper NAME`` wraps the env in one more
+Gymnasium wrapper (``sb3_plan.wrappers.SubgoalObjectMask``) after the task's own. ``--summary`` prints only the success rate
 and the plan progress over the episodes; ``--positions N`` adds the slots, the subgoal and the
 action every N steps (where the agent is stuck).
 """
@@ -120,6 +121,9 @@ def main() -> None:
         "--carry", default="", metavar="SPEC", help="the entity spec to carry the agent by (fetch_blocks)"
     )
     parser.add_argument(
+        "--add-wrapper", action="append", default=[], metavar="NAME", help="one more env wrapper, after the task's"
+    )
+    parser.add_argument(
         "--positions", type=int, default=0, metavar="N", help="also print the slots, subgoal and action every N steps"
     )
     args = parser.parse_args()
@@ -134,6 +138,7 @@ def main() -> None:
         task_trial = args.task_from or args.trial
         task, entry = next(iter(yaml.safe_load((task_trial / "config.yml").read_text()).items()))
     override_planner_kwargs(entry, parse_key_values(args.wrapper_kwargs))
+    entry["env_wrapper"] = [*entry.get("env_wrapper", []), *args.add_wrapper]
     env_kwargs = {} if args.task else trial_env_kwargs(args.task_from or args.trial)
     env_kwargs.update(parse_key_values(args.env_kwargs, "--env-kwargs"))
     wrap = get_wrapper_class(entry)

@@ -11,7 +11,9 @@ moves it (its desired slot lies more than ``moved`` from its achieved slot) or p
 entity's slot, such as the gripper's, within ``radius`` of it; else 0. Under an
 :class:`~sb3_plan.wrappers.ObjectCountMixture` it multiplies the mixture's mask, so padding stays
 out. The mask is part of the observation, computed for the goal the env gives, and HER's
-relabelled goals keep the mask of the step they come from. The reward is unchanged.
+relabelled goals keep the mask of the step they come from. The reward is unchanged. Normalise only
+the goal env's three keys (VecNormalize's ``norm_obs_keys``, as ``sb3_plan.zoo``'s mixture entries
+do) and leave the mask as it is.
 """
 
 from __future__ import annotations
