@@ -14,13 +14,10 @@ class GroundingError(RuntimeError):
     """Algorithm 1 did not reach a fixed point: the named predicates keep moving their slots."""
 
 
-def bound_slots(
-    layout: SlotLayout, predicates: Mapping[str, AnyPredicate], atoms: Iterable[str], require: bool = True
-) -> np.ndarray:
+def bound_slots(layout: SlotLayout, predicates: Mapping[str, AnyPredicate], atoms: Iterable[str]) -> np.ndarray:
     """One bool per slot: whether a groundable atom of ``atoms`` sets it (a free subgoal's mask).
 
-    With ``require``, raises ValueError when no atom sets any slot: such a free subgoal would be
-    reached in every state.
+    Raises ValueError when no atom sets any slot: such a subgoal would be reached in every state.
     """
     atoms = sorted(atoms)
     mask = np.zeros(len(layout.names), dtype=bool)
@@ -28,7 +25,7 @@ def bound_slots(
         predicate = predicates.get(atom)
         if isinstance(predicate, Predicate):
             mask[layout.names.index(predicate.slot)] = True
-    if require and not mask.any():
+    if not mask.any():
         raise ValueError(
             f"the plan state {atoms} binds no slot (none of its atoms is a groundable Predicate), so a "
             "subgoal with free slots would hold in every state; give the action an effect on a slot, "

@@ -38,8 +38,7 @@ class ActivePlan:
 class ReplanRule:
     """Plan again after a step whose S differs from the plan's, once the plan's first action is over
     (the seed paper's monitor): its effects G_sub hold, its subgoal is reached, or an atom it should
-    keep was lost; or when the env's goal changed, a slot the subgoal holds has drifted (the
-    wrapper's ``replan_on_drift``), or the subgoal is the final goal and S changed.
+    keep was lost; or when the env's goal changed, or the subgoal is the final goal and S changed.
 
     ``patience``: a change of S that would re-plan does so only once it has lasted more than this
     many steps in a row (a reached subgoal or a new goal re-plan at once), so an atom that flickers
@@ -57,10 +56,8 @@ class ReplanRule:
     def reset(self) -> None:
         self._unsettled = 0
 
-    def __call__(
-        self, plan: ActivePlan, state: frozenset[str], reached: bool, goal_changed: bool, drifted: bool = False
-    ) -> bool:
-        if goal_changed or drifted or (reached and plan.pursuing and state != plan.state):
+    def __call__(self, plan: ActivePlan, state: frozenset[str], reached: bool, goal_changed: bool) -> bool:
+        if goal_changed or (reached and plan.pursuing and state != plan.state):
             self._unsettled = 0
             return True
         over = state != plan.state and (not plan.pursuing or plan.sub_state <= state or not plan.kept <= state)

@@ -106,10 +106,6 @@ class PlannerSubgoalWrapper(gym.Wrapper):
             this many steps in a row (for noisy observations); 0 re-plans on the first step.
         subgoal_slots: ``"held"`` or ``"free"`` (above): whether the slots that no atom of the
             subgoal sets hold their planning-time value or are left free, the mask in the goals.
-        replan_on_drift: with held slots, also plan again after a step on which a held slot lies
-            more than its threshold from its held value: the object moved with no atom changing
-            (a block that fell off the tower settles on the table), and the subgoal, which holds it
-            where it was, can no longer be reached. Off by default.
         success_key: the env's ``info`` entry that says whether the final goal is reached;
             ``info["is_success"]`` is set from it. None reads ``is_success``, or ``success`` (as
             gymnasium-robotics' mazes report it); an env with neither is judged by the slots
@@ -129,7 +125,6 @@ class PlannerSubgoalWrapper(gym.Wrapper):
         replan_patience: int = 0,
         success_key: str | None = None,
         subgoal_slots: Literal["held", "free"] = "held",
-        replan_on_drift: bool = False,
     ):
         super().__init__(env)
         _check_goal_env(env)
@@ -148,8 +143,6 @@ class PlannerSubgoalWrapper(gym.Wrapper):
         if subgoal_slots not in ("held", "free"):
             raise ValueError(f"subgoal_slots must be 'held' or 'free', got {subgoal_slots!r}")
         self.free_slots = subgoal_slots == "free"
-        self.replan_on_drift = bool(replan_on_drift)
-        self._held = np.zeros(len(self.layout.names), dtype=bool)  # the slots the active subgoal holds
         n_slots = len(self.layout.names)
         # the final goal's mask: the slots the env's goal constrains (all of them when held)
         self._goal_mask = np.array([s.goal_from is not None or not self.free_slots for s in self.layout.slots])
@@ -188,12 +181,7 @@ class PlannerSubgoalWrapper(gym.Wrapper):
         if reached:
             self.stats.reached(self.plan)
         switched = False
-        drifted = (
-            self.replan_on_drift
-            and self._held.any()
-            and not self.layout.reached(achieved, self.plan.subgoal, self._held)
-        )
-        if self.replan(self.plan, self.state, reached, goal_changed, drifted):  # decide
+        if self.replan(self.plan, self.state, reached, goal_changed):  # decide
             previous = self.plan
             self.plan = self._make_plan(self.state, achieved, final_goal, goal_changed)  # plan, ground
             switched = not (
@@ -220,10 +208,7 @@ class PlannerSubgoalWrapper(gym.Wrapper):
                 else np.ones(len(self.layout.names), dtype=bool)
             )
             active = ActivePlan(state, self._goal_atoms, plan.actions[0], plan.next_state, subgoal, mask, len(plan))
-            held = ~bound_slots(self.layout, self.domain.by_atom, plan.next_state, require=False)
-            self._held = held & (not self.free_slots)
         else:
-            self._held = np.zeros(len(self.layout.names), dtype=bool)
             length = len(plan) if plan is not None else -1
             active = ActivePlan(
                 state, self._goal_atoms, None, frozenset(), final_goal.copy(), self._goal_mask.copy(), length
