@@ -11,10 +11,10 @@ layout: FetchPickAndPlace-v4 and FetchStack1-v0; with ``--widen fetch_blocks`` a
 the agent widened as ``run_grid.py --widen`` starts it, before any fine-tuning); ``--task ENV_ID``
 runs it on that task as sb3_plan.zoo configures it. ``--carry SPEC`` runs an object-centric agent
 unchanged on a task of another object count (its VecNormalize statistics carried by the entity
-spec, as a curriculum stage starts: a zero-shot test). ``--add-wrapper NAME`` wraps the env in one more
-Gymnasium wrapper (``sb3_plan.wrappers.SubgoalObjectMask``) after the task's own. ``--summary`` prints only the success rate
-and the plan progress over the episodes; ``--positions N`` adds the slots, the subgoal and the
-action every N steps (where the agent is stuck).
+spec, as a curriculum stage starts: a zero-shot test). ``--add-wrapper NAME`` wraps the env in one
+more Gymnasium wrapper (``sb3_plan.wrappers.SubgoalObjectMask``) after the task's own. ``--summary``
+prints only the success rate and the plan progress over the episodes; ``--positions N`` adds the
+slots, the subgoal and the action every N steps (where the agent is stuck).
 """
 
 from __future__ import annotations
