@@ -372,3 +372,29 @@ def test_grasp_probe_finds_the_steps_at_the_block_and_the_scripted_grasp_closes_
         assert np.array_equal(seen, alone) and (seen < 0).mean() > 0.5  # it closes on the block it moves
     assert {kind for kind, _ in heading} == kinds  # it carries each block
     assert all(-1 <= seen <= 1 and seen == alone for values in heading.values() for seen, alone in values)
+
+
+def test_release_probe_records_the_scripted_controllers_towers_and_they_stand():
+    sys.path.insert(0, str(ROOT / "benchmarks"))
+    import gymnasium as gym
+    from release_probe import releases
+    from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
+
+    from sb3_plan.slots import OBS_KEYS
+
+    from controllers import fetch_blocks
+
+    venv = VecNormalize(
+        DummyVecEnv([lambda: gym.make("sb3_plan/FetchStackMix2-v0", counts=[2])]), norm_obs_keys=OBS_KEYS
+    )
+    venv.training = False
+
+    class Scripted:
+        def predict(self, obs, deterministic=True):
+            return fetch_blocks({key: value[0] for key, value in venv.get_original_obs().items()})[None], None
+
+    found = releases(Scripted(), venv, episodes=2)
+    assert len(found) == 2
+    for record in found:
+        assert record["offset"] < 0.025 and 0.04 < record["height"] < 0.08  # on the lower block, within the threshold
+        assert not record["fell"] and isinstance(record["opens"], bool) and record["speed"] >= 0
