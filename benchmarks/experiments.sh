@@ -222,3 +222,19 @@ $G --num-cpus 3 --tasks sb3_plan/FetchStackMix2-v0 --variants entities --seeds 0
     "replay_buffer_class=__import__('sb3_plan.replay', fromlist=['x']).SubgoalHerReplayBuffer" \
     "env_wrapper=[sb3_plan.wrappers.SubgoalObjectMask]" \
     --tag relational+l2+subgoal_her+object_focus+masked_mix_from_stack1
+# What the object-focus agents do at their first release of a tower (175k)
+F=runs/grid/sb3_plan_FetchStackMix2-v0/ddpg-entities+relational+l2+subgoal_her+object_focus+masked_mix_from_stack1/kappa0
+for s in 0 1 2; do (cd benchmarks && OMP_NUM_THREADS=1 ../$PY release_probe.py --trial ../$F/seed$s --checkpoint 175000 \
+  --episodes 20 > ../docs/results/release/FetchStackMix2-v0_object_focus_seed${s}_175000.md); done
+# ... and their two-block episodes by plan progress (175k), and the rand30 agents probed at 50k
+for s in 0 1 2; do (cd benchmarks && OMP_NUM_THREADS=1 ../$PY trace_episode.py --trial ../$F/seed$s --checkpoint 175000 \
+  --episodes 20 --summary); done
+RD=runs/grid/sb3_plan_FetchStackMix2-v0/ddpg-entities+relational+l2+subgoal_her+rand30+masked_mix_from_stack1/kappa0
+for s in 0 1 2; do (cd benchmarks
+  OMP_NUM_THREADS=1 ../$PY grasp_probe.py --trial ../$RD/seed$s --checkpoint 50000 --episodes 20 \
+    > ../docs/results/grasp/FetchStackMix2-v0_two_blocks_subgoal_her+rand30_seed${s}_50000.md
+  OMP_NUM_THREADS=1 ../$PY trace_episode.py --trial ../$RD/seed$s --checkpoint 50000 --episodes 20 --summary \
+    > ../docs/results/zero_shot/FetchStackMix2-v0_two_blocks_subgoal_her+rand30_seed${s}_50000.txt); done
+# Rejected at inference (150k): re-planning on a drifted held slot, at commit 6348169 (removed in 519c451)
+for s in 0 1 2; do (cd benchmarks && OMP_NUM_THREADS=1 ../$PY trace_episode.py --trial ../$F/seed$s --checkpoint 150000 \
+  --episodes 20 --summary --env-kwargs replan_on_drift=true); done
