@@ -228,7 +228,7 @@ for s in 0 1 2; do (cd benchmarks && OMP_NUM_THREADS=1 ../$PY release_probe.py -
   --episodes 20 > ../docs/results/release/FetchStackMix2-v0_object_focus_seed${s}_175000.md); done
 # ... and their two-block episodes by plan progress (175k), and the rand30 agents probed at 50k
 for s in 0 1 2; do (cd benchmarks && OMP_NUM_THREADS=1 ../$PY trace_episode.py --trial ../$F/seed$s --checkpoint 175000 \
-  --episodes 20 --summary); done
+  --episodes 20 --summary > ../docs/results/release/FetchStackMix2-v0_object_focus_seed${s}_175000_summary.txt); done
 RD=runs/grid/sb3_plan_FetchStackMix2-v0/ddpg-entities+relational+l2+subgoal_her+rand30+masked_mix_from_stack1/kappa0
 for s in 0 1 2; do (cd benchmarks
   OMP_NUM_THREADS=1 ../$PY grasp_probe.py --trial ../$RD/seed$s --checkpoint 50000 --episodes 20 \
