@@ -4,7 +4,8 @@
 
 Reads each trial's subgoals.csv (one row per episode, all segments) and tells an episode's object
 count from its length (``--steps-per-object`` env steps per object: 50 in FetchStack). Prints, per
-window, the mean plan progress and the training success of the episodes of each count.
+window, the mean plan progress and the training success of the episodes of each count, and the
+mean success of the trial's evaluations in the window (``eval``, rl-zoo3's evaluations.npz).
 """
 
 from __future__ import annotations
@@ -13,7 +14,7 @@ import argparse
 import collections
 from pathlib import Path
 
-from trial_logs import merged_subgoals
+from trial_logs import merged_evaluations, merged_subgoals
 
 
 def by_count(rows: list[dict], window: int, steps_per_object: int) -> dict[int, dict[int, tuple[float, float, int]]]:
@@ -32,6 +33,17 @@ def by_count(rows: list[dict], window: int, steps_per_object: int) -> dict[int, 
     }
 
 
+def evaluations_by_window(trial: Path, window: int) -> dict[int, float]:
+    """{window start: mean evaluation success} of the evaluations at steps in (start, start + window]."""
+    found = merged_evaluations(trial)
+    if found is None:
+        return {}
+    cells = collections.defaultdict(list)
+    for step, successes in zip(found["timesteps"], found["successes"]):
+        cells[(int(step) - 1) // window * window].append(float(successes.mean()))
+    return {start: sum(v) / len(v) for start, v in sorted(cells.items())}
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("trials", type=Path, nargs="+", help="run_grid.py trial folders")
@@ -44,8 +56,11 @@ def main() -> None:
             print(f"{trial}: no subgoals.csv")
             continue
         table = by_count(rows, args.window, args.steps_per_object)
+        evaluated = evaluations_by_window(trial, args.window)
         cells = (
-            f"{start // 1000}k: " + " ".join(f"{n} obj {p:.2f} ({s:.0%}, {e} ep)" for n, (p, s, e) in counts.items())
+            f"{start // 1000}k: "
+            + " ".join(f"{n} obj {p:.2f} ({s:.0%}, {e} ep)" for n, (p, s, e) in counts.items())
+            + (f" eval {evaluated[start]:.0%}" if start in evaluated else "")
             for start, counts in table.items()
         )
         print(f"{trial}\n  " + "\n  ".join(cells))

@@ -344,6 +344,18 @@ def test_progress_by_count_tells_a_mixture_episodes_count_from_its_length():
     assert by_count(rows, window=200, steps_per_object=50) == expected
 
 
+def test_progress_by_count_averages_each_windows_evaluations(tmp_path):
+    sys.path.insert(0, str(ROOT / "benchmarks"))
+    from progress_by_count import evaluations_by_window
+
+    logs = tmp_path / "logs" / "ddpg" / "task_1"
+    logs.mkdir(parents=True)
+    successes = np.array([[0, 0], [1, 0], [1, 1], [0, 1]], dtype=float)  # 0 %, 50 %, 100 %, 50 %
+    np.savez(logs / "evaluations.npz", timesteps=np.array([100, 200, 300, 400]), successes=successes)
+    assert evaluations_by_window(tmp_path, window=200) == {0: 0.25, 200: 0.75}  # steps in (0, 200], (200, 400]
+    assert evaluations_by_window(tmp_path / "none", window=200) == {}
+
+
 def test_grasp_probe_finds_the_steps_at_the_block_and_the_scripted_grasp_closes_there():
     sys.path.insert(0, str(ROOT / "benchmarks"))
     import gymnasium as gym
