@@ -88,3 +88,9 @@
   kappas: [0]
   variants: [ddpg-planned+mix_from_pnp_targets, ddpg-entities+relational+l2+mix_from_stack1,
              ddpg-entities+relational+l2+masked_mix_from_stack1, ddpg-entities+relational+l2+subgoal_her+masked_mix_from_stack1]
+- suffix: object_focus
+  tasks: [sb3_plan/FetchStackMix2-v0]
+  kappas: [0]
+  variants: [ddpg-entities+relational+l2+subgoal_her+masked_mix_from_stack1,
+             ddpg-entities+relational+l2+subgoal_her+rand30+masked_mix_from_stack1,
+             ddpg-entities+relational+l2+subgoal_her+object_focus+masked_mix_from_stack1]
