@@ -23,16 +23,12 @@ import re
 from collections import defaultdict
 from pathlib import Path
 
-import gymnasium as gym
 import numpy as np
-import yaml
-from rl_zoo3.utils import get_wrapper_class
 from run_grid import parse_key_values
-from trace_episode import checkpoint_files, load_normalised, trial_env_kwargs
+from trace_episode import active_planner, load_trial_agent
 
 import sb3_plan  # noqa: F401  (registers the sb3_plan/ envs)
 from sb3_plan.entities import OBJECT_MASK
-from sb3_plan.wrappers import ObjectCountMixture, PlannerSubgoalWrapper
 
 TABLE_Z = 0.42  # a block's centre resting on the Fetch table
 MOVE = re.compile(r"move_o(\d+)_(on|to)_")
@@ -40,13 +36,6 @@ HEIGHTS = (0.0, 0.03, 0.08, 0.2, 1.0)  # bins of the subgoal's height above the 
 DISTANCES = (0.0, 0.025, 0.05, 0.1, 0.2, 1.0)  # bins of a carried block's distance to its subgoal (m)
 LIFTED = 0.015  # a block this far above the table, within HELD of the gripper, is carried (m)
 HELD = 0.03
-
-
-def active_planner(venv) -> PlannerSubgoalWrapper:
-    env = venv.venv.envs[0]
-    while not isinstance(env, PlannerSubgoalWrapper):
-        env = env.envs[env.current] if isinstance(env, ObjectCountMixture) else env.env
-    return env
 
 
 def value_bin(value: float, edges: tuple[float, ...]) -> str:
@@ -103,15 +92,8 @@ def main() -> None:
     parser.add_argument("--env-kwargs", nargs="*", default=[], metavar="KEY=VALUE", help="over the trial's eval env's")
     args = parser.parse_args()
 
-    task, entry = next(iter(yaml.safe_load((args.trial / "config.yml").read_text()).items()))
-    env_kwargs = {**trial_env_kwargs(args.trial), **parse_key_values(args.env_kwargs, "--env-kwargs")}
-    wrap = get_wrapper_class(entry)
-    model_path, stats_path = checkpoint_files(args.trial, args.checkpoint)
-
-    def make():
-        return wrap(gym.make(task, **env_kwargs))
-
-    model, venv = load_normalised(args.algo, model_path, stats_path, make)
+    overrides = parse_key_values(args.env_kwargs, "--env-kwargs")
+    task, env_kwargs, model, venv = load_trial_agent(args.trial, args.checkpoint, args.algo, overrides)
     if OBJECT_MASK not in venv.observation_space.spaces:
         raise SystemExit(f"{task} has no {OBJECT_MASK!r} observation: the probe masks blocks through it")
     fingers, heading = probe(model, venv, args.episodes)

@@ -16,12 +16,8 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
-import gymnasium as gym
 import numpy as np
-import yaml
-from grasp_probe import active_planner
-from rl_zoo3.utils import get_wrapper_class
-from trace_episode import checkpoint_files, load_normalised, trial_env_kwargs
+from trace_episode import active_planner, load_trial_agent
 
 import sb3_plan  # noqa: F401  (registers the sb3_plan/ envs)
 
@@ -67,11 +63,7 @@ def main() -> None:
     parser.add_argument("--algo", default="ddpg")
     args = parser.parse_args()
 
-    task, entry = next(iter(yaml.safe_load((args.trial / "config.yml").read_text()).items()))
-    env_kwargs = trial_env_kwargs(args.trial)
-    wrap = get_wrapper_class(entry)
-    model_path, stats_path = checkpoint_files(args.trial, args.checkpoint)
-    model, venv = load_normalised(args.algo, model_path, stats_path, lambda: wrap(gym.make(task, **env_kwargs)))
+    task, env_kwargs, model, venv = load_trial_agent(args.trial, args.checkpoint, args.algo)
     found = releases(model, venv, args.episodes)
     print(f"{args.trial} at {args.checkpoint}, {args.episodes} episodes of {task} {env_kwargs}")
     print("| tower | top block's xy offset (m) | its height above the lower (m) | fingers open within 2 steps "

@@ -88,6 +88,25 @@ def load_carried(algo: str, model_path: Path, stats_path: Path, make, entities: 
     return load_agent(ALGOS[algo], str(model_path), venv, custom_objects=NO_BUFFER), venv
 
 
+def active_planner(venv) -> PlannerSubgoalWrapper:
+    """The wrapper planning the current episode of a one-env VecEnv (a mixture's current count's)."""
+    env = venv.venv.envs[0]
+    while not isinstance(env, PlannerSubgoalWrapper):
+        env = env.envs[env.current] if isinstance(env, ObjectCountMixture) else env.env
+    return env
+
+
+def load_trial_agent(trial: Path, checkpoint: str, algo: str, env_kwargs: dict | None = None) -> tuple:
+    """(task, env arguments, agent, VecNormalize env) of a run_grid.py trial's save on the env it is
+    evaluated on, its wrappers included, ``env_kwargs`` over the trial's; frozen for acting."""
+    task, entry = next(iter(yaml.safe_load((trial / "config.yml").read_text()).items()))
+    env_kwargs = {**trial_env_kwargs(trial), **(env_kwargs or {})}
+    wrap = get_wrapper_class(entry)
+    model_path, stats_path = checkpoint_files(trial, checkpoint)
+    model, venv = load_normalised(algo, model_path, stats_path, lambda: wrap(gym.make(task, **env_kwargs)))
+    return task, env_kwargs, model, venv
+
+
 def trial_record(folder: Path) -> dict:
     """The trial.json of a run_grid.py trial or of the trial a segment folder is in ({} if none)."""
     for candidate in (folder, folder.parent):
@@ -156,13 +175,6 @@ def main() -> None:
     else:
         model, venv = load_normalised(args.algo, model_path, stats_path, make)
 
-    def planner() -> PlannerSubgoalWrapper:
-        """The wrapper planning this episode (a mixture's current count's)."""
-        env = venv.venv.envs[0]
-        while not isinstance(env, PlannerSubgoalWrapper):
-            env = env.envs[env.current] if isinstance(env, ObjectCountMixture) else env.env
-        return env
-
     successes, progress = [], []
     for episode in range(args.episodes):
         venv.seed(episode)
@@ -173,7 +185,7 @@ def main() -> None:
             obs, reward, done, infos = venv.step(action)
             info = infos[0]
             switched = "*" if info["subgoal_switched"] else ""
-            steps.append(f"{len(steps)}:{planner().next_action or 'final goal'}|{int(reward[0])}{switched}")
+            steps.append(f"{len(steps)}:{active_planner(venv).next_action or 'final goal'}|{int(reward[0])}{switched}")
             if args.positions and (len(steps) - 1) % args.positions == 0:
                 raw = {key: np.round(value[0], 2).tolist() for key, value in venv.get_original_obs().items()}
                 steps[-1] += (
