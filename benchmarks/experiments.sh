@@ -117,6 +117,8 @@ $G --num-cpus 3 --tasks sb3_plan/FetchStack2-v0 --variants planned --seeds 0 1 2
 $G --num-cpus 3 --tasks sb3_plan/FetchStackMix2-v0 --variants planned --seeds 0 1 2 --steps 800000 --checkpoint-freq 25000 \
     --init-from "$SRC" --widen fetch_blocks --env-kwargs "count_env_kwargs={1: {air_target_prob: 0.5, target_min_distance: 0}}" \
     --eval-env-kwargs "counts=[2]" --tag mix_from_pnp_targets
+# (run with the MLP mixture entry of sb3_plan.zoo before session 14, when its mixtures became object-centric;
+# at 7c813bc the line reruns as it ran)
 # (both stopped at 20-30k, the MLP line closed: docs/results.md, session 11). Why the widened MLP stalls: it traced on
 # FetchStack2 before any fine-tuning, 10 episodes per seed (docs/results/zero_shot/FetchStack2-v0_widened_*)
 for s in 0 1 2; do (cd benchmarks && OMP_NUM_THREADS=1 ../$PY trace_episode.py --checkpoint 200000 --episodes 10 \
@@ -160,7 +162,7 @@ $G --num-cpus 3 --tasks sb3_plan/FetchStackMix2-v0 --variants entities --seeds 0
     --init-from "$SRC" --entities fetch_blocks --env-kwargs "count_env_kwargs={1: {air_target_prob: 0.5, target_min_distance: 0}}" \
     --eval-env-kwargs "counts=[2]" \
     --hyperparams gamma=0.98 "policy_kwargs=dict(net_arch=[256, 256], target_q_bounds=(-50, 0), action_l2=1.0, $X)" \
-    --tag relational+l2+masked_mix_from_stack1
+    replay_buffer_class=HerReplayBuffer "env_wrapper=[]" --tag relational+l2+masked_mix_from_stack1
 # (stopped at 60-65k: the two-block episodes fell to 0-0.2 plan steps). Its critic, and the source's, on FetchStack1
 # and FetchStack2 (docs/results/critic/relational_*.json; summary: critic_probe.py --summary docs/results/critic/relational_*)
 M=runs/grid/sb3_plan_FetchStackMix2-v0/ddpg-entities+relational+l2+masked_mix_from_stack1/kappa0
@@ -175,7 +177,7 @@ $G --num-cpus 3 --tasks sb3_plan/FetchStackMix2-v0 --variants entities --seeds 0
     --eval-env-kwargs "counts=[2]" \
     --hyperparams gamma=0.98 "policy_kwargs=dict(net_arch=[256, 256], target_q_bounds=(-50, 0), action_l2=1.0, $X)" \
     "replay_buffer_class=__import__('sb3_plan.replay', fromlist=['x']).SubgoalHerReplayBuffer" \
-    --tag relational+l2+subgoal_her+masked_mix_from_stack1
+    "env_wrapper=[]" --tag relational+l2+subgoal_her+masked_mix_from_stack1
 # Its two-block episodes traced at 125k (seed 0): a loop at the grasp, the fingers never close under "o1 on o2"
 (cd benchmarks && OMP_NUM_THREADS=1 ../$PY trace_episode.py --checkpoint 125000 --episodes 3 --positions 1 --carry fetch_blocks \
   --trial ../runs/grid/sb3_plan_FetchStackMix2-v0/ddpg-entities+relational+l2+subgoal_her+masked_mix_from_stack1/kappa0/seed0 \
@@ -213,7 +215,7 @@ $G --num-cpus 3 --tasks sb3_plan/FetchStackMix2-v0 --variants entities --seeds 0
     --eval-env-kwargs "counts=[2]" \
     --hyperparams gamma=0.98 "policy_kwargs=dict(net_arch=[256, 256], target_q_bounds=(-50, 0), action_l2=1.0, random_action_prob=0.3, $X)" \
     "replay_buffer_class=__import__('sb3_plan.replay', fromlist=['x']).SubgoalHerReplayBuffer" \
-    --tag relational+l2+subgoal_her+rand30+masked_mix_from_stack1
+    "env_wrapper=[]" --tag relational+l2+subgoal_her+rand30+masked_mix_from_stack1
 # ... and the agent attending only the blocks its subgoal is about (sb3_plan.wrappers.SubgoalObjectMask)
 $G --num-cpus 3 --tasks sb3_plan/FetchStackMix2-v0 --variants entities --seeds 0 1 2 --steps 700000 --checkpoint-freq 25000 \
     --init-from "$SRC" --entities fetch_blocks --env-kwargs "count_env_kwargs={1: {air_target_prob: 0.5, target_min_distance: 0}}" \

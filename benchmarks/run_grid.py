@@ -23,7 +23,8 @@ A resumed segment draws fresh random streams (seed + k) and explores randomly fo
 learning_starts steps again, so it is not bit-identical to an uninterrupted run.
 Variants: ``planned`` (sb3_plan.zoo's entries, as zoo_configs/<algo>.py), ``plain`` (the same
 without the planner), ``entities`` and ``plain_entities`` (the same two with the object-centric
-EntityExtractor in place of the MLP). Each trial's trial.json records what it runs.
+EntityExtractor in place of the MLP; a mixture's entry has it already). Each trial's trial.json
+records what it runs.
 --curriculum runs the --tasks as stages per seed: each fresh stage starts from the last one's
 final save (sb3_plan.curriculum.CarryAgentCallback, --entities SPEC), and each stage but the last
 ends once its last 3 evaluations average --advance-at.
@@ -35,7 +36,6 @@ import argparse
 import itertools
 import json
 import os
-import re
 import shutil
 import subprocess
 import sys
@@ -56,16 +56,6 @@ VARIANTS = {  # name: (through the planner, the policy's features)
     "entities": (True, "entities"),
     "plain_entities": (False, "entities"),
 }
-EXTRACTOR = "__import__('sb3_plan.extractors', fromlist=['x']).EntityExtractor"
-
-
-def entity_policy_kwargs(mlp_kwargs: str, net_arch: str = "[256, 256]", extractor_kwargs: str = "") -> str:
-    """An entry's policy_kwargs with the EntityExtractor (its default "fetch_blocks" spec, or
-    ``extractor_kwargs``, a ``dict(...)`` of its arguments) and a smaller head in place of the
-    entry's MLP; the rest (the target clamp) kept."""
-    kwargs = re.sub(r"net_arch=\[[^\]]*\]", f"net_arch={net_arch}", mlp_kwargs)
-    extractor = f", features_extractor_kwargs={extractor_kwargs}" if extractor_kwargs else ""
-    return kwargs[:-1] + f", features_extractor_class={EXTRACTOR}{extractor})"
 
 
 def trial_dir(out: Path, task: str, algo: str, variant: str, kappa: float, seed: int) -> Path:
@@ -140,7 +130,7 @@ def trial_config(
     if callbacks:
         entry["callback"] = callbacks
     if features == "entities":
-        entry["policy_kwargs"] = entity_policy_kwargs(entry["policy_kwargs"])
+        entry["policy_kwargs"] = zoo.object_centric(entry["policy_kwargs"])
     entry.update(hyperparams or {})
     return {task: entry}
 

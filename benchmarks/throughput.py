@@ -22,13 +22,10 @@ import tempfile
 from pathlib import Path
 
 import yaml
-from run_grid import entity_policy_kwargs
 
 from sb3_plan import zoo
 
 ROOT = Path(__file__).resolve().parents[1]
-RELATIONAL = "dict(token_layers=(256,), embed_dim=128, robot_context=True)"
-"""The EntityExtractor with a per-token network that relates each object to the robot."""
 
 
 def measure(env_id: str, algo: str, planned: bool, steps: int, policy_kwargs: str | None) -> float:
@@ -67,8 +64,8 @@ def main() -> None:
         mlp_kwargs = zoo.hyperparams(args.algo, planned)[args.env]["policy_kwargs"]
         policies = {
             "mlp": None,
-            "entities": entity_policy_kwargs(mlp_kwargs),
-            "relational": entity_policy_kwargs(mlp_kwargs, extractor_kwargs=RELATIONAL),
+            "entities": zoo.object_centric(mlp_kwargs),
+            "relational": zoo.object_centric(mlp_kwargs, extractor_kwargs=zoo.RELATIONAL),
         }
         for policy, kwargs in policies.items():
             steps_per_s = measure(args.env, args.algo, planned, args.steps, kwargs)

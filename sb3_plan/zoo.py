@@ -11,6 +11,12 @@ evaluation env (:data:`TRAINING_ENV_KWARGS`). The planner wrapper finds each env
 (``sb3_plan.domains.ENV_DOMAINS``), and the domain says whether a reach needs its atoms. The
 plain-HER twin is the same entry without the planner.
 
+The block-count mixtures (:data:`MIXTURES`) are object-centric (:func:`object_centric`): the
+relational ``EntityExtractor`` with 256 x 2 heads, discounted as a 50-step task, the HER authors'
+``action_l2``, ``SubgoalHerReplayBuffer`` and ``SubgoalObjectMask``, one-block episodes on lifted
+targets. That is the configuration whose two-block agents learn (docs/results.md, sessions 12-13;
+they began as FetchStack1 agents, carried by ``benchmarks/run_grid.py --init-from --entities``).
+
 ``zoo_configs/ddpg.py``, ``ddpg_plain_her.py``, ``td3.py``, ``sac.py`` and ``tqc.py`` are rl-zoo3
 config files built from :func:`hyperparams`::
 
@@ -20,6 +26,7 @@ config files built from :func:`hyperparams`::
 
 from __future__ import annotations
 
+import re
 from typing import NamedTuple
 
 from sb3_plan.slots import OBS_KEYS
@@ -66,6 +73,13 @@ TRAINING_ENV_KWARGS = {"sb3_plan/FetchStack1-v0": {"air_target_prob": 0.5, "targ
 """Arguments of a task's training env (rl-zoo3's ``env_kwargs`` entry; its evaluation env keeps the
 task's own): FetchStack1 trains on FetchPickAndPlace's targets, half of them lifted, none kept from
 the block, which a one-block agent needs to learn the grasp (docs/results.md, session 10)."""
+MIXTURE_DISCOUNT_HORIZON = 50
+"""A mixture discounts (and clamps its target critic) as a 50-step task: each plan step is one."""
+EXTRACTOR = "__import__('sb3_plan.extractors', fromlist=['x']).EntityExtractor"
+RELATIONAL = "dict(token_layers=(256,), embed_dim=128, robot_context=True)"
+"""The EntityExtractor with a per-token network that relates each object to the robot."""
+SUBGOAL_HER = "__import__('sb3_plan.replay', fromlist=['x']).SubgoalHerReplayBuffer"
+OBJECT_MASK = "sb3_plan.wrappers.SubgoalObjectMask"
 MIXTURE_NORMALIZE = f"{{'norm_obs': True, 'norm_reward': False, 'norm_obs_keys': {list(OBS_KEYS)}}}"
 """A mixture's VecNormalize: its ``object_mask`` stays 0 or 1."""
 ALGOS = ("ddpg", "td3", "sac", "tqc")
@@ -141,6 +155,36 @@ def tqc(task: Task, planned: bool = True, plans_inside: bool = False) -> dict:
     }
 
 
+def object_centric(policy_kwargs: str, net_arch: str = "[256, 256]", extractor_kwargs: str = "") -> str:
+    """An entry's ``policy_kwargs`` with the EntityExtractor (its default "fetch_blocks" spec, or
+    ``extractor_kwargs``, a ``dict(...)`` of its arguments) and a smaller head in place of the
+    entry's MLP; the rest (the target clamp) kept. Already object-centric: returned as it is."""
+    if "features_extractor_class" in policy_kwargs:
+        return policy_kwargs
+    kwargs = re.sub(r"net_arch=\[[^\]]*\]", f"net_arch={net_arch}", policy_kwargs)
+    extractor = f", features_extractor_kwargs={extractor_kwargs}" if extractor_kwargs else ""
+    return kwargs[:-1] + f", features_extractor_class={EXTRACTOR}{extractor})"
+
+
+def mixture(algo_entry, largest: Task) -> dict:
+    """A mixture's entry, from its algorithm's entry function and its largest count's task."""
+    task = largest._replace(discount_horizon=MIXTURE_DISCOUNT_HORIZON)
+    entry = algo_entry(task, True, plans_inside=True)
+    policy_kwargs = object_centric(entry["policy_kwargs"], extractor_kwargs=RELATIONAL)
+    if "target_q_bounds" in policy_kwargs:  # DDPG/TD3's policy: the HER authors' actor penalty too
+        policy_kwargs = policy_kwargs[:-1] + ", action_l2=1.0)"
+    return {
+        **entry,
+        "env_wrapper": [OBJECT_MASK],
+        "env_kwargs": {"count_env_kwargs": {1: dict(TRAINING_ENV_KWARGS["sb3_plan/FetchStack1-v0"])}},
+        "policy_kwargs": policy_kwargs,
+        "replay_buffer_class": SUBGOAL_HER,
+        "train_freq": [50, "step"],  # a mixture's episodes vary in length: train every 50 steps
+        "gradient_steps": entry["gradient_steps"] * 50 // largest.horizon,
+        "normalize": MIXTURE_NORMALIZE,
+    }
+
+
 def hyperparams(algo: str = "ddpg", planned: bool = True) -> dict[str, dict]:
     """rl-zoo3's ``hyperparams``: one entry per task of :data:`TASKS`."""
     entries = {"ddpg": ddpg, "td3": td3, "sac": sac, "tqc": tqc}
@@ -149,13 +193,7 @@ def hyperparams(algo: str = "ddpg", planned: bool = True) -> dict[str, dict]:
     found = {env_id: entries[algo](task, planned) for env_id, task in TASKS.items()}
     for env_id, env_kwargs in TRAINING_ENV_KWARGS.items():
         found[env_id]["env_kwargs"] = dict(env_kwargs)
-    if planned:  # a mixture's episodes vary in length: train every 50 steps instead of every episode
+    if planned:  # a mixture plans inside: it has no plain twin
         for env_id, largest in MIXTURES.items():
-            entry = entries[algo](TASKS[largest], planned, plans_inside=True)
-            found[env_id] = {
-                **entry,
-                "train_freq": [50, "step"],
-                "gradient_steps": entry["gradient_steps"] * 50 // TASKS[largest].horizon,
-                "normalize": MIXTURE_NORMALIZE,
-            }
+            found[env_id] = mixture(entries[algo], TASKS[largest])
     return found

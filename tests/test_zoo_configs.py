@@ -62,11 +62,54 @@ def test_the_planner_of_an_entry_takes_the_envs_domain_and_its_reach_test():
 
 def test_a_mixture_plans_inside_and_trains_every_50_steps():
     entry = zoo.hyperparams("ddpg")["sb3_plan/FetchStackMix-v0"]
-    assert entry["env_wrapper"] == [] and entry["train_freq"] == [50, "step"] and entry["gradient_steps"] == 15
-    assert entry["gamma"] == zoo.hyperparams("ddpg")["sb3_plan/FetchStack3-v0"]["gamma"]  # its largest count's
+    assert entry["env_wrapper"] == [zoo.OBJECT_MASK] and entry["train_freq"] == [50, "step"]
+    assert entry["gradient_steps"] == 15 and entry["buffer_size"] == 750_000  # FetchStack3's, per 50 steps
     assert "sb3_plan/FetchStackMix-v0" not in zoo.hyperparams("ddpg", planned=False)  # it cannot plan less
     two = zoo.hyperparams("ddpg")["sb3_plan/FetchStackMix2-v0"]  # one and two blocks: FetchStack2's settings
-    assert two["gamma"] == zoo.hyperparams("ddpg")["sb3_plan/FetchStack2-v0"]["gamma"] and two["gradient_steps"] == 15
+    assert two["gradient_steps"] == 15 and two["buffer_size"] == 500_000
+
+
+@pytest.mark.parametrize("algo", zoo.ALGOS)
+def test_a_mixture_is_object_centric_and_discounts_as_a_50_step_task(algo):
+    entry = zoo.hyperparams(algo)["sb3_plan/FetchStackMix-v0"]
+    assert entry["gamma"] == 0.98 and entry["replay_buffer_class"] == zoo.SUBGOAL_HER
+    kwargs = entry["policy_kwargs"]
+    assert f"features_extractor_kwargs={zoo.RELATIONAL}" in kwargs and "net_arch=[256, 256]" in kwargs
+    assert ("target_q_bounds=(-50, 0)" in kwargs and "action_l2=1.0" in kwargs) == (algo in ("ddpg", "td3"))
+    assert entry["env_kwargs"] == {"count_env_kwargs": {1: zoo.TRAINING_ENV_KWARGS["sb3_plan/FetchStack1-v0"]}}
+
+
+def test_object_centric_keeps_the_clamp_and_leaves_an_object_centric_entry_as_it_is():
+    mlp = "dict(net_arch=[480, 480, 480], target_q_bounds=(-50, 0))"
+    kwargs = zoo.object_centric(mlp, extractor_kwargs=zoo.RELATIONAL)
+    assert eval(kwargs.replace(zoo.EXTRACTOR, "'extractor'")) == {
+        "net_arch": [256, 256], "target_q_bounds": (-50, 0), "features_extractor_class": "extractor",
+        "features_extractor_kwargs": {"token_layers": (256,), "embed_dim": 128, "robot_context": True},
+    }  # fmt: skip
+    assert zoo.object_centric(kwargs) == kwargs
+
+
+def test_rl_zoo3_builds_the_mixtures_learner_from_the_config_file(tmp_path):
+    """The entry as rl-zoo3 reads it: masked subgoal objects, lifted one-block episodes in training,
+    the relational extractor in actor and critic, SubgoalHerReplayBuffer."""
+    import argparse
+
+    from rl_zoo3.exp_manager import ExperimentManager
+
+    from sb3_plan.extractors import EntityExtractor
+    from sb3_plan.replay import SubgoalHerReplayBuffer
+    from sb3_plan.wrappers import SubgoalObjectMask
+
+    manager = ExperimentManager(argparse.Namespace(), "ddpg", "sb3_plan/FetchStackMix2-v0", str(tmp_path),
+                                config=str(CONFIGS / "ddpg.py"), n_timesteps=100, eval_freq=-1)  # fmt: skip
+    model = manager.setup_experiment()[0]
+    venv = model.get_env()
+    assert venv.env_is_wrapped(SubgoalObjectMask) == [True]
+    (mixture,) = venv.get_attr("envs")
+    assert [env.unwrapped.air_target_prob for env in mixture] == [0.5, 0.0]  # lifted targets for one block only
+    assert isinstance(model.actor.features_extractor, EntityExtractor)
+    assert isinstance(model.critic.features_extractor, EntityExtractor)
+    assert isinstance(model.replay_buffer, SubgoalHerReplayBuffer) and model.gamma == 0.98
 
 
 def test_a_mixtures_normalisation_leaves_its_object_mask_as_it_is():
