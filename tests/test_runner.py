@@ -410,3 +410,45 @@ def test_release_probe_records_the_scripted_controllers_towers_and_they_stand():
     for record in found:
         assert record["offset"] < 0.025 and 0.04 < record["height"] < 0.08  # on the lower block, within the threshold
         assert not record["fell"] and isinstance(record["opens"], bool) and record["speed"] >= 0
+
+
+def test_stall_probe_counts_the_scripted_successes_and_where_a_still_agent_stalls():
+    sys.path.insert(0, str(ROOT / "benchmarks"))
+    import gymnasium as gym
+    from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
+    from stall_probe import missing_atoms, stalls
+
+    from sb3_plan.slots import OBS_KEYS
+    from sb3_plan.wrappers import SubgoalObjectMask
+
+    from controllers import fetch_blocks
+
+    make = lambda: SubgoalObjectMask(gym.make("sb3_plan/FetchStackMix2-v0", counts=[2]))  # noqa: E731
+    venv = VecNormalize(DummyVecEnv([make]), norm_obs_keys=OBS_KEYS)
+    venv.training = False
+
+    class Scripted:
+        def predict(self, obs, deterministic=True):
+            return fetch_blocks({key: value[0] for key, value in venv.get_original_obs().items()})[None], None
+
+    class Still:
+        def predict(self, obs, deterministic=True):
+            return np.zeros((1, 4), dtype=np.float32), None
+
+    assert stalls(Scripted(), venv, episodes=2) == ([], 2)
+    found, successes = stalls(Still(), venv, episodes=1)
+    assert successes == 0 and len(found) == 1
+    (row,) = found
+    assert (
+        row["step"].startswith("move_gripper_to_o") and row["steps_in_it"] == 100 and row["last_steps"] == [row["step"]]
+    )
+    assert not row["slots_reached"] and f"(gripper_at {row['step'][-2:]})" in row["missing"]
+    assert row["blocks_moved"] < 1e-6 and sum(row["mask"]) == 1  # it sees the block the gripper is sent to
+
+    planner = __import__("trace_episode").active_planner(venv)  # (on o1 o2) is read where o2 is, not its slot
+    o2 = np.array([1.3, 0.75, 0.425])
+    desired = np.concatenate([o2 + [0, -0.02, 0.07], o2 + [0, -0.02, 0.05], o2 + [0, -0.02, 0]])
+    achieved = np.concatenate([o2 + [0, -0.025, 0.07], o2 + [0, -0.025, 0.05], o2])
+    assert planner.layout.reached(achieved, desired, None) and missing_atoms(planner, achieved, desired) == [
+        "(on o1 o2)"
+    ]

@@ -1,0 +1,107 @@
+"""Where do a trial's failed episodes end? The plan step each one stalls in and what its reward lacks.
+
+    python benchmarks/stall_probe.py --trial runs/grid/sb3_plan_FetchStackMix2-v0/<variant>/kappa0/seed0 \\
+        --checkpoint 300000 --episodes 20
+
+Runs a trial's agent (deterministic) on its evaluation env. For each episode that does not succeed
+it records, at its last step, the plan step (the subgoal's action), how many steps the episode
+has spent in it, the plan steps of its last 10 steps (two alternating: a loop between a step and
+the one before it), whether every slot is within its threshold of the subgoal, which of the
+subgoal's atoms do not hold in the achieved state (the reward requires them), the object mask the
+agent saw, and how far the blocks moved over the last 10 steps. Prints one row per failed
+episode and the counts by plan step.
+"""
+
+from __future__ import annotations
+
+import argparse
+import re
+from collections import Counter
+from pathlib import Path
+
+import numpy as np
+from trace_episode import active_planner, load_trial_agent
+
+import sb3_plan  # noqa: F401  (registers the sb3_plan/ envs)
+
+STILL = 10  # steps over which the blocks' movement is measured
+
+
+def missing_atoms(planner, achieved: np.ndarray, desired: np.ndarray) -> list[str]:
+    """The atoms that hold in the subgoal (read as a state) and not in the achieved goal."""
+    abstraction = planner.domain.abstraction
+    wanted = abstraction.ratios(desired[None], desired[None])[0] < 1.0
+    held = abstraction.ratios(achieved[None], desired[None])[0] < 1.0
+    return [atom for atom, want, have in zip(abstraction.atoms, wanted, held) if want and not have]
+
+
+def stalls(model, venv, episodes: int) -> tuple[list[dict], int]:
+    """One record per failed episode (see the module docstring), and the number of successes."""
+    found, successes = [], 0
+    for episode in range(episodes):
+        venv.seed(episode)
+        obs, done, actions, achieved = venv.reset(), [False], [], []
+        while not done[0]:
+            action, _ = model.predict(obs, deterministic=True)
+            before = venv.get_original_obs()
+            planner = active_planner(venv)  # the step's subgoal is the one the agent acted on
+            actions.append(planner.next_action or "final goal")
+            mask = before.get("object_mask")
+            achieved.append(before["achieved_goal"][0].copy())
+            desired = before["desired_goal"][0].copy()
+            obs, _, done, infos = venv.step(action)
+        if infos[0]["is_success"]:
+            successes += 1
+            continue
+        last = actions[-1]
+        in_step = next((i for i, a in enumerate(reversed(actions)) if a != last), len(actions))
+        layout = planner.layout
+        state = achieved[-1]
+        moved = np.linalg.norm((achieved[-1] - achieved[-STILL]).reshape(-1, 3)[1:], axis=1).max()
+        found.append(
+            {
+                "episode": episode,
+                "step": last,
+                "steps_in_it": in_step,
+                "last_steps": list(dict.fromkeys(actions[-STILL:])),
+                "slots_reached": bool(layout.reached(state, desired, None)),
+                "missing": missing_atoms(planner, state, desired),
+                "mask": None if mask is None else mask[0].astype(int).tolist(),
+                "blocks_moved": float(moved),
+            }
+        )
+    return found, successes
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--trial", type=Path, required=True, help="a run_grid.py trial")
+    parser.add_argument("--checkpoint", default="final", help="env step of a checkpoint, or 'final'")
+    parser.add_argument("--episodes", type=int, default=20)
+    parser.add_argument("--algo", default="ddpg")
+    args = parser.parse_args()
+    task, env_kwargs, model, venv = load_trial_agent(args.trial, args.checkpoint, args.algo)
+    found, successes = stalls(model, venv, args.episodes)
+    print(f"{args.trial} at {args.checkpoint}, {args.episodes} episodes of {task} {env_kwargs}")
+    print(
+        "| episode | plan step at the end | steps in it | plan steps, last 10 steps | slots reached | atoms missing "
+        "| mask | blocks moved, last 10 steps (m) |"
+    )
+    print("| --- | --- | --- | --- | --- | --- | --- | --- |")
+    for row in found:
+        print(
+            f"| {row['episode']} | {row['step']} | {row['steps_in_it']} | {' / '.join(row['last_steps'])} | "
+            f"{row['slots_reached']} | "
+            f"{' '.join(row['missing']) or '-'} | {row['mask']} | {row['blocks_moved']:.3f} |"
+        )
+    by_step = Counter(re.sub(r"o\d+", "oX", row["step"]) for row in found)  # the step, whichever blocks
+    stuck = sum(row["slots_reached"] and bool(row["missing"]) for row in found)
+    loops = sum(len(row["last_steps"]) > 1 for row in found)
+    print(
+        f"\n{successes} of {args.episodes} succeed; {len(found)} fail, by plan step: {dict(sorted(by_step.items()))}; "
+        f"{stuck} end with every slot reached and an atom missing; {loops} switch plan steps in their last {STILL}"
+    )
+
+
+if __name__ == "__main__":
+    main()
