@@ -232,9 +232,7 @@ def run_trial(trial: Trial, out: str, schedule: Schedule) -> dict:
             origin["widen"] = widen
         if entities:
             origin["entities"] = entities
-        source_done = source_trial / "done.json"  # a trial counts its source's steps too, every stage
-        source_record = json.loads(source_done.read_text()) if source_done.exists() else {}
-        origin["init_from_env_steps"] = source_record.get("env_steps_total", source.step)
+        origin["init_from_env_steps"] = env_steps_at(source_trial, source.step)
         if critic_warmup:
             origin["critic_warmup"] = critic_warmup
         record.write_text(json.dumps(origin))
@@ -299,6 +297,12 @@ def run_trial(trial: Trial, out: str, schedule: Schedule) -> dict:
                     buffer.unlink()
         done.write_text(json.dumps(result, indent=2))
     return result
+
+
+def env_steps_at(trial: Path, step: int) -> int:
+    """The env steps a trial's save at ``step`` took in all, its own source's (every stage) counted."""
+    origin = trial / "init_from.json"
+    return step + (json.loads(origin.read_text()).get("init_from_env_steps", 0) if origin.exists() else 0)
 
 
 def _saved_files(source: Checkpoint) -> dict[str, str]:

@@ -8,8 +8,17 @@ it records, at its last step, the plan step (the subgoal's action), how many ste
 has spent in it, the plan steps of its last 10 steps (two alternating: a loop between a step and
 the one before it), whether every slot is within its threshold of the subgoal, which of the
 subgoal's atoms do not hold in the achieved state (the reward requires them), the object mask the
-agent saw, and how far the blocks moved over the last 10 steps. Prints one row per failed
-episode and the counts by plan step.
+agent saw, and how far the blocks moved over the last 10 steps. ``atoms missing`` lists what the
+reward requires beyond the slots (``(on o1 o2)`` is read where o2 is) and, as atoms, slots not
+reached (an atom whose target is the goal's own slot). Each failure gets one kind:
+
+- ``loop``: more than one plan step in the last 10 steps;
+- ``reached, atom missing``: every slot within its threshold, an atom of the subgoal not held;
+- ``reached, replanned alike``: every slot and atom held, and the plan step stays (the new plan
+  starts with the same step);
+- ``not reached``: a slot of the subgoal stays outside its threshold.
+
+Prints one row per failed episode and the counts by plan step and kind.
 """
 
 from __future__ import annotations
@@ -33,6 +42,15 @@ def missing_atoms(planner, achieved: np.ndarray, desired: np.ndarray) -> list[st
     wanted = abstraction.ratios(desired[None], desired[None])[0] < 1.0
     held = abstraction.ratios(achieved[None], desired[None])[0] < 1.0
     return [atom for atom, want, have in zip(abstraction.atoms, wanted, held) if want and not have]
+
+
+def kind(row: dict) -> str:
+    """The failure's kind (module docstring)."""
+    if len(row["last_steps"]) > 1:
+        return "loop"
+    if row["slots_reached"]:
+        return "reached, atom missing" if row["missing"] else "reached, replanned alike"
+    return "not reached"
 
 
 def stalls(model, venv, episodes: int) -> tuple[list[dict], int]:
@@ -70,6 +88,7 @@ def stalls(model, venv, episodes: int) -> tuple[list[dict], int]:
                 "blocks_moved": float(moved),
             }
         )
+        found[-1]["kind"] = kind(found[-1])
     return found, successes
 
 
@@ -85,21 +104,20 @@ def main() -> None:
     print(f"{args.trial} at {args.checkpoint}, {args.episodes} episodes of {task} {env_kwargs}")
     print(
         "| episode | plan step at the end | steps in it | plan steps, last 10 steps | slots reached | atoms missing "
-        "| mask | blocks moved, last 10 steps (m) |"
+        "| mask | blocks moved, last 10 steps (m) | kind |"
     )
-    print("| --- | --- | --- | --- | --- | --- | --- | --- |")
+    print("| --- | --- | --- | --- | --- | --- | --- | --- | --- |")
     for row in found:
         print(
             f"| {row['episode']} | {row['step']} | {row['steps_in_it']} | {' / '.join(row['last_steps'])} | "
             f"{row['slots_reached']} | "
-            f"{' '.join(row['missing']) or '-'} | {row['mask']} | {row['blocks_moved']:.3f} |"
+            f"{' '.join(row['missing']) or '-'} | {row['mask']} | {row['blocks_moved']:.3f} | {row['kind']} |"
         )
     by_step = Counter(re.sub(r"o\d+", "oX", row["step"]) for row in found)  # the step, whichever blocks
-    stuck = sum(row["slots_reached"] and bool(row["missing"]) for row in found)
-    loops = sum(len(row["last_steps"]) > 1 for row in found)
+    by_kind = Counter(row["kind"] for row in found)
     print(
-        f"\n{successes} of {args.episodes} succeed; {len(found)} fail, by plan step: {dict(sorted(by_step.items()))}; "
-        f"{stuck} end with every slot reached and an atom missing; {loops} switch plan steps in their last {STILL}"
+        f"\n{successes} of {args.episodes} succeed; {len(found)} fail, by plan step: {dict(sorted(by_step.items()))}, "
+        f"by kind: {dict(sorted(by_kind.items()))}"
     )
 
 

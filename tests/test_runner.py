@@ -330,6 +330,15 @@ def test_an_unfinished_fine_tuned_trial_counts_its_sources_steps(tmp_path):
     assert (meta["variant"], meta["steps"], meta["env_steps_total"]) == ("planned+from1", 500, 2500)
 
 
+def test_a_trial_started_from_an_unfinished_fine_tuned_trial_counts_both_sources(tmp_path):
+    sys.path.insert(0, str(ROOT / "benchmarks"))
+    from run_grid import env_steps_at
+
+    (tmp_path / "init_from.json").write_text(json.dumps({"init_from_step": 300000, "init_from_env_steps": 300000}))
+    assert env_steps_at(tmp_path, 350000) == 650000  # 350k here, 300k in the trial it started from
+    assert env_steps_at(tmp_path / "from_scratch", 350000) == 350000
+
+
 def test_progress_by_count_tells_a_mixture_episodes_count_from_its_length():
     sys.path.insert(0, str(ROOT / "benchmarks"))
     from progress_by_count import by_count
