@@ -245,7 +245,8 @@ for s in 0 1 2; do (cd benchmarks && OMP_NUM_THREADS=1 ../$PY trace_episode.py -
 for s in 0 1 2; do (cd benchmarks && OMP_NUM_THREADS=1 ../$PY stall_probe.py --trial ../$F/seed$s --checkpoint 300000 \
   --episodes 40 > ../docs/results/stall/FetchStackMix2-v0_object_focus_seed${s}_300000.md); done
 # The same agents from their 350k saves (650k in all), the block beside the gripper attended too (near=0.09: the
-# block under the one it holds, the tower it leaves), side by side with the arm above; 1M in all
+# block under the one it holds, the tower it leaves), 1M in all: first from the saves with an empty replay buffer
+# (+from_object_focus_350k: stopped at 35-40k, 0-55 % while its carrying, unchanged by near, fell apart) ...
 OF="$F/seed{seed}"
 $G --num-cpus 3 --tasks sb3_plan/FetchStackMix2-v0 --variants entities --seeds 0 1 2 --steps 350000 --checkpoint-freq 25000 \
     --init-from "$OF" --env-kwargs "count_env_kwargs={1: {air_target_prob: 0.5, target_min_distance: 0}}" \
@@ -254,3 +255,11 @@ $G --num-cpus 3 --tasks sb3_plan/FetchStackMix2-v0 --variants entities --seeds 0
     "replay_buffer_class=__import__('sb3_plan.replay', fromlist=['x']).SubgoalHerReplayBuffer" \
     "env_wrapper=[{sb3_plan.wrappers.SubgoalObjectMask: {near: 0.09}}]" \
     --tag relational+l2+subgoal_her+object_focus+near9+from_object_focus_350k
+# ... then as a fork of the arm at 350k, its replay buffer included, side by side with the arm itself
+$G --num-cpus 3 --tasks sb3_plan/FetchStackMix2-v0 --variants entities --seeds 0 1 2 --steps 700000 --checkpoint-freq 25000 \
+    --fork-from "$OF" --fork-at 350000 --env-kwargs "count_env_kwargs={1: {air_target_prob: 0.5, target_min_distance: 0}}" \
+    --eval-env-kwargs "counts=[2]" \
+    --hyperparams gamma=0.98 "policy_kwargs=dict(net_arch=[256, 256], target_q_bounds=(-50, 0), action_l2=1.0, $X)" \
+    "replay_buffer_class=__import__('sb3_plan.replay', fromlist=['x']).SubgoalHerReplayBuffer" \
+    "env_wrapper=[{sb3_plan.wrappers.SubgoalObjectMask: {near: 0.09}}]" \
+    --tag relational+l2+subgoal_her+object_focus+near9+forked_350k

@@ -11,6 +11,8 @@ statistics), checkpoints/ every --checkpoint-freq steps, subgoals.csv (SubgoalMe
 done.json. A killed trial resumes from its latest checkpoint, a finished one asked for more
 --steps continues from its final save; each resume is a segment from<k>/ (benchmarks/trial_logs.py).
 --wrapper-kwargs and --hyperparams override PlannerSubgoalWrapper arguments and rl-zoo3 entries.
+--fork-from TRIAL --fork-at STEP continues another trial's save, its replay buffer and step count
+included, under this command's config (a one-change arm beside the trial it forks from).
 --init-from TRIAL starts each fresh trial from another trial's furthest save (model and VecNormalize
 statistics, an empty replay buffer): ``--init-from 'runs/grid/FetchPickAndPlace-v4/ddpg-planned/kappa0/seed{seed}'``
 fine-tunes each seed's pick-and-place agent on the task; the trial's env_steps_total and curves count its steps.
@@ -44,7 +46,7 @@ from pathlib import Path
 
 import yaml
 from huggingface_sb3 import EnvironmentName
-from trial_logs import Checkpoint, latest_checkpoint, segments, wall_seconds
+from trial_logs import Checkpoint, latest_checkpoint, saves, segments, wall_seconds
 
 from sb3_plan import zoo
 from sb3_plan.transfer import LAYOUTS
@@ -167,6 +169,8 @@ class Trial:
     critic_warmup: int = 0
     entities: str = ""  # sb3_plan.entities spec that carries an object-centric source
     advance_at: float = 0.0  # end the trial once 3 evaluations average this success
+    fork_from: str = ""  # a trial folder ({seed} for the seed) whose save at fork_at, replay buffer too, this continues
+    fork_at: int = 0
 
     @property
     def label(self) -> str:
@@ -201,9 +205,14 @@ def run_trial(trial: Trial, out: str, schedule: Schedule) -> dict:
     finished = json.loads(done.read_text()) if done.exists() else None
     if finished and finished["steps"] >= steps:
         return finished
+    result = {"task": task, "algo": algo, "variant": label, "kappa": kappa, "seed": seed, "steps": steps}
+    if trial.fork_from and latest_checkpoint(folder) is None:
+        source_trial = Path(trial.fork_from.format(seed=seed)).resolve()
+        entry = trial_config(task, algo, variant, kappa, folder, 0, trial.wrapper_kwargs, trial.hyperparams)
+        if error := fork(source_trial, trial.fork_at, folder, entry):
+            return {**result, "returncode": 1, "error": error}
     checkpoint = latest_checkpoint(folder)
     start = checkpoint.step if checkpoint else 0
-    result = {"task": task, "algo": algo, "variant": label, "kappa": kappa, "seed": seed, "steps": steps}
     if start >= steps or (finished and not checkpoint):
         problem = f"its furthest checkpoint is at step {start}" if checkpoint else "it has no checkpoint to extend"
         return {**result, "returncode": 1, "error": f"{folder} cannot run to {steps} steps: {problem}"}
@@ -297,6 +306,28 @@ def run_trial(trial: Trial, out: str, schedule: Schedule) -> dict:
                     buffer.unlink()
         done.write_text(json.dumps(result, indent=2))
     return result
+
+
+def fork(source_trial: Path, step: int, folder: Path, entry: dict) -> str:
+    """Lay ``source_trial``'s save at ``step`` (model, replay buffer, statistics) out as ``folder``'s
+    own checkpoint, so the trial resumes from it with its own config; "" or what is missing."""
+    save = next((c for c in saves(source_trial) if c.step == step), None)
+    if save is None or not save.replay_buffer.exists() or save.vecnormalize is None:
+        found = ", ".join(str(c.step) for c in saves(source_trial) if c.replay_buffer.exists()) or "none"
+        return f"--fork-from {source_trial} has no complete save at {step} (with its replay buffer: {found})"
+    (folder / "checkpoints").mkdir(parents=True, exist_ok=True)
+    for path, name in ((save.model, "rl_model"), (save.replay_buffer, "rl_model_replay_buffer"),
+                       (save.vecnormalize, "rl_model_vecnormalize")):  # fmt: skip
+        target = folder / "checkpoints" / f"{name}_{step}_steps{path.suffix}"
+        try:
+            os.link(path, target)  # the source's file may be pruned later; a hard link keeps it
+        except OSError:
+            shutil.copy(path, target)
+    (folder / "config.yml").write_text(yaml.safe_dump(entry))
+    origin = source_trial / "init_from.json"
+    record = json.loads(origin.read_text()) if origin.exists() else {}
+    (folder / "init_from.json").write_text(json.dumps({**record, "forked_from": str(source_trial), "forked_at": step}))
+    return ""
 
 
 def env_steps_at(trial: Path, step: int) -> int:
@@ -408,6 +439,14 @@ def main() -> None:
         help="the tasks are stages, run in order per seed: each starts from the last one's save with the "
         "same object-centric weights (--entities), moving on at --advance-at",
     )
+    parser.add_argument(
+        "--fork-from",
+        default="",
+        metavar="TRIAL",
+        help="continue this trial's save at --fork-at ({seed} is the trial's seed), replay buffer and step count "
+        "included, with this command's config; needs --tag",
+    )
+    parser.add_argument("--fork-at", type=int, default=0, metavar="STEP", help="with --fork-from: the save's env step")
     parser.add_argument("--entities", default="", metavar="SPEC", help="an sb3_plan.entities spec name (fetch_blocks)")
     parser.add_argument("--advance-at", type=float, default=0.9, help="--curriculum: the success to move on at")
     args = parser.parse_args()
@@ -429,6 +468,8 @@ def main() -> None:
         parser.error(str(error))
     if args.widen and not args.init_from:
         parser.error("--widen needs --init-from: it names how the source's inputs map onto this task's")
+    if bool(args.fork_from) != bool(args.fork_at) or (args.fork_from and (args.init_from or args.curriculum)):
+        parser.error("--fork-from and --fork-at go together, without --init-from or --curriculum")
     if args.critic_warmup and not args.init_from:
         parser.error("--critic-warmup needs --init-from: from scratch the actor has nothing to keep")
     tagged = (
@@ -436,6 +477,7 @@ def main() -> None:
         (env_kwargs, "--env-kwargs"),
         (eval_env_kwargs, "--eval-env-kwargs"),
         (args.init_from, "--init-from"),
+        (args.fork_from, "--fork-from"),
     )
     for given, option in tagged:
         if given and not args.tag:
@@ -481,7 +523,7 @@ def main() -> None:
         remote = ray.remote(num_cpus=args.cpus_per_trial)(run_trial)
         grid = list(itertools.product(args.tasks, args.variants, args.kappas, args.seeds))
         extra = {"init_from": args.init_from, "widen": args.widen, "critic_warmup": args.critic_warmup,
-                 "entities": args.entities}  # fmt: skip
+                 "entities": args.entities, "fork_from": args.fork_from, "fork_at": args.fork_at}  # fmt: skip
         trials = {(t, v, k, s): Trial(t, variant=v, kappa=k, seed=s, steps=args.steps[0], **common, **extra)
                   for t, v, k, s in grid}  # fmt: skip
         pending = {remote.remote(trial, out, schedule): key for key, trial in trials.items()}

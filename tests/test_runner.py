@@ -339,6 +339,33 @@ def test_a_trial_started_from_an_unfinished_fine_tuned_trial_counts_both_sources
     assert env_steps_at(tmp_path / "from_scratch", 350000) == 350000
 
 
+def test_a_fork_continues_the_sources_save_with_its_buffer_under_its_own_config(tmp_path):
+    sys.path.insert(0, str(ROOT / "benchmarks"))
+    import yaml
+    from run_grid import fork
+    from trial_logs import latest_checkpoint
+
+    source, folder = tmp_path / "source", tmp_path / "fork"
+    (source / "from1000" / "checkpoints").mkdir(parents=True)
+    for name in (
+        "rl_model_500_steps.zip",
+        "rl_model_replay_buffer_500_steps.pkl",
+        "rl_model_vecnormalize_500_steps.pkl",
+    ):
+        (source / "from1000" / "checkpoints" / name).write_text(name)
+    entry = {"sb3_plan/FetchStack2-v0": {"normalize": "{'norm_obs': True}", "gamma": 0.98}}
+    (source / "from1000" / "config.yml").write_text(yaml.safe_dump(entry))
+    (source / "init_from.json").write_text(json.dumps({"init_from_env_steps": 300000}))
+    assert "no complete save at 2000" in fork(source, 2000, folder, entry) and not folder.exists()
+    changed = {"sb3_plan/FetchStack2-v0": {**entry["sb3_plan/FetchStack2-v0"], "gamma": 0.95}}
+    assert fork(source, 1500, folder, changed) == ""
+    save = latest_checkpoint(folder)  # the trial resumes from it: step, buffer and statistics
+    assert save.step == 1500 and save.replay_buffer.read_text() == "rl_model_replay_buffer_500_steps.pkl"
+    assert yaml.safe_load((folder / "config.yml").read_text()) == changed
+    record = json.loads((folder / "init_from.json").read_text())
+    assert record == {"init_from_env_steps": 300000, "forked_from": str(source), "forked_at": 1500}
+
+
 def test_progress_by_count_tells_a_mixture_episodes_count_from_its_length():
     sys.path.insert(0, str(ROOT / "benchmarks"))
     from progress_by_count import by_count
