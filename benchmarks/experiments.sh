@@ -237,6 +237,11 @@ for s in 0 1 2; do (cd benchmarks
     > ../docs/results/grasp/FetchStackMix2-v0_two_blocks_subgoal_her+rand30_seed${s}_50000.md
   OMP_NUM_THREADS=1 ../$PY trace_episode.py --trial ../$RD/seed$s --checkpoint 50000 --episodes 20 --summary \
     > ../docs/results/zero_shot/FetchStackMix2-v0_two_blocks_subgoal_her+rand30_seed${s}_50000.txt); done
+# Zero-shot on 3 and 4 blocks with the mask, the 300k saves
+for s in 0 1 2; do for n in 3 4; do (cd benchmarks && OMP_NUM_THREADS=1 ../$PY trace_episode.py --trial ../$F/seed$s \
+  --checkpoint 300000 --episodes 20 --task sb3_plan/FetchStack$n-v0 --carry fetch_blocks --summary \
+  --add-wrapper sb3_plan.wrappers.SubgoalObjectMask \
+  > ../docs/results/zero_shot/FetchStack${n}-v0_relational+subgoal_her+object_focus_seed${s}_300000.txt); done; done
 # Rejected at inference (150k): re-planning on a drifted held slot, at commit 6348169 (removed in 519c451)
 for s in 0 1 2; do (cd benchmarks && OMP_NUM_THREADS=1 ../$PY trace_episode.py --trial ../$F/seed$s --checkpoint 150000 \
   --episodes 20 --summary --env-kwargs replan_on_drift=true); done
@@ -263,3 +268,17 @@ $G --num-cpus 3 --tasks sb3_plan/FetchStackMix2-v0 --variants entities --seeds 0
     "replay_buffer_class=__import__('sb3_plan.replay', fromlist=['x']).SubgoalHerReplayBuffer" \
     "env_wrapper=[{sb3_plan.wrappers.SubgoalObjectMask: {near: 0.09}}]" \
     --tag relational+l2+subgoal_her+object_focus+near9+forked_350k
+# The arm and the fork compared at 425k, 40 episodes per seed
+K=runs/grid/sb3_plan_FetchStackMix2-v0/ddpg-entities+relational+l2+subgoal_her+object_focus+near9+forked_350k/kappa0
+for s in 0 1 2; do (cd benchmarks
+  OMP_NUM_THREADS=1 ../$PY stall_probe.py --trial ../$K/seed$s --checkpoint 425000 --episodes 40 \
+    > ../docs/results/stall/FetchStackMix2-v0_object_focus+near9_seed${s}_425000.md
+  OMP_NUM_THREADS=1 ../$PY stall_probe.py --trial ../$F/seed$s --checkpoint 425000 --episodes 40 \
+    > ../docs/results/stall/FetchStackMix2-v0_object_focus_seed${s}_425000.md); done
+# The arm at 550k (its furthest saves): where it fails, and zero-shot on 3 and 4 blocks with the mask
+for s in 0 1 2; do (cd benchmarks
+  OMP_NUM_THREADS=1 ../$PY stall_probe.py --trial ../$F/seed$s --checkpoint 550000 --episodes 40 \
+    > ../docs/results/stall/FetchStackMix2-v0_object_focus_seed${s}_550000.md
+  for n in 3 4; do OMP_NUM_THREADS=1 ../$PY trace_episode.py --trial ../$F/seed$s --checkpoint 550000 --episodes 20 \
+    --task sb3_plan/FetchStack$n-v0 --carry fetch_blocks --summary --add-wrapper sb3_plan.wrappers.SubgoalObjectMask \
+    > ../docs/results/zero_shot/FetchStack${n}-v0_relational+subgoal_her+object_focus_seed${s}_550000.txt; done); done

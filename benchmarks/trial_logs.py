@@ -43,10 +43,10 @@ def _segment_bounds(trial: Path):
 
 
 def wall_seconds(trial: Path) -> float:
-    """Wall time over all segments; an interrupted one ran from writing its config to its log's last line."""
-    return round(
-        sum((f / "train.log").stat().st_mtime - (f / "config.yml").stat().st_mtime for _, f in segments(trial)), 1
-    )
+    """Wall time over all segments that trained (a fork's top folder holds only the save it continues);
+    an interrupted one ran from writing its config to its log's last line."""
+    ran = [f for _, f in segments(trial) if (f / "train.log").exists()]
+    return round(sum((f / "train.log").stat().st_mtime - (f / "config.yml").stat().st_mtime for f in ran), 1)
 
 
 def saves(trial: Path) -> list[Checkpoint]:

@@ -343,7 +343,7 @@ def test_a_fork_continues_the_sources_save_with_its_buffer_under_its_own_config(
     sys.path.insert(0, str(ROOT / "benchmarks"))
     import yaml
     from run_grid import fork
-    from trial_logs import latest_checkpoint
+    from trial_logs import latest_checkpoint, wall_seconds
 
     source, folder = tmp_path / "source", tmp_path / "fork"
     (source / "from1000" / "checkpoints").mkdir(parents=True)
@@ -364,6 +364,7 @@ def test_a_fork_continues_the_sources_save_with_its_buffer_under_its_own_config(
     assert yaml.safe_load((folder / "config.yml").read_text()) == changed
     record = json.loads((folder / "init_from.json").read_text())
     assert record == {"init_from_env_steps": 300000, "forked_from": str(source), "forked_at": 1500}
+    assert wall_seconds(folder) == 0  # its top folder holds the save, no training of its own
 
 
 def test_progress_by_count_tells_a_mixture_episodes_count_from_its_length():

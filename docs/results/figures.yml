@@ -94,3 +94,8 @@
   variants: [ddpg-entities+relational+l2+subgoal_her+masked_mix_from_stack1,
              ddpg-entities+relational+l2+subgoal_her+rand30+masked_mix_from_stack1,
              ddpg-entities+relational+l2+subgoal_her+object_focus+masked_mix_from_stack1]
+- suffix: near
+  tasks: [sb3_plan/FetchStackMix2-v0]
+  kappas: [0]
+  variants: [ddpg-entities+relational+l2+subgoal_her+object_focus+masked_mix_from_stack1,
+             ddpg-entities+relational+l2+subgoal_her+object_focus+near9+forked_350k]
