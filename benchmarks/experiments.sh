@@ -250,7 +250,8 @@ for s in 0 1 2; do (cd benchmarks && OMP_NUM_THREADS=1 ../$PY trace_episode.py -
 for s in 0 1 2; do (cd benchmarks && OMP_NUM_THREADS=1 ../$PY stall_probe.py --trial ../$F/seed$s --checkpoint 300000 \
   --episodes 40 > ../docs/results/stall/FetchStackMix2-v0_object_focus_seed${s}_300000.md); done
 # The same agents from their 350k saves (650k in all), the block beside the gripper attended too (near=0.09: the
-# block under the one it holds, the tower it leaves), 1M in all: first from the saves with an empty replay buffer
+# block under the one it holds, the tower it leaves; SubgoalObjectMask's near option, refuted and removed after
+# this test: the two commands run at commit 92b775b), 1M in all: first from the saves with an empty replay buffer
 # (+from_object_focus_350k: stopped at 35-40k, 0-55 % while its carrying, unchanged by near, fell apart) ...
 OF="$F/seed{seed}"
 $G --num-cpus 3 --tasks sb3_plan/FetchStackMix2-v0 --variants entities --seeds 0 1 2 --steps 350000 --checkpoint-freq 25000 \

@@ -53,20 +53,6 @@ def test_a_block_the_goal_moves_is_attended_and_one_it_leaves_is_not():
     assert mask_of(achieved, [GRIPPER, O1, O2]) == [0.0, 0.0]  # nothing moves, nothing is visited
 
 
-def test_with_near_a_block_beside_the_gripper_is_attended_whatever_the_goal():
-    holding = O2 + [0, 0.02, 0.07]  # the gripper holds o1 over o2, 2 cm off
-    achieved, on_o2 = [holding, holding - [0, 0, 0.02], O2], O2 + [0, 0, 0.05]
-    desired = [on_o2 + [0, 0, 0.02], on_o2, O2]
-    assert mask_of(achieved, desired) == [1.0, 0.0]
-    assert mask_of(achieved, desired, near=0.08) == [1.0, 1.0]
-    assert mask_of(achieved, desired, near=0.07) == [1.0, 0.0]  # o2 lies 7.3 cm from the gripper
-    leaving = [GRIPPER, O2 + [0, 0, 0.05], O2]  # the tower stands, the gripper goes to its goal
-    assert mask_of(leaving, [GRIPPER + [0.1, 0, 0], *leaving[1:]], near=0.08) == [0.0, 0.0]
-    assert mask_of([O2 + [0, 0, 0.09], *leaving[1:]], [GRIPPER, *leaving[1:]], near=0.08) == [1.0, 0.0]
-    with pytest.raises(ValueError, match="near must be > 0 m"):
-        mask_of(achieved, desired, near=0.0)
-
-
 def test_a_block_the_gripper_is_sent_to_is_attended_within_the_radius():
     achieved = [GRIPPER, O1, O2]
     assert mask_of(achieved, [O2 + [0, 0, 0.02], O1, O2]) == [0.0, 1.0]

@@ -8,10 +8,7 @@ network grasps and carries the block as it does with one block (docs/results.md,
 The wrapper writes the observation's ``object_mask`` (:data:`sb3_plan.entities.OBJECT_MASK`), which
 :class:`sb3_plan.extractors.EntityExtractor` reads: an object is attended (1) while the desired goal
 moves it (its desired slot lies more than ``moved`` from its achieved slot) or puts a named
-entity's slot, such as the gripper's, within ``radius`` of it, and with ``near`` while it lies
-within ``near`` of a named entity (its achieved slot: the block under the one the gripper holds,
-or the tower the gripper leaves); else 0. The reward reads those too: ``(on o1 o2)`` holds
-relative to where o2 is, not where its subgoal slot is. Under an
+entity's slot, such as the gripper's, within ``radius`` of it; else 0. Under an
 :class:`~sb3_plan.wrappers.ObjectCountMixture` it multiplies the mixture's mask, so padding stays
 out. The mask is part of the observation, computed for the goal the env gives, and HER's
 relabelled goals keep the mask of the step they come from. The reward is unchanged. Normalise only
@@ -50,9 +47,6 @@ class SubgoalObjectMask(gym.ObservationWrapper):
             the blocks domain's reach threshold by default.
         radius: how near (m) a named entity's desired slot must lie to an object's desired slot to
             count as sent to it (the gripper's grasp point is 2 cm above a block's centre).
-        near: how near (m) an object's achieved slot must lie to a named entity's achieved slot to
-            be attended whatever the goal (None: not at all). A gripper holding a block on another
-            is 7 cm above the lower block's centre.
     """
 
     def __init__(
@@ -61,14 +55,12 @@ class SubgoalObjectMask(gym.ObservationWrapper):
         entities: EntitySpec | dict | str = "fetch_blocks",
         moved: float = 0.025,
         radius: float = 0.05,
-        near: float | None = None,
     ):
         super().__init__(env)
-        for name, value in (("moved", moved), ("radius", radius), ("near", 1.0 if near is None else near)):
+        for name, value in (("moved", moved), ("radius", radius)):
             if not value > 0:
                 raise ValueError(f"{name} must be > 0 m, got {value!r}")
         self.moved, self.radius = float(moved), float(radius)
-        self.near = None if near is None else float(near)
         layout = check_spec(EntitySpec.from_kwargs(entities), env.observation_space)
         slots = [goal[:SLOT] for goal in layout.goal]  # xyz of each entity's slot (a free-slot mask follows)
         self._objects = np.array([ix for ix, kind in zip(slots, layout.kinds) if kind == REPEATED and len(ix)])
@@ -82,17 +74,14 @@ class SubgoalObjectMask(gym.ObservationWrapper):
         self.observation_space = spaces.Dict({**env.observation_space.spaces, OBJECT_MASK: mask_space})
 
     def attended(self, achieved_goal: np.ndarray, desired_goal: np.ndarray) -> np.ndarray:
-        """Per object, whether the goal moves it or sends a named entity to it (or one is near it)."""
+        """Per object, whether the goal moves it or sends a named entity to it."""
         achieved, desired = achieved_goal[self._objects], desired_goal[self._objects]
         moves = np.linalg.norm(desired - achieved, axis=-1) > self.moved
         if not len(self._named):
             return moves
         named = desired_goal[self._named]
         sent = np.linalg.norm(desired[:, None] - named[None], axis=-1).min(axis=1) < self.radius
-        if self.near is None:
-            return moves | sent
-        beside = np.linalg.norm(achieved[:, None] - achieved_goal[self._named][None], axis=-1).min(axis=1) < self.near
-        return moves | sent | beside
+        return moves | sent
 
     def observation(self, observation: dict[str, Any]) -> dict[str, Any]:
         attended = self.attended(np.asarray(observation["achieved_goal"]), np.asarray(observation["desired_goal"]))
