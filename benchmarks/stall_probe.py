@@ -36,14 +36,6 @@ import sb3_plan  # noqa: F401  (registers the sb3_plan/ envs)
 STILL = 10  # steps over which the blocks' movement is measured
 
 
-def missing_atoms(planner, achieved: np.ndarray, desired: np.ndarray) -> list[str]:
-    """The atoms that hold in the subgoal (read as a state) and not in the achieved goal."""
-    abstraction = planner.domain.abstraction
-    wanted = abstraction.ratios(desired[None], desired[None])[0] < 1.0
-    held = abstraction.ratios(achieved[None], desired[None])[0] < 1.0
-    return [atom for atom, want, have in zip(abstraction.atoms, wanted, held) if want and not have]
-
-
 def kind(row: dict) -> str:
     """The failure's kind (module docstring)."""
     if len(row["last_steps"]) > 1:
@@ -83,7 +75,7 @@ def stalls(model, venv, episodes: int) -> tuple[list[dict], int]:
                 "steps_in_it": in_step,
                 "last_steps": list(dict.fromkeys(actions[-STILL:])),
                 "slots_reached": bool(layout.reached(state, desired, None)),
-                "missing": missing_atoms(planner, state, desired),
+                "missing": planner.domain.abstraction.atoms_missing(state, desired),
                 "mask": None if mask is None else mask[0].astype(int).tolist(),
                 "blocks_moved": float(moved),
             }

@@ -57,6 +57,18 @@ class Abstraction:
         final goal read ``desired`` instead: for those the test is the slot's reach test again.
         """
         lead = np.broadcast_shapes(np.shape(achieved), np.shape(desired))[:-1]
+        return ~self._unkept(achieved, desired, mask).any(axis=1).reshape(lead)
+
+    def atoms_missing(self, achieved: np.ndarray, desired: np.ndarray) -> list[str]:
+        """The groundable atoms of one ``desired`` (read as a state) that ``achieved`` lacks: what
+        :meth:`atoms_kept` finds missing, by name."""
+        unkept = self._unkept(achieved, desired, None)[0]
+        return [self.atoms[i] for i, missing in zip(self._groundable, unkept) if missing]
+
+    def _unkept(self, achieved: np.ndarray, desired: np.ndarray, mask: np.ndarray | None) -> np.ndarray:
+        """``(rows, n_groundable)``: the atoms that hold in ``desired`` (on the slots ``mask`` keeps)
+        and not in ``achieved``, the inputs broadcast and flattened to rows."""
+        lead = np.broadcast_shapes(np.shape(achieved), np.shape(desired))[:-1]
         rows = (-1, self.layout.dim)
         achieved, desired = (np.broadcast_to(v, (*lead, self.layout.dim)).reshape(rows) for v in (achieved, desired))
         wanted = self.ratios(desired, desired)[:, self._groundable] < 1.0
@@ -64,7 +76,7 @@ class Abstraction:
             slots = np.broadcast_to(mask, (*lead, len(self.layout.names))).reshape(-1, len(self.layout.names))
             wanted &= slots[:, self._groundable_slot]
         held = self.ratios(achieved, desired)[:, self._groundable] < 1.0
-        return np.all(held | ~wanted, axis=1).reshape(lead)
+        return wanted & ~held
 
     def truth(self, achieved: np.ndarray, final_goal: np.ndarray) -> np.ndarray:
         """Truth of every atom for a batch, ``(B, n)`` bools, one atom per slot at most."""

@@ -453,7 +453,7 @@ def test_stall_probe_counts_the_scripted_successes_and_where_a_still_agent_stall
     sys.path.insert(0, str(ROOT / "benchmarks"))
     import gymnasium as gym
     from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
-    from stall_probe import missing_atoms, stalls
+    from stall_probe import stalls
 
     from sb3_plan.slots import OBS_KEYS
     from sb3_plan.wrappers import SubgoalObjectMask
@@ -486,6 +486,5 @@ def test_stall_probe_counts_the_scripted_successes_and_where_a_still_agent_stall
     o2 = np.array([1.3, 0.75, 0.425])
     desired = np.concatenate([o2 + [0, -0.02, 0.07], o2 + [0, -0.02, 0.05], o2 + [0, -0.02, 0]])
     achieved = np.concatenate([o2 + [0, -0.025, 0.07], o2 + [0, -0.025, 0.05], o2])
-    assert planner.layout.reached(achieved, desired, None) and missing_atoms(planner, achieved, desired) == [
-        "(on o1 o2)"
-    ]
+    assert planner.layout.reached(achieved, desired, None)
+    assert planner.domain.abstraction.atoms_missing(achieved, desired) == ["(on o1 o2)"]
