@@ -7,7 +7,8 @@ On this machine Ray starts embedded (one trial per CPU); ``--address auto`` (or 
 same grid on an existing Ray cluster. Each trial writes, under OUT/<task>/<algo>-<variant>/
 kappa<k>/seed<s>/: config.yml (the rl-zoo3 file it ran), train.log, the rl-zoo3 log folder
 (evaluations.npz holds the evaluation success; the final model, replay buffer and VecNormalize
-statistics), checkpoints/ every --checkpoint-freq steps, subgoals.csv (SubgoalMetricsCallback),
+statistics), checkpoints/ every --checkpoint-freq steps (the replay buffers of the newest
+--keep-replay-buffers only), subgoals.csv (SubgoalMetricsCallback),
 done.json. A killed trial resumes from its latest checkpoint, a finished one asked for more
 --steps continues from its final save; each resume is a segment from<k>/ (benchmarks/trial_logs.py).
 --wrapper-kwargs and --hyperparams override PlannerSubgoalWrapper arguments and rl-zoo3 entries.
@@ -105,6 +106,7 @@ def trial_config(
     checkpoint_freq: int,
     wrapper_kwargs: dict | None = None,
     hyperparams: dict | None = None,
+    keep_replay_buffers: int = 2,
 ) -> dict:
     """The task's rl-zoo3 entry with this trial's noise level, PlannerSubgoalWrapper kwargs,
     hyper-parameters, metrics file, replay buffer and checkpoints."""
@@ -121,9 +123,10 @@ def trial_config(
     if checkpoint_freq > 0:
         callbacks.append(
             {
-                "stable_baselines3.common.callbacks.CheckpointCallback": {
+                "sb3_plan.callbacks.PrunedCheckpointCallback": {
                     "save_freq": checkpoint_freq,
                     "save_path": str(segment / "checkpoints"),
+                    "keep_replay_buffers": keep_replay_buffers,
                     "save_replay_buffer": True,
                     "save_vecnormalize": True,
                 }
@@ -182,11 +185,13 @@ class Trial:
 
 @dataclass(frozen=True)
 class Schedule:
-    """How often a trial evaluates (episodes each) and checkpoints, in env steps."""
+    """How often a trial evaluates (episodes each) and checkpoints, in env steps, and how many of
+    its checkpoints' replay buffers it keeps (0: all)."""
 
     eval_freq: int = 5000
     eval_episodes: int = 20
     checkpoint_freq: int = 50000
+    keep_replay_buffers: int = 2
 
 
 def run_trial(trial: Trial, out: str, schedule: Schedule) -> dict:
@@ -248,7 +253,15 @@ def run_trial(trial: Trial, out: str, schedule: Schedule) -> dict:
     if record.exists():
         result.update(json.loads(record.read_text()))
     entry = trial_config(
-        task, algo, variant, kappa, segment, schedule.checkpoint_freq, trial.wrapper_kwargs, trial.hyperparams
+        task,
+        algo,
+        variant,
+        kappa,
+        segment,
+        schedule.checkpoint_freq,
+        trial.wrapper_kwargs,
+        trial.hyperparams,
+        schedule.keep_replay_buffers,
     )
     if source and widen:  # another observation space: rl-zoo3's -i cannot load it, the callback widens it
         init = {**_saved_files(source), "layout": widen}
@@ -381,6 +394,13 @@ def main() -> None:
         "--eval-freq so resumed evaluations stay on one grid; 0: none",
     )
     parser.add_argument(
+        "--keep-replay-buffers",
+        type=int,
+        default=2,
+        help="replay buffers kept per checkpoints folder, the newest (each is the whole buffer, 0.5 GB for "
+        "FetchStack2); a --fork-from needs one at its --fork-at; 0: all",
+    )
+    parser.add_argument(
         "--wrapper-kwargs",
         nargs="*",
         default=[],
@@ -472,6 +492,8 @@ def main() -> None:
         parser.error("--fork-from and --fork-at go together, without --init-from or --curriculum")
     if args.critic_warmup and not args.init_from:
         parser.error("--critic-warmup needs --init-from: from scratch the actor has nothing to keep")
+    if args.keep_replay_buffers < 0:
+        parser.error(f"--keep-replay-buffers must be >= 0 (0 keeps all), got {args.keep_replay_buffers}")
     tagged = (
         (hyperparams, "--hyperparams"),
         (env_kwargs, "--env-kwargs"),
@@ -504,7 +526,7 @@ def main() -> None:
         },
     )
     out = str(Path(args.out).resolve())
-    schedule = Schedule(args.eval_freq, args.eval_episodes, checkpoint_freq)
+    schedule = Schedule(args.eval_freq, args.eval_episodes, checkpoint_freq, args.keep_replay_buffers)
     common = {"algo": args.algo, "wrapper_kwargs": wrapper_kwargs, "hyperparams": hyperparams, "env_kwargs": env_kwargs,
               "eval_env_kwargs": eval_env_kwargs, "tag": args.tag}  # fmt: skip
     if args.curriculum:

@@ -1,16 +1,19 @@
-"""SB3 callbacks that log what the planner and the subgoals do, beside SB3's own statistics.
+"""SB3 callbacks that log what the planner and the subgoals do, beside SB3's own statistics,
+and a checkpoint callback that bounds the disk its replay buffers take.
 
-They read the ``info`` that :class:`~sb3_plan.wrappers.PlannerSubgoalWrapper` writes, so they
-work under any VecEnv and with rl-zoo3 (``callback: sb3_plan.callbacks.SubgoalMetricsCallback``).
+The logging ones read the ``info`` that :class:`~sb3_plan.wrappers.PlannerSubgoalWrapper` writes, so
+they work under any VecEnv and with rl-zoo3 (``callback: sb3_plan.callbacks.SubgoalMetricsCallback``).
 """
 
 from __future__ import annotations
 
+import re
 from collections import deque
+from pathlib import Path
 from typing import Any
 
 import numpy as np
-from stable_baselines3.common.callbacks import BaseCallback, EvalCallback
+from stable_baselines3.common.callbacks import BaseCallback, CheckpointCallback, EvalCallback
 
 
 class _EpisodeStats:
@@ -122,3 +125,30 @@ class SubgoalEvalCallback(EvalCallback):
             self._eval_stats.record(self.logger, "eval_subgoals")
             self.logger.dump(self.num_timesteps)
         return keep_going
+
+
+class PrunedCheckpointCallback(CheckpointCallback):
+    """SB3's CheckpointCallback that keeps only the newest ``keep_replay_buffers`` replay buffers of
+    its folder; every model and VecNormalize save stays. Each replay buffer is the whole buffer
+    (about 0.5 GB for FetchStack2's 500k transitions), so a long run's saves would otherwise fill
+    the disk. A resume needs only the newest; an older one is kept for a fork at that step.
+    ``keep_replay_buffers=0`` keeps them all."""
+
+    def __init__(self, save_freq: int, save_path: str, keep_replay_buffers: int = 2, **kwargs):
+        super().__init__(save_freq, save_path, **kwargs)
+        if keep_replay_buffers < 0:
+            raise ValueError(f"keep_replay_buffers must be >= 0 (0 keeps all), got {keep_replay_buffers}")
+        self.keep_replay_buffers = keep_replay_buffers
+
+    def _on_step(self) -> bool:
+        result = super()._on_step()
+        if self.keep_replay_buffers and self.n_calls % self.save_freq == 0:
+            pattern = re.compile(rf"{re.escape(self.name_prefix)}_replay_buffer_(\d+)_steps\.pkl")
+            found = [
+                (int(m.group(1)), path)
+                for path in Path(self.save_path).iterdir()
+                if (m := pattern.fullmatch(path.name))
+            ]
+            for _, path in sorted(found)[: -self.keep_replay_buffers]:
+                path.unlink()
+        return result

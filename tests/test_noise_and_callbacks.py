@@ -3,7 +3,7 @@ import pytest
 from stable_baselines3 import DDPG, HerReplayBuffer
 from stable_baselines3.common.logger import configure
 
-from sb3_plan.callbacks import SubgoalEvalCallback, SubgoalMetricsCallback
+from sb3_plan.callbacks import PrunedCheckpointCallback, SubgoalEvalCallback, SubgoalMetricsCallback
 from sb3_plan.wrappers import ObservationNoiseWrapper, PlannerSubgoalWrapper
 
 from conftest import make_pick_and_place
@@ -99,6 +99,26 @@ def test_metrics_callbacks_log_subgoal_statistics(tmp_path):
     assert 0.0 <= float(train[-1]["subgoals/plan_progress"]) <= 2.0  # the one-block plan has two steps
     evals = [r for r in rows if r.get("eval_subgoals/episodes")]
     assert evals and float(evals[-1]["eval_subgoals/episodes"]) == 2
+
+
+def test_checkpoints_keep_only_the_newest_replay_buffers_and_every_model(tmp_path):
+    model = DDPG("MultiInputPolicy", PointGoalEnv(), learning_starts=10, buffer_size=500, seed=0)
+    saves = PrunedCheckpointCallback(20, str(tmp_path), keep_replay_buffers=2, save_replay_buffer=True)
+    model.learn(100, callback=saves)
+    names = sorted(path.name for path in tmp_path.iterdir())
+    assert [n for n in names if "replay_buffer" in n] == [
+        "rl_model_replay_buffer_100_steps.pkl",
+        "rl_model_replay_buffer_80_steps.pkl",
+    ]
+    assert len([n for n in names if n.endswith(".zip")]) == 5  # 20, 40, ..., 100
+
+    everything = tmp_path / "all"
+    model.learn(
+        60, callback=PrunedCheckpointCallback(20, str(everything), keep_replay_buffers=0, save_replay_buffer=True)
+    )
+    assert len(list(everything.glob("*replay_buffer*"))) == 3
+    with pytest.raises(ValueError, match="keep_replay_buffers must be >= 0"):
+        PrunedCheckpointCallback(20, str(tmp_path), keep_replay_buffers=-1)
 
 
 def test_the_scripted_controller_under_noise_is_judged_on_the_noise_free_state():
