@@ -75,7 +75,8 @@ def _unfinished_meta(trial: Path, steps: int) -> dict:
         meta = json.loads(record.read_text())
         variant = meta.pop("variant")
         meta = {key: meta[key] for key in ("task", "algo", "kappa", "seed")} | {
-            "variant": run_grid_label(variant, meta["wrapper_kwargs"], meta["tag"])
+            "variant": run_grid_label(variant, meta["wrapper_kwargs"], meta["tag"]),
+            "budget": meta.get("steps", steps),  # the steps it runs to: its seeds, wherever they are, are one arm
         }
     else:
         import yaml
@@ -118,8 +119,13 @@ def load_trials(logs: Path = LOGS) -> list[dict]:
     return trials
 
 
+def budget(trial: dict) -> int:
+    """The env steps a trial runs to: a finished trial's steps, an unfinished one's from its trial.json."""
+    return trial.get("budget", trial["steps"])
+
+
 def label(trial: dict) -> str:
-    return f"{trial['algo']}-{trial['variant']}, kappa={trial['kappa']:g}, {trial['steps'] // 1000}k steps"
+    return f"{trial['algo']}-{trial['variant']}, kappa={trial['kappa']:g}, {budget(trial) // 1000}k steps"
 
 
 def band(curves: list[tuple[list, list]]):
@@ -211,7 +217,7 @@ def dips_after_reaching(trial: dict, level: float = 0.9, floor: float = 0.7) -> 
 def summarise(trials: list[dict]) -> list[dict]:
     groups = defaultdict(list)
     for t in trials:
-        groups[(t["task"], t["algo"], t["variant"], t["kappa"], t["steps"])].append(t)
+        groups[(t["task"], t["algo"], t["variant"], t["kappa"], budget(t))].append(t)
     rows = []
     for (task, algo, variant, kappa, _), ts in sorted(groups.items()):
         ts = sorted(ts, key=lambda t: t["seed"])
@@ -227,7 +233,7 @@ def summarise(trials: list[dict]) -> list[dict]:
                 "kappa": kappa,
                 "seeds": len(ts),
                 "seed_ids": [t["seed"] for t in ts],
-                "env_steps": ts[0]["steps"],
+                "env_steps": max(t["steps"] for t in ts),  # the furthest seed's; each seed's in the totals
                 # every curriculum stage's steps up to this one's end (early stops counted as run)
                 "env_steps_total_per_seed": [t.get("env_steps_total", t["steps"]) for t in ts],
                 "wall_s_per_seed": float(np.mean([t["wall_s"] for t in ts])) if all(t["wall_s"] for t in ts) else None,

@@ -321,13 +321,30 @@ def test_an_unfinished_fine_tuned_trial_counts_its_sources_steps(tmp_path):
     trial = tmp_path / "seed0"
     trial.mkdir()
     record = {"task": "sb3_plan/FetchStack2-v0", "algo": "ddpg", "variant": "planned", "kappa": 0.0, "seed": 0,
-              "wrapper_kwargs": {}, "tag": "from1"}  # fmt: skip
+              "wrapper_kwargs": {}, "tag": "from1", "steps": 700}  # fmt: skip
     (trial / "trial.json").write_text(json.dumps(record))
     (trial / "init_from.json").write_text(json.dumps({"init_from_step": 2000, "init_from_env_steps": 2000}))
     for name in ("config.yml", "train.log"):
         (trial / name).write_text("")
     meta = _unfinished_meta(trial, 500)
     assert (meta["variant"], meta["steps"], meta["env_steps_total"]) == ("planned+from1", 500, 2500)
+    assert meta["budget"] == 700
+
+
+def test_an_arms_unfinished_seeds_are_one_row_and_one_curve_wherever_they_stopped():
+    sys.path.insert(0, str(ROOT / "benchmarks"))
+    from plot_results import label, summarise
+
+    def trial(seed, steps, budget=None):
+        meta = {"task": "t", "algo": "ddpg", "variant": "planned", "kappa": 0.0, "steps": steps, "seed": seed}
+        meta |= {"wall_s": 1.0, "eval_steps": [steps], "eval_success": [0.5], "stopped_early": budget is not None}
+        return meta | ({"budget": budget} if budget else {})
+
+    arm = [trial(0, 550, budget=700), trial(1, 555, budget=700), trial(2, 700)]  # seed 2 finished
+    rows = summarise(arm)
+    assert len(rows) == 1 and rows[0]["seed_ids"] == [0, 1, 2] and rows[0]["env_steps"] == 700
+    assert len({label(t) for t in arm}) == 1
+    assert len(summarise(arm + [trial(0, 300)])) == 2  # a finished run to another budget stays apart
 
 
 def test_a_trial_started_from_an_unfinished_fine_tuned_trial_counts_both_sources(tmp_path):
