@@ -8,7 +8,9 @@ it records, at its last step, the plan step (the subgoal's action), how many ste
 has spent in it, the plan steps of its last 10 steps (two alternating: a loop between a step and
 the one before it), whether every slot is within its threshold of the subgoal, which of the
 subgoal's atoms do not hold in the achieved state (the reward requires them), the object mask the
-agent saw, and how far the blocks moved over the last 10 steps. ``atoms missing`` lists what the
+agent saw, how far the blocks moved over the last 10 steps, and how many of the final goal's atoms
+held at the episode's best step and at its end, with those it had and lost (a tower built, then
+knocked over, loses ``(on o1 o2)``). ``atoms missing`` lists what the
 reward requires beyond the slots (``(on o1 o2)`` is read where o2 is) and, as atoms, slots not
 reached (an atom whose target is the goal's own slot). Each failure gets one kind:
 
@@ -45,17 +47,25 @@ def kind(row: dict) -> str:
     return "not reached"
 
 
+def goal_atoms_lost(held: list[frozenset[str]]) -> tuple[int, int, list[str]]:
+    """From the final goal's atoms held at each step: how many at the first step with the most, how
+    many at the end, and those of that step the end lacks."""
+    best = max(held, key=len)
+    return len(best), len(held[-1]), sorted(best - held[-1])
+
+
 def stalls(model, venv, episodes: int) -> tuple[list[dict], int]:
     """One record per failed episode (see the module docstring), and the number of successes."""
     found, successes = [], 0
     for episode in range(episodes):
         venv.seed(episode)
-        obs, done, actions, achieved = venv.reset(), [False], [], []
+        obs, done, actions, achieved, held = venv.reset(), [False], [], [], []
         while not done[0]:
             action, _ = model.predict(obs, deterministic=True)
             before = venv.get_original_obs()
             planner = active_planner(venv)  # the step's subgoal is the one the agent acted on
             actions.append(planner.next_action or "final goal")
+            held.append(planner.abstract_state & planner.goal_atoms)
             mask = before.get("object_mask")
             achieved.append(before["achieved_goal"][0].copy())
             desired = before["desired_goal"][0].copy()
@@ -80,6 +90,7 @@ def stalls(model, venv, episodes: int) -> tuple[list[dict], int]:
                 "blocks_moved": float(moved),
             }
         )
+        found[-1]["goal_best"], found[-1]["goal_end"], found[-1]["goal_lost"] = goal_atoms_lost(held)
         found[-1]["kind"] = kind(found[-1])
     return found, successes
 
@@ -96,20 +107,25 @@ def main() -> None:
     print(f"{args.trial} at {args.checkpoint}, {args.episodes} episodes of {task} {env_kwargs}")
     print(
         "| episode | plan step at the end | steps in it | plan steps, last 10 steps | slots reached | atoms missing "
-        "| mask | blocks moved, last 10 steps (m) | kind |"
+        "| mask | blocks moved, last 10 steps (m) | goal atoms held, most / at the end (lost) | kind |"
     )
-    print("| --- | --- | --- | --- | --- | --- | --- | --- | --- |")
+    print("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |")
     for row in found:
+        lost = f" ({' '.join(row['goal_lost'])})" if row["goal_lost"] else ""
         print(
             f"| {row['episode']} | {row['step']} | {row['steps_in_it']} | {' / '.join(row['last_steps'])} | "
             f"{row['slots_reached']} | "
-            f"{' '.join(row['missing']) or '-'} | {row['mask']} | {row['blocks_moved']:.3f} | {row['kind']} |"
+            f"{' '.join(row['missing']) or '-'} | {row['mask']} | {row['blocks_moved']:.3f} | "
+            f"{row['goal_best']} / {row['goal_end']}{lost} | "
+            f"{row['kind']} |"
         )
     by_step = Counter(re.sub(r"o\d+", "oX", row["step"]) for row in found)  # the step, whichever blocks
     by_kind = Counter(row["kind"] for row in found)
+    lost_atoms = Counter(atom for row in found for atom in row["goal_lost"])
     print(
         f"\n{successes} of {args.episodes} succeed; {len(found)} fail, by plan step: {dict(sorted(by_step.items()))}, "
-        f"by kind: {dict(sorted(by_kind.items()))}"
+        f"by kind: {dict(sorted(by_kind.items()))}; {sum(bool(row['goal_lost']) for row in found)} lost a goal atom "
+        f"they had held: {dict(sorted(lost_atoms.items()))}"
     )
 
 

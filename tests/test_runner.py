@@ -470,7 +470,7 @@ def test_stall_probe_counts_the_scripted_successes_and_where_a_still_agent_stall
     sys.path.insert(0, str(ROOT / "benchmarks"))
     import gymnasium as gym
     from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
-    from stall_probe import stalls
+    from stall_probe import goal_atoms_lost, stalls
 
     from sb3_plan.slots import OBS_KEYS
     from sb3_plan.wrappers import SubgoalObjectMask
@@ -498,6 +498,10 @@ def test_stall_probe_counts_the_scripted_successes_and_where_a_still_agent_stall
     )
     assert not row["slots_reached"] and f"(gripper_at {row['step'][-2:]})" in row["missing"]
     assert row["blocks_moved"] < 1e-6 and sum(row["mask"]) == 1  # it sees the block the gripper is sent to
+    assert row["goal_best"] == row["goal_end"] and row["goal_lost"] == []  # nothing moved: nothing lost
+    built, knocked = frozenset({"(at_target o2)", "(on o1 o2)"}), frozenset({"(at_target o2)"})
+    assert goal_atoms_lost([frozenset(), knocked, built, knocked]) == (2, 1, ["(on o1 o2)"])
+    assert goal_atoms_lost([frozenset(), knocked, built]) == (2, 2, [])
 
     planner = __import__("trace_episode").active_planner(venv)  # (on o1 o2) is read where o2 is, not its slot
     o2 = np.array([1.3, 0.75, 0.425])
