@@ -283,3 +283,12 @@ for s in 0 1 2; do (cd benchmarks
   for n in 3 4; do OMP_NUM_THREADS=1 ../$PY trace_episode.py --trial ../$F/seed$s --checkpoint 550000 --episodes 20 \
     --task sb3_plan/FetchStack$n-v0 --carry fetch_blocks --summary --add-wrapper sb3_plan.wrappers.SubgoalObjectMask \
     > ../docs/results/zero_shot/FetchStack${n}-v0_relational+subgoal_her+object_focus_seed${s}_550000.txt; done); done
+# (the stall tables above have no goal-atoms column: it came after them, at session 15)
+# Session 15. The arm resumed from its 550k saves to its 700k (1M in all; the object-focus command above, unchanged).
+# Where its failed two-block episodes end at 700k, the goal atoms they had and lost included
+for s in 0 1 2; do (cd benchmarks && OMP_NUM_THREADS=1 ../$PY stall_probe.py --trial ../$F/seed$s --checkpoint final \
+  --episodes 40 > ../docs/results/stall/FetchStackMix2-v0_object_focus_seed${s}_700000.md); done
+# The three-block stage: the 1M two-block agents carried unchanged onto the one-to-three-block mixture, the zoo's
+# FetchStackMix-v0 entry (the arm's settings and mask), evaluated on three blocks; 300k more, 1.3M in all
+$G --num-cpus 3 --tasks sb3_plan/FetchStackMix-v0 --variants entities --seeds 0 1 2 --steps 300000 --checkpoint-freq 25000 \
+    --init-from "$F/seed{seed}" --entities fetch_blocks --eval-env-kwargs "counts=[3]" --tag from_stack2_1M

@@ -99,3 +99,7 @@
   kappas: [0]
   variants: [ddpg-entities+relational+l2+subgoal_her+object_focus+masked_mix_from_stack1,
              ddpg-entities+relational+l2+subgoal_her+object_focus+near9+forked_350k]
+- suffix: three_blocks
+  tasks: [sb3_plan/FetchStackMix-v0]
+  kappas: [0]
+  variants: [ddpg-entities+from_stack2_1M]
