@@ -112,18 +112,19 @@ $G --num-cpus 3 --tasks sb3_plan/FetchStack1-v0 --variants entities --seeds 0 1 
 # those 200k): on FetchStack2 alone, and on the one- and two-block mixture that keeps lifted one-block episodes in the
 # buffer (FetchStackMix2-v0, evaluated on two blocks only), checkpoints every 25k
 SRC='runs/grid/sb3_plan_FetchStack1-v0/ddpg-planned+pnp_targets/kappa0/seed{seed}'
-$G --num-cpus 3 --tasks sb3_plan/FetchStack2-v0 --variants planned --seeds 0 1 2 --steps 800000 --checkpoint-freq 25000 \
-    --init-from "$SRC" --widen fetch_blocks --tag from_pnp_targets
-$G --num-cpus 3 --tasks sb3_plan/FetchStackMix2-v0 --variants planned --seeds 0 1 2 --steps 800000 --checkpoint-freq 25000 \
-    --init-from "$SRC" --widen fetch_blocks --env-kwargs "count_env_kwargs={1: {air_target_prob: 0.5, target_min_distance: 0}}" \
-    --eval-env-kwargs "counts=[2]" --tag mix_from_pnp_targets
+# (the widening, --widen, was removed in session 15: these commands and the trace below run at commit bf8c2e2)
+# $G --num-cpus 3 --tasks sb3_plan/FetchStack2-v0 --variants planned --seeds 0 1 2 --steps 800000 --checkpoint-freq 25000 \
+#     --init-from "$SRC" --widen fetch_blocks --tag from_pnp_targets
+# $G --num-cpus 3 --tasks sb3_plan/FetchStackMix2-v0 --variants planned --seeds 0 1 2 --steps 800000 --checkpoint-freq 25000 \
+#     --init-from "$SRC" --widen fetch_blocks --env-kwargs "count_env_kwargs={1: {air_target_prob: 0.5, target_min_distance: 0}}" \
+#     --eval-env-kwargs "counts=[2]" --tag mix_from_pnp_targets
 # (run with the MLP mixture entry of sb3_plan.zoo before session 14, when its mixtures became object-centric;
 # at 7c813bc the line reruns as it ran)
 # (both stopped at 20-30k, the MLP line closed: docs/results.md, session 11). Why the widened MLP stalls: it traced on
 # FetchStack2 before any fine-tuning, 10 episodes per seed (docs/results/zero_shot/FetchStack2-v0_widened_*)
-for s in 0 1 2; do (cd benchmarks && OMP_NUM_THREADS=1 ../$PY trace_episode.py --checkpoint 200000 --episodes 10 \
-  --trial ../runs/grid/sb3_plan_FetchStack1-v0/ddpg-planned+pnp_targets/kappa0/seed$s --task sb3_plan/FetchStack2-v0 \
-  --widen fetch_blocks > ../docs/results/zero_shot/FetchStack2-v0_widened_from_FetchStack1_pnp_targets_seed${s}_200000.txt); done
+# for s in 0 1 2; do (cd benchmarks && OMP_NUM_THREADS=1 ../$PY trace_episode.py --checkpoint 200000 --episodes 10 \
+#   --trial ../runs/grid/sb3_plan_FetchStack1-v0/ddpg-planned+pnp_targets/kappa0/seed$s --task sb3_plan/FetchStack2-v0 \
+#   --widen fetch_blocks > ../docs/results/zero_shot/FetchStack2-v0_widened_from_FetchStack1_pnp_targets_seed${s}_200000.txt); done
 # The object-centric agent with a per-token network that relates each object to the robot (EntityExtractor
 # token_layers=(256,), embed_dim=128, robot_context=True; 256x2 heads), FetchStack1 from scratch with the lifted
 # targets: DDPG as the zoo's (stopped at 30k: its actor saturated), with the HER authors' action_l2=1, and SAC

@@ -17,9 +17,8 @@ included, under this command's config (a one-change arm beside the trial it fork
 --init-from TRIAL starts each fresh trial from another trial's furthest save (model and VecNormalize
 statistics, an empty replay buffer): ``--init-from 'runs/grid/FetchPickAndPlace-v4/ddpg-planned/kappa0/seed{seed}'``
 fine-tunes each seed's pick-and-place agent on the task; the trial's env_steps_total and curves count its steps.
-With --widen fetch_blocks the source may have fewer blocks (FetchStack1 -> FetchStack2): its networks
-are widened onto the task's inputs (sb3_plan.transfer.InitFromCallback, written into config.yml);
---critic-warmup STEPS trains the critic alone for a fine-tuned trial's first STEPS steps.
+With --entities fetch_blocks the source may have another number of blocks: the same object-centric
+weights start the trial (sb3_plan.curriculum.CarryAgentCallback, written into config.yml).
 The source and its step go to init_from.json and done.json; a resume continues from the trial's own
 checkpoint, with or without the flag.
 A resumed segment draws fresh random streams (seed + k) and explores randomly for its first
@@ -50,7 +49,6 @@ from huggingface_sb3 import EnvironmentName
 from trial_logs import Checkpoint, latest_checkpoint, saves, segments, wall_seconds
 
 from sb3_plan import zoo
-from sb3_plan.transfer import LAYOUTS
 
 ROOT = Path(__file__).resolve().parents[1]
 VARIANTS = {  # name: (through the planner, the policy's features)
@@ -168,8 +166,6 @@ class Trial:
     eval_env_kwargs: dict = field(default_factory=dict)  # the evaluation env's instead (empty: env_kwargs)
     tag: str = ""
     init_from: str = ""  # a trial folder ({seed} for the seed) to start a fresh trial from
-    widen: str = ""  # sb3_plan.transfer's layout for a source of fewer blocks
-    critic_warmup: int = 0
     entities: str = ""  # sb3_plan.entities spec that carries an object-centric source
     advance_at: float = 0.0  # end the trial once 3 evaluations average this success
     fork_from: str = ""  # a trial folder ({seed} for the seed) whose save at fork_at, replay buffer too, this continues
@@ -204,7 +200,7 @@ def run_trial(trial: Trial, out: str, schedule: Schedule) -> dict:
         trial.seed,
         trial.steps,
     )
-    init_from, widen, critic_warmup, entities = trial.init_from, trial.widen, trial.critic_warmup, trial.entities
+    init_from, entities = trial.init_from, trial.entities
     label, folder = trial.label, trial.folder(Path(out))
     done = folder / "done.json"
     finished = json.loads(done.read_text()) if done.exists() else None
@@ -242,13 +238,9 @@ def run_trial(trial: Trial, out: str, schedule: Schedule) -> dict:
     (folder / "trial.json").write_text(json.dumps(asdict(trial), indent=2))
     if source:
         origin = {"init_from": str(source_trial), "init_from_step": source.step}
-        if widen:
-            origin["widen"] = widen
         if entities:
             origin["entities"] = entities
         origin["init_from_env_steps"] = env_steps_at(source_trial, source.step)
-        if critic_warmup:
-            origin["critic_warmup"] = critic_warmup
         record.write_text(json.dumps(origin))
     if record.exists():
         result.update(json.loads(record.read_text()))
@@ -263,19 +255,13 @@ def run_trial(trial: Trial, out: str, schedule: Schedule) -> dict:
         trial.hyperparams,
         schedule.keep_replay_buffers,
     )
-    if source and widen:  # another observation space: rl-zoo3's -i cannot load it, the callback widens it
-        init = {**_saved_files(source), "layout": widen}
-        entry[task].setdefault("callback", []).append({"sb3_plan.transfer.InitFromCallback": init})
-    if source and entities:  # the same object-centric weights on another object count
+    if source and entities:  # the same object-centric weights on another object count: rl-zoo3's -i cannot load it
         carry = {**_saved_files(source), "entities": entities}
         entry[task].setdefault("callback", []).append({"sb3_plan.curriculum.CarryAgentCallback": carry})
     stopped = segment / "stopped.json"
     if trial.advance_at:
         stop = {"threshold": trial.advance_at, "record_path": str(stopped)}
         entry[task].setdefault("callback", []).append({"sb3_plan.curriculum.StopOnSuccessCallback": stop})
-    if source and critic_warmup:  # after the init; a resumed segment counts steps from 0 again, so not there
-        warmup = {"sb3_plan.transfer.CriticWarmupCallback": {"steps": critic_warmup}}
-        entry[task].setdefault("callback", []).append(warmup)
     config = segment / "config.yml"
     config.write_text(yaml.safe_dump(entry))
     command = [
@@ -291,7 +277,7 @@ def run_trial(trial: Trial, out: str, schedule: Schedule) -> dict:
             command += [option, *(f"{key}:{value!r}" for key, value in kwargs.items())]
     if checkpoint:
         command += ["-i", str(resume_input(checkpoint, segment, task))]
-    elif source and not widen and not entities:
+    elif source and not entities:
         command += ["-i", str(resume_input(source, segment, task, replay_buffer=False))]
     env = {
         **os.environ,
@@ -438,22 +424,6 @@ def main() -> None:
         help="start fresh trials from this trial's furthest save ({seed} is the trial's seed); needs --tag",
     )
     parser.add_argument(
-        "--widen",
-        default="",
-        choices=["", *LAYOUTS],
-        metavar="LAYOUT",
-        help="with --init-from, a source of another observation space (fewer blocks): its networks are widened "
-        f"onto this task's inputs by sb3_plan.transfer's LAYOUT ({', '.join(LAYOUTS)})",
-    )
-    parser.add_argument(
-        "--critic-warmup",
-        type=int,
-        default=0,
-        metavar="STEPS",
-        help="with --init-from, train the critic alone for the first STEPS env steps "
-        "(sb3_plan.transfer.CriticWarmupCallback)",
-    )
-    parser.add_argument(
         "--curriculum",
         action="store_true",
         help="the tasks are stages, run in order per seed: each starts from the last one's save with the "
@@ -486,12 +456,8 @@ def main() -> None:
         eval_env_kwargs = parse_key_values(args.eval_env_kwargs, "--eval-env-kwargs")
     except ValueError as error:
         parser.error(str(error))
-    if args.widen and not args.init_from:
-        parser.error("--widen needs --init-from: it names how the source's inputs map onto this task's")
     if bool(args.fork_from) != bool(args.fork_at) or (args.fork_from and (args.init_from or args.curriculum)):
         parser.error("--fork-from and --fork-at go together, without --init-from or --curriculum")
-    if args.critic_warmup and not args.init_from:
-        parser.error("--critic-warmup needs --init-from: from scratch the actor has nothing to keep")
     if args.keep_replay_buffers < 0:
         parser.error(f"--keep-replay-buffers must be >= 0 (0 keeps all), got {args.keep_replay_buffers}")
     tagged = (
@@ -544,8 +510,8 @@ def main() -> None:
     else:
         remote = ray.remote(num_cpus=args.cpus_per_trial)(run_trial)
         grid = list(itertools.product(args.tasks, args.variants, args.kappas, args.seeds))
-        extra = {"init_from": args.init_from, "widen": args.widen, "critic_warmup": args.critic_warmup,
-                 "entities": args.entities, "fork_from": args.fork_from, "fork_at": args.fork_at}  # fmt: skip
+        extra = {"init_from": args.init_from, "entities": args.entities, "fork_from": args.fork_from,
+                 "fork_at": args.fork_at}  # fmt: skip
         trials = {(t, v, k, s): Trial(t, variant=v, kappa=k, seed=s, steps=args.steps[0], **common, **extra)
                   for t, v, k, s in grid}  # fmt: skip
         pending = {remote.remote(trial, out, schedule): key for key, trial in trials.items()}

@@ -7,8 +7,7 @@ Builds the env from the trial's config.yml (its env_wrapper list, as rl-zoo3 doe
 checkpoint of run_grid.py (model and VecNormalize statistics; ``--checkpoint final`` takes the
 trial's final save). Each step prints ``t:next_action|reward`` and ``*`` where the subgoal switched.
 ``--task-from OTHER_TRIAL`` runs the agent on that trial's task instead (same observation and goal
-layout: FetchPickAndPlace-v4 and FetchStack1-v0; with ``--widen fetch_blocks`` a task of more blocks,
-the agent widened as ``run_grid.py --widen`` starts it, before any fine-tuning); ``--task ENV_ID``
+layout: FetchPickAndPlace-v4 and FetchStack1-v0); ``--task ENV_ID``
 runs it on that task as sb3_plan.zoo configures it. ``--carry SPEC`` runs an object-centric agent
 unchanged on a task of another object count (its VecNormalize statistics carried by the entity
 spec, as a curriculum stage starts: a zero-shot test). ``--add-wrapper NAME`` wraps the env in one
@@ -21,7 +20,6 @@ from __future__ import annotations
 
 import argparse
 import json
-import pydoc
 from pathlib import Path
 
 import gymnasium as gym
@@ -37,7 +35,6 @@ import sb3_plan  # noqa: F401  (registers the sb3_plan/ envs)
 from sb3_plan import zoo
 from sb3_plan.curriculum import carry_saved_normalization, load_agent
 from sb3_plan.slots import OBS_KEYS
-from sb3_plan.transfer import LAYOUTS, InitFromCallback
 from sb3_plan.wrappers import ObjectCountMixture, PlannerSubgoalWrapper
 
 
@@ -52,21 +49,6 @@ def checkpoint_files(trial: Path, which: str) -> tuple[Path, Path]:
     if chosen[-1].vecnormalize is None:
         raise SystemExit(f"{chosen[-1].model} has no VecNormalize statistics beside it; traces need a normalised run")
     return chosen[-1].model, chosen[-1].vecnormalize
-
-
-def widened_model(algo: str, entry: dict, venv: VecNormalize, model_path: Path, stats_path: Path, layout: str):
-    """A fresh agent of the task's entry (its policy and network sizes) started from the saved one."""
-    policy_kwargs = entry.get("policy_kwargs", "dict()")
-    model = ALGOS[algo](
-        pydoc.locate(entry["policy"]) or entry["policy"],
-        venv,
-        policy_kwargs=eval(policy_kwargs) if isinstance(policy_kwargs, str) else policy_kwargs,
-        buffer_size=1,
-    )
-    start = InitFromCallback(str(model_path), str(stats_path), layout=layout, verbose=0)
-    start.init_callback(model)
-    start.on_training_start({}, {})
-    return model
 
 
 NO_BUFFER = {"replay_buffer_class": None, "replay_buffer_kwargs": {}, "buffer_size": 1}
@@ -134,7 +116,6 @@ def main() -> None:
     parser.add_argument("--actions", action="store_true", help="also print the share of saturated actions")
     parser.add_argument("--task-from", type=Path, default=None, help="a trial whose task (env and wrappers) to run on")
     parser.add_argument("--summary", action="store_true", help="print only success and plan progress over episodes")
-    parser.add_argument("--widen", default="", choices=["", *LAYOUTS], help="with --task-from: widen the agent onto it")
     parser.add_argument("--task", default=None, help="an sb3_plan.zoo task to run on (its planned entry)")
     parser.add_argument(
         "--carry", default="", metavar="SPEC", help="the entity spec to carry the agent by (fetch_blocks)"
@@ -146,8 +127,6 @@ def main() -> None:
         "--positions", type=int, default=0, metavar="N", help="also print the slots, subgoal and action every N steps"
     )
     args = parser.parse_args()
-    if args.widen and not (args.task_from or args.task):
-        parser.error("--widen needs --task-from or --task: the task whose inputs the agent is widened onto")
     if args.task and args.task_from:
         parser.error("--task and --task-from name the same thing; give one")
 
@@ -167,10 +146,7 @@ def main() -> None:
     def make():
         return wrap(gym.make(task, **env_kwargs))
 
-    if args.widen:
-        venv = VecNormalize(DummyVecEnv([make]), training=False, norm_reward=False)
-        model = widened_model(args.algo, entry, venv, model_path, stats_path, args.widen)
-    elif args.carry:
+    if args.carry:
         model, venv = load_carried(args.algo, model_path, stats_path, make, args.carry)
     else:
         model, venv = load_normalised(args.algo, model_path, stats_path, make)

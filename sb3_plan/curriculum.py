@@ -62,7 +62,7 @@ def _load_params(model: BaseAlgorithm, model_path: str) -> None:
     except RuntimeError as error:  # a shape mismatch: not an object-centric policy, or another size of it
         raise ValueError(
             f"{model_path} does not load into this policy unchanged ({error}). Both must use the same "
-            "EntityExtractor settings and net_arch; a flat MLP agent needs sb3_plan.transfer instead"
+            "EntityExtractor settings and net_arch; a flat MLP agent loads only into its own observation space"
         ) from error
 
 

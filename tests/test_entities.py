@@ -12,11 +12,28 @@ from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
 
 from sb3_plan.curriculum import CarryAgentCallback, StopOnSuccessCallback, carry_normalization, load_agent
 from sb3_plan.entities import FETCH_BLOCKS, EntitySpec, map_per_entity
-from sb3_plan.envs.fetch_layout import block_index
 from sb3_plan.extractors import EntityExtractor
 from sb3_plan.wrappers import ObjectCountMixture
 
 from stub_envs import FetchShapedEnv
+
+# A Fetch block task's observation, group by group: (values, whether the group repeats per block)
+OBSERVATION_GROUPS = ((3, False), (3, True), (3, True), (2, False), (3, True), (3, True), (3, True), (3, False),
+                      (2, False))  # fmt: skip
+
+
+def block_index(n_source: int, blocks: list[int]) -> dict[str, np.ndarray]:
+    """Per key, the source index of each value of a flat layout whose block j is the source's block
+    ``blocks[j]``, written out group by group: the reference the entity layouts are checked against."""
+    observation, at = [], 0
+    for width, per_block in OBSERVATION_GROUPS:
+        if per_block:
+            observation += [at + width * b + k for b in blocks for k in range(width)]
+        else:
+            observation += list(range(at, at + width))
+        at += width * (n_source if per_block else 1)
+    goal = np.array([0, 1, 2] + [3 + 3 * b + k for b in blocks for k in range(3)])
+    return {"observation": np.array(observation), "achieved_goal": goal, "desired_goal": goal.copy()}
 
 
 def fetch_space(n_blocks):
@@ -32,7 +49,7 @@ def test_fetch_blocks_layout_puts_each_block_value_in_its_token():
     layout = FETCH_BLOCKS.resolve(fetch_space(2))
     assert layout.names == ("robot", "object0", "object1") and layout.n_objects == 2
     assert layout.observation[0].tolist() == [0, 1, 2, 15, 16, 35, 36, 37, 38, 39]  # gripper, fingers, velocities
-    # block 2's values, as the flat-MLP tables of fetch_layout have them
+    # block 2's values, as the flat layout has them
     block2 = block_index(2, [1])["observation"]
     assert layout.observation[2].tolist() == sorted(set(block2) - set(layout.observation[0].tolist()))
     assert [ix.tolist() for ix in layout.goal] == [[0, 1, 2], [3, 4, 5], [6, 7, 8]]

@@ -158,31 +158,10 @@ def test_killed_trial_resumes_from_its_checkpoint_and_a_finished_one_extends(tmp
     assert done["init_from_step"] == 2000 and done["segments"] == [0, 600] and done["env_steps_total"] == 2700
     assert "Loading replay buffer" in (tuned_trial / "from600" / "train.log").read_text()
 
-    # A two-block task starts from the one-block agent, widened (rl-zoo3's -i cannot load it).
+    # A two-block task starts from another count's agent only by the object-centric weights (--entities).
     two_blocks = [part.replace("FetchStack1", "FetchStack2") for part in _grid_command(out, 600)]
-    refused = subprocess.run(two_blocks + ["--widen", "fetch_blocks"], cwd=ROOT, capture_output=True, text=True)
-    assert refused.returncode == 2 and "--widen needs --init-from" in refused.stderr
-    refused = subprocess.run(two_blocks + ["--critic-warmup", "300"], cwd=ROOT, capture_output=True, text=True)
-    assert refused.returncode == 2 and "--critic-warmup needs --init-from" in refused.stderr
-    widen = ["--widen", "fetch_blocks", "--critic-warmup", "300", "--tag", "from1"]
-    widened = subprocess.run(two_blocks + init_from + widen, cwd=ROOT, capture_output=True, text=True)
-    assert widened.returncode == 0, widened.stdout[-2000:] + widened.stderr[-2000:]
-    widened_trial = out / "sb3_plan_FetchStack2-v0" / "ddpg-planned+from1" / "kappa0" / "seed0"
-    done = json.loads((widened_trial / "done.json").read_text())
-    assert done["init_from"] == str(trial.resolve()) and done["widen"] == "fetch_blocks"
-    assert done["critic_warmup"] == 300 and done["env_steps_total"] == 2000 + 600
-    log = (widened_trial / "train.log").read_text()
-    assert "InitFromCallback: started from" in log and "Loading pretrained agent" not in log
-    assert "CriticWarmupCallback: the actor trains from step 300" in log
-    zero_shot = [sys.executable, "trace_episode.py", "--trial", str(trial), "--task-from", str(widened_trial)]
-    traced = subprocess.run(
-        zero_shot + ["--widen", "fetch_blocks", "--episodes", "1", "--summary"],
-        cwd=ROOT / "benchmarks",
-        capture_output=True,
-        text=True,
-        timeout=300,
-    )
-    assert traced.returncode == 0 and "sb3_plan/FetchStack2-v0: success" in traced.stdout, traced.stderr[-2000:]
+    refused = subprocess.run(two_blocks + ["--entities", "fetch_blocks"], cwd=ROOT, capture_output=True, text=True)
+    assert refused.returncode == 2 and "--entities needs --init-from or --curriculum" in refused.stderr
 
 
 def test_trial_config_overrides_wrapper_kwargs_and_hyperparams_and_refuses_them_without_a_planner(tmp_path):
