@@ -293,3 +293,11 @@ for s in 0 1 2; do (cd benchmarks && OMP_NUM_THREADS=1 ../$PY stall_probe.py --t
 # FetchStackMix-v0 entry (the arm's settings and mask), evaluated on three blocks; 300k more, 1.3M in all
 $G --num-cpus 3 --tasks sb3_plan/FetchStackMix-v0 --variants entities --seeds 0 1 2 --steps 300000 --checkpoint-freq 25000 \
     --init-from "$F/seed{seed}" --entities fetch_blocks --eval-env-kwargs "counts=[3]" --tag from_stack2_1M
+# ... and at their first release of a tower (20 episodes per seed)
+for s in 0 1 2; do (cd benchmarks && OMP_NUM_THREADS=1 ../$PY release_probe.py --trial ../$F/seed$s --checkpoint final \
+  --episodes 20 > ../docs/results/release/FetchStackMix2-v0_object_focus_seed${s}_700000.md); done
+# Re-planning only once a change of S has lasted 3 or 5 steps, at inference on the 700k agents (trained with 0),
+# 100 two-block episodes per seed (a mixture takes the planner's arguments as env kwargs)
+for p in 0 3 5; do for s in 0 1 2; do (cd benchmarks && OMP_NUM_THREADS=1 ../$PY trace_episode.py --trial ../$F/seed$s \
+  --checkpoint final --episodes 100 --summary --env-kwargs replan_patience=$p \
+  > ../docs/results/patience/FetchStackMix2-v0_object_focus_seed${s}_700000_patience$p.txt); done; done

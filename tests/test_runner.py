@@ -488,3 +488,15 @@ def test_stall_probe_counts_the_scripted_successes_and_where_a_still_agent_stall
     achieved = np.concatenate([o2 + [0, -0.025, 0.07], o2 + [0, -0.025, 0.05], o2])
     assert planner.layout.reached(achieved, desired, None)
     assert planner.domain.abstraction.atoms_missing(achieved, desired) == ["(on o1 o2)"]
+
+
+def test_trace_refuses_wrapper_kwargs_that_no_planner_wrapper_would_take(tmp_path):
+    import yaml
+
+    from sb3_plan import zoo
+
+    task = "sb3_plan/FetchStackMix2-v0"  # a mixture plans inside its env: no PlannerSubgoalWrapper entry
+    (tmp_path / "config.yml").write_text(yaml.safe_dump({task: zoo.hyperparams("ddpg")[task]}))
+    command = [sys.executable, "trace_episode.py", "--trial", str(tmp_path), "--wrapper-kwargs", "replan_patience=3"]
+    refused = subprocess.run(command, cwd=ROOT / "benchmarks", capture_output=True, text=True, timeout=300)
+    assert refused.returncode == 2 and "give them as --env-kwargs" in refused.stderr
