@@ -301,3 +301,8 @@ for s in 0 1 2; do (cd benchmarks && OMP_NUM_THREADS=1 ../$PY release_probe.py -
 for p in 0 3 5; do for s in 0 1 2; do (cd benchmarks && OMP_NUM_THREADS=1 ../$PY trace_episode.py --trial ../$F/seed$s \
   --checkpoint final --episodes 100 --summary --env-kwargs replan_patience=$p \
   > ../docs/results/patience/FetchStackMix2-v0_object_focus_seed${s}_700000_patience$p.txt); done; done
+# An atom of S kept until its slot is 1.5 or 2 thresholds away (PlannerSubgoalWrapper's atom_hysteresis, added for this
+# test and removed after it, refuted: the commands run at commit 4eff183), the same 100 episodes per seed
+for h in 1.5 2; do for s in 0 1 2; do (cd benchmarks && OMP_NUM_THREADS=1 ../$PY trace_episode.py --trial ../$F/seed$s \
+  --checkpoint final --episodes 100 --summary --env-kwargs atom_hysteresis=$h \
+  > ../docs/results/hysteresis/FetchStackMix2-v0_object_focus_seed${s}_700000_hysteresis$h.txt); done; done

@@ -78,28 +78,19 @@ class Abstraction:
         held = self.ratios(achieved, desired)[:, self._groundable] < 1.0
         return wanted & ~held
 
-    def truth(
-        self, achieved: np.ndarray, final_goal: np.ndarray, held: frozenset[str] = frozenset(), hysteresis: float = 1.0
-    ) -> np.ndarray:
-        """Truth of every atom for a batch, ``(B, n)`` bools, one atom per slot at most. An atom of
-        ``held`` stays true out to ``hysteresis`` times its threshold."""
+    def truth(self, achieved: np.ndarray, final_goal: np.ndarray) -> np.ndarray:
+        """Truth of every atom for a batch, ``(B, n)`` bools, one atom per slot at most."""
         ratios = self.ratios(achieved, final_goal)
         truth = ratios < 1.0
-        if held and hysteresis > 1.0:
-            kept = np.array([atom in held for atom in self.atoms])
-            truth |= kept & (ratios < hysteresis)
         for group in self._slot_groups:
             keep = np.zeros((len(truth), len(group)), dtype=bool)
             keep[np.arange(len(truth)), np.argmin(ratios[:, group], axis=1)] = True
             truth[:, group] &= keep
         return truth
 
-    def state(
-        self, achieved: np.ndarray, final_goal: np.ndarray, held: frozenset[str] = frozenset(), hysteresis: float = 1.0
-    ) -> frozenset[str]:
-        """f_S: the atoms that hold in one achieved slot vector (those of ``held``, the last S, out to
-        ``hysteresis`` thresholds)."""
-        row = self.truth(achieved, final_goal, held, hysteresis)[0]
+    def state(self, achieved: np.ndarray, final_goal: np.ndarray) -> frozenset[str]:
+        """f_S: the atoms that hold in one achieved slot vector."""
+        row = self.truth(achieved, final_goal)[0]
         return frozenset(a for a, true in zip(self.atoms, row) if true)
 
     def goal(self, final_goal: np.ndarray) -> frozenset[str]:

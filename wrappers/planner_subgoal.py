@@ -104,9 +104,6 @@ class PlannerSubgoalWrapper(gym.Wrapper):
             function of the two vectors, so HER relabels with it.
         replan_patience: a change of S that would re-plan does so only once it has lasted more than
             this many steps in a row (for noisy observations); 0 re-plans on the first step.
-        atom_hysteresis: an atom of S stays in S until its slot is this many thresholds from its
-            target (1: S is read afresh each step). A block set down at the edge of its threshold
-            then does not flip S, and the plan, back and forth. The reward is unchanged.
         subgoal_slots: ``"held"`` or ``"free"`` (above): whether the slots that no atom of the
             subgoal sets hold their planning-time value or are left free, the mask in the goals.
         success_key: the env's ``info`` entry that says whether the final goal is reached;
@@ -128,7 +125,6 @@ class PlannerSubgoalWrapper(gym.Wrapper):
         replan_patience: int = 0,
         success_key: str | None = None,
         subgoal_slots: Literal["held", "free"] = "held",
-        atom_hysteresis: float = 1.0,
     ):
         super().__init__(env)
         _check_goal_env(env)
@@ -143,9 +139,6 @@ class PlannerSubgoalWrapper(gym.Wrapper):
             self.domain.reach_requires_atoms if reach_requires_atoms is None else bool(reach_requires_atoms)
         )
         self.replan = ReplanRule(replan_patience)
-        if not atom_hysteresis >= 1.0:
-            raise ValueError(f"atom_hysteresis must be >= 1 (thresholds; 1: none), got {atom_hysteresis!r}")
-        self.atom_hysteresis = float(atom_hysteresis)
         self.success_key = success_key
         if subgoal_slots not in ("held", "free"):
             raise ValueError(f"subgoal_slots must be 'held' or 'free', got {subgoal_slots!r}")
@@ -183,7 +176,7 @@ class PlannerSubgoalWrapper(gym.Wrapper):
         obs, _, terminated, truncated, info = self.env.step(action)
         self.stats.planner_time = 0.0
         achieved, final_goal, goal_changed = self._read(obs)  # read
-        self.state = self.domain.abstraction.state(achieved, final_goal, self.state, self.atom_hysteresis)  # abstract
+        self.state = self.domain.abstraction.state(achieved, final_goal)  # abstract
         reached = bool(self._reached(achieved, self.plan.subgoal, self._tested()))
         if reached:
             self.stats.reached(self.plan)
