@@ -10,9 +10,9 @@ the one before it), whether every slot is within its threshold of the subgoal, w
 subgoal's atoms do not hold in the achieved state (the reward requires them), the object mask the
 agent saw, how far the blocks moved over the last 10 steps, and how many of the final goal's atoms
 held at the episode's best step and at its end, with those it had and lost (a tower built, then
-knocked over, loses ``(on o1 o2)``). ``atoms missing`` lists what the
-reward requires beyond the slots (``(on o1 o2)`` is read where o2 is) and, as atoms, slots not
-reached (an atom whose target is the goal's own slot). Each failure gets one kind:
+knocked over, loses ``(on o1 o2)``) and the plan step under which the first of them went.
+``atoms missing`` lists what the reward requires beyond the slots (``(on o1 o2)`` is read where
+o2 is) and, as atoms, slots not reached (an atom whose target is the goal's own slot). Each failure gets one kind:
 
 - ``loop``: more than one plan step in the last 10 steps;
 - ``reached, atom missing``: every slot within its threshold, an atom of the subgoal not held;
@@ -47,11 +47,14 @@ def kind(row: dict) -> str:
     return "not reached"
 
 
-def goal_atoms_lost(held: list[frozenset[str]]) -> tuple[int, int, list[str]]:
+def goal_atoms_lost(held: list[frozenset[str]]) -> tuple[int, int, list[str], int | None]:
     """From the final goal's atoms held at each step: how many at the first step with the most, how
-    many at the end, and those of that step the end lacks."""
-    best = max(held, key=len)
-    return len(best), len(held[-1]), sorted(best - held[-1])
+    many at the end, those of that step the end lacks, and the first step after it that lacks one
+    of them (None if none is lost)."""
+    first = max(range(len(held)), key=lambda i: len(held[i]))
+    lost = held[first] - held[-1]
+    when = next((i for i in range(first + 1, len(held)) if lost - held[i]), None)
+    return len(held[first]), len(held[-1]), sorted(lost), when
 
 
 def stalls(model, venv, episodes: int) -> tuple[list[dict], int]:
@@ -90,7 +93,9 @@ def stalls(model, venv, episodes: int) -> tuple[list[dict], int]:
                 "blocks_moved": float(moved),
             }
         )
-        found[-1]["goal_best"], found[-1]["goal_end"], found[-1]["goal_lost"] = goal_atoms_lost(held)
+        best, end, lost, when = goal_atoms_lost(held)
+        under = None if when is None else actions[when - 1]  # the plan step whose action lost it
+        found[-1].update(goal_best=best, goal_end=end, goal_lost=lost, lost_under=under)
         found[-1]["kind"] = kind(found[-1])
     return found, successes
 
@@ -107,25 +112,26 @@ def main() -> None:
     print(f"{args.trial} at {args.checkpoint}, {args.episodes} episodes of {task} {env_kwargs}")
     print(
         "| episode | plan step at the end | steps in it | plan steps, last 10 steps | slots reached | atoms missing "
-        "| mask | blocks moved, last 10 steps (m) | goal atoms held, most / at the end (lost) | kind |"
+        "| mask | blocks moved, last 10 steps (m) | goal atoms held, most / at the end (lost) | lost under | kind |"
     )
-    print("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |")
+    print("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |")
     for row in found:
         lost = f" ({' '.join(row['goal_lost'])})" if row["goal_lost"] else ""
         print(
             f"| {row['episode']} | {row['step']} | {row['steps_in_it']} | {' / '.join(row['last_steps'])} | "
             f"{row['slots_reached']} | "
             f"{' '.join(row['missing']) or '-'} | {row['mask']} | {row['blocks_moved']:.3f} | "
-            f"{row['goal_best']} / {row['goal_end']}{lost} | "
+            f"{row['goal_best']} / {row['goal_end']}{lost} | {row['lost_under'] or '-'} | "
             f"{row['kind']} |"
         )
     by_step = Counter(re.sub(r"o\d+", "oX", row["step"]) for row in found)  # the step, whichever blocks
     by_kind = Counter(row["kind"] for row in found)
     lost_atoms = Counter(atom for row in found for atom in row["goal_lost"])
+    lost_under = Counter(re.sub(r"o\d+", "oX", row["lost_under"]) for row in found if row["lost_under"])
     print(
         f"\n{successes} of {args.episodes} succeed; {len(found)} fail, by plan step: {dict(sorted(by_step.items()))}, "
         f"by kind: {dict(sorted(by_kind.items()))}; {sum(bool(row['goal_lost']) for row in found)} lost a goal atom "
-        f"they had held: {dict(sorted(lost_atoms.items()))}"
+        f"they had held: {dict(sorted(lost_atoms.items()))}, lost under: {dict(sorted(lost_under.items()))}"
     )
 
 

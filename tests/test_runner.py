@@ -477,10 +477,10 @@ def test_stall_probe_counts_the_scripted_successes_and_where_a_still_agent_stall
     )
     assert not row["slots_reached"] and f"(gripper_at {row['step'][-2:]})" in row["missing"]
     assert row["blocks_moved"] < 1e-6 and sum(row["mask"]) == 1  # it sees the block the gripper is sent to
-    assert row["goal_best"] == row["goal_end"] and row["goal_lost"] == []  # nothing moved: nothing lost
+    assert row["goal_best"] == row["goal_end"] and row["goal_lost"] == [] and row["lost_under"] is None
     built, knocked = frozenset({"(at_target o2)", "(on o1 o2)"}), frozenset({"(at_target o2)"})
-    assert goal_atoms_lost([frozenset(), knocked, built, knocked]) == (2, 1, ["(on o1 o2)"])
-    assert goal_atoms_lost([frozenset(), knocked, built]) == (2, 2, [])
+    assert goal_atoms_lost([frozenset(), knocked, built, built, knocked]) == (2, 1, ["(on o1 o2)"], 4)
+    assert goal_atoms_lost([frozenset(), knocked, built]) == (2, 2, [], None)
 
     planner = __import__("trace_episode").active_planner(venv)  # (on o1 o2) is read where o2 is, not its slot
     o2 = np.array([1.3, 0.75, 0.425])
