@@ -307,9 +307,11 @@ for h in 1.5 2; do for s in 0 1 2; do (cd benchmarks && OMP_NUM_THREADS=1 ../$PY
   --checkpoint final --episodes 100 --summary --env-kwargs atom_hysteresis=$h \
   > ../docs/results/hysteresis/FetchStackMix2-v0_object_focus_seed${s}_700000_hysteresis$h.txt); done; done
 # The final subgoal with the blocks in view (SubgoalObjectMask(held_in_view=True): a goal about no block attends them
-# all), a fork of the arm at its 700k save (beyond the 1M budget: a test of the mechanism), 50k, beside the
-# three-block stage. The rule, set before it ran: supported if at 750k the losses under the final subgoal fall from
-# 16 to 6 or fewer of 120 probe episodes and at least 238 of the 300 summary episodes succeed (the arm: 223)
+# all; added for this test and removed after it, refuted: the fork and its probe run at commit 3829eb5), a fork of the
+# arm at its 700k save (beyond the 1M budget: a test of the mechanism), 50k, beside the three-block stage. The rule,
+# set before it ran: supported if at 750k the losses under the final subgoal fall from 16 to 6 or fewer of 120 probe
+# episodes and at least 238 of the 300 summary episodes succeed (the arm: 223). Stopped at 730-735k for the session's
+# end, after the probe at 725k (below) found those losses at 40 of 120; the 750k probes never ran
 X="features_extractor_class=__import__('sb3_plan.extractors', fromlist=['x']).EntityExtractor, features_extractor_kwargs=dict(token_layers=(256,), embed_dim=128, robot_context=True)"
 $G --num-cpus 3 --tasks sb3_plan/FetchStackMix2-v0 --variants entities --seeds 0 1 2 --steps 750000 --checkpoint-freq 25000 \
     --fork-from "$F/seed{seed}" --fork-at 700000 --env-kwargs "count_env_kwargs={1: {air_target_prob: 0.5, target_min_distance: 0}}" \
@@ -319,8 +321,5 @@ $G --num-cpus 3 --tasks sb3_plan/FetchStackMix2-v0 --variants entities --seeds 0
     "env_wrapper=[{sb3_plan.wrappers.SubgoalObjectMask: {held_in_view: true}}]" \
     --tag relational+l2+subgoal_her+object_focus+held_in_view+forked_700k
 HV=runs/grid/sb3_plan_FetchStackMix2-v0/ddpg-entities+relational+l2+subgoal_her+object_focus+held_in_view+forked_700k/kappa0
-for s in 0 1 2; do (cd benchmarks
-  OMP_NUM_THREADS=1 ../$PY stall_probe.py --trial ../$HV/seed$s --checkpoint final --episodes 40 \
-    > ../docs/results/stall/FetchStackMix2-v0_object_focus+held_in_view_seed${s}_750000.md
-  OMP_NUM_THREADS=1 ../$PY trace_episode.py --trial ../$HV/seed$s --checkpoint final --episodes 100 --summary \
-    > ../docs/results/patience/FetchStackMix2-v0_object_focus+held_in_view_seed${s}_750000_patience0.txt); done
+for s in 0 1 2; do (cd benchmarks && OMP_NUM_THREADS=1 ../$PY stall_probe.py --trial ../$HV/seed$s --checkpoint 725000 \
+  --episodes 40 > ../docs/results/stall/FetchStackMix2-v0_object_focus+held_in_view_seed${s}_725000.md); done

@@ -60,15 +60,6 @@ def test_a_block_the_gripper_is_sent_to_is_attended_within_the_radius():
     assert mask_of(achieved, [O2 + [0, 0, 0.07], O1, O2], radius=0.08) == [0.0, 1.0]
 
 
-def test_held_in_view_attends_every_block_only_when_the_goal_is_about_none():
-    achieved = [GRIPPER, O1, O2]
-    final = [GRIPPER + [0.1, 0, 0], O1, O2]  # the gripper to its own goal, both blocks held
-    assert mask_of(achieved, final, held_in_view=True) == [1.0, 1.0]
-    assert mask_of(achieved, final) == [0.0, 0.0]
-    assert mask_of(achieved, [O2 + [0, 0, 0.02], O1, O2], held_in_view=True) == [0.0, 1.0]  # a block named: as before
-    assert mask_of([GRIPPER, O1, O1], final[:2] + [O1], mask=[1.0, 0.0], held_in_view=True) == [1.0, 0.0]  # padding
-
-
 def test_it_narrows_a_mixtures_mask_and_keeps_padding_out():
     achieved = [GRIPPER, O1, O1]  # the second block repeats the first: padding
     assert mask_of(achieved, [GRIPPER, O1 + [0.1, 0, 0], O1 + [0.1, 0, 0]], mask=[1.0, 0.0]) == [1.0, 0.0]

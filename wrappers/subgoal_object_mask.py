@@ -47,9 +47,6 @@ class SubgoalObjectMask(gym.ObservationWrapper):
             the blocks domain's reach threshold by default.
         radius: how near (m) a named entity's desired slot must lie to an object's desired slot to
             count as sent to it (the gripper's grasp point is 2 cm above a block's centre).
-        held_in_view: a goal that neither moves an object nor sends a named entity to one (the
-            gripper to its own goal, every block held where it is) attends every object instead
-            of none, so the agent sees the blocks it must leave standing.
     """
 
     def __init__(
@@ -58,13 +55,12 @@ class SubgoalObjectMask(gym.ObservationWrapper):
         entities: EntitySpec | dict | str = "fetch_blocks",
         moved: float = 0.025,
         radius: float = 0.05,
-        held_in_view: bool = False,
     ):
         super().__init__(env)
         for name, value in (("moved", moved), ("radius", radius)):
             if not value > 0:
                 raise ValueError(f"{name} must be > 0 m, got {value!r}")
-        self.moved, self.radius, self.held_in_view = float(moved), float(radius), bool(held_in_view)
+        self.moved, self.radius = float(moved), float(radius)
         layout = check_spec(EntitySpec.from_kwargs(entities), env.observation_space)
         slots = [goal[:SLOT] for goal in layout.goal]  # xyz of each entity's slot (a free-slot mask follows)
         self._objects = np.array([ix for ix, kind in zip(slots, layout.kinds) if kind == REPEATED and len(ix)])
@@ -80,13 +76,12 @@ class SubgoalObjectMask(gym.ObservationWrapper):
     def attended(self, achieved_goal: np.ndarray, desired_goal: np.ndarray) -> np.ndarray:
         """Per object, whether the goal moves it or sends a named entity to it."""
         achieved, desired = achieved_goal[self._objects], desired_goal[self._objects]
-        attended = np.linalg.norm(desired - achieved, axis=-1) > self.moved
-        if len(self._named):
-            named = desired_goal[self._named]
-            attended |= np.linalg.norm(desired[:, None] - named[None], axis=-1).min(axis=1) < self.radius
-        if self.held_in_view and not attended.any():
-            attended[:] = True
-        return attended
+        moves = np.linalg.norm(desired - achieved, axis=-1) > self.moved
+        if not len(self._named):
+            return moves
+        named = desired_goal[self._named]
+        sent = np.linalg.norm(desired[:, None] - named[None], axis=-1).min(axis=1) < self.radius
+        return moves | sent
 
     def observation(self, observation: dict[str, Any]) -> dict[str, Any]:
         attended = self.attended(np.asarray(observation["achieved_goal"]), np.asarray(observation["desired_goal"]))
