@@ -323,3 +323,14 @@ $G --num-cpus 3 --tasks sb3_plan/FetchStackMix2-v0 --variants entities --seeds 0
 HV=runs/grid/sb3_plan_FetchStackMix2-v0/ddpg-entities+relational+l2+subgoal_her+object_focus+held_in_view+forked_700k/kappa0
 for s in 0 1 2; do (cd benchmarks && OMP_NUM_THREADS=1 ../$PY stall_probe.py --trial ../$HV/seed$s --checkpoint 725000 \
   --episodes 40 > ../docs/results/stall/FetchStackMix2-v0_object_focus+held_in_view_seed${s}_725000.md); done
+# (the three-block stage stopped at 125k, 1.125M in all, for the session's end; the command above resumes it)
+# Its 125k agents on three blocks and, in the same padded layout, on two (20 episodes each)
+S=runs/grid/sb3_plan_FetchStackMix-v0/ddpg-entities+from_stack2_1M/kappa0
+for s in 0 1 2; do (cd benchmarks
+  OMP_NUM_THREADS=1 ../$PY trace_episode.py --trial ../$S/seed$s --checkpoint 125000 --episodes 20 --summary \
+    --env-kwargs "counts=[3]" > ../docs/results/three_blocks/FetchStackMix-v0_from_stack2_1M_seed${s}_125000_on_3_blocks.txt
+  OMP_NUM_THREADS=1 ../$PY trace_episode.py --trial ../$S/seed$s --checkpoint 125000 --episodes 20 --summary \
+    --env-kwargs "counts=[1, 2, 3]" "weights=[0, 1, 0]" \
+    > ../docs/results/three_blocks/FetchStackMix-v0_from_stack2_1M_seed${s}_125000_on_2_blocks.txt); done
+# Plan steps per training episode by block count, the three-block stage
+$PY benchmarks/progress_by_count.py --window 25000 runs/grid/sb3_plan_FetchStackMix-v0/ddpg-entities+from_stack2_1M/kappa0/seed*

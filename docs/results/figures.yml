@@ -103,3 +103,8 @@
   tasks: [sb3_plan/FetchStackMix-v0]
   kappas: [0]
   variants: [ddpg-entities+from_stack2_1M]
+- suffix: held
+  tasks: [sb3_plan/FetchStackMix2-v0]
+  kappas: [0]
+  variants: [ddpg-entities+relational+l2+subgoal_her+object_focus+masked_mix_from_stack1,
+             ddpg-entities+relational+l2+subgoal_her+object_focus+held_in_view+forked_700k]
