@@ -86,13 +86,18 @@ def parse_key_values(items: list[str], option: str = "--wrapper-kwargs") -> dict
     return kwargs
 
 
-def override_planner_kwargs(entry: dict, kwargs: dict) -> bool:
-    """Set PlannerSubgoalWrapper arguments in an rl-zoo3 entry; False if it has no such wrapper."""
+def override_planner_kwargs(entry: dict, kwargs: dict, where: str) -> None:
+    """Set PlannerSubgoalWrapper arguments in an rl-zoo3 entry (``where`` names it in the error
+    raised when there are arguments and the entry has no such wrapper)."""
     for wrapper in entry.get("env_wrapper", []):
         if isinstance(wrapper, dict) and "sb3_plan.wrappers.PlannerSubgoalWrapper" in wrapper:
             wrapper["sb3_plan.wrappers.PlannerSubgoalWrapper"].update(kwargs)
-            return True
-    return False
+            return
+    if kwargs:
+        raise ValueError(
+            f"--wrapper-kwargs given, but {where} has no PlannerSubgoalWrapper to give them to "
+            "(a mixture plans inside its env: give them as --env-kwargs)"
+        )
 
 
 def trial_config(
@@ -113,8 +118,7 @@ def trial_config(
     for wrapper in entry.get("env_wrapper", []):
         if isinstance(wrapper, dict) and "sb3_plan.wrappers.ObservationNoiseWrapper" in wrapper:
             wrapper["sb3_plan.wrappers.ObservationNoiseWrapper"]["kappa"] = float(kappa)
-    if not override_planner_kwargs(entry, wrapper_kwargs or {}) and wrapper_kwargs:
-        raise ValueError(f"--wrapper-kwargs given, but the {variant} variant has no PlannerSubgoalWrapper for {task}")
+    override_planner_kwargs(entry, wrapper_kwargs or {}, f"the {variant} variant of {task}")
     callbacks = []
     if "callback" in entry:
         callbacks.append({"sb3_plan.callbacks.SubgoalMetricsCallback": {"log_path": str(segment / "subgoals.csv")}})

@@ -135,12 +135,10 @@ def main() -> None:
     else:
         task_trial = args.task_from or args.trial
         task, entry = next(iter(yaml.safe_load((task_trial / "config.yml").read_text()).items()))
-    wrapper_kwargs = parse_key_values(args.wrapper_kwargs)
-    if not override_planner_kwargs(entry, wrapper_kwargs) and wrapper_kwargs:
-        parser.error(
-            f"--wrapper-kwargs: {task}'s config has no PlannerSubgoalWrapper to give them to "
-            "(a mixture plans inside its env: give them as --env-kwargs)"
-        )
+    try:
+        override_planner_kwargs(entry, parse_key_values(args.wrapper_kwargs), f"{task}'s config")
+    except ValueError as error:
+        parser.error(str(error))
     entry["env_wrapper"] = [*entry.get("env_wrapper", []), *args.add_wrapper]
     env_kwargs = {} if args.task else trial_env_kwargs(args.task_from or args.trial)
     env_kwargs.update(parse_key_values(args.env_kwargs, "--env-kwargs"))
