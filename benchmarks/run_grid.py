@@ -8,9 +8,10 @@ same grid on an existing Ray cluster. Each trial writes, under OUT/<task>/<algo>
 kappa<k>/seed<s>/: config.yml (the rl-zoo3 file it ran), train.log, the rl-zoo3 log folder
 (evaluations.npz holds the evaluation success; the final model, replay buffer and VecNormalize
 statistics), checkpoints/ every --checkpoint-freq steps (the replay buffers of the newest
---keep-replay-buffers only), subgoals.csv (SubgoalMetricsCallback),
-done.json. A killed trial resumes from its latest checkpoint, a finished one asked for more
---steps continues from its final save; each resume is a segment from<k>/ (benchmarks/trial_logs.py).
+--keep-replay-buffers only, none once the trial finishes; the models stay, to evaluate again),
+subgoals.csv (SubgoalMetricsCallback), done.json. A killed trial resumes from its latest checkpoint,
+a finished one asked for more --steps continues from its final save; each resume is a segment
+from<k>/ (benchmarks/trial_logs.py).
 --wrapper-kwargs and --hyperparams override PlannerSubgoalWrapper arguments and rl-zoo3 entries.
 --fork-from TRIAL --fork-at STEP continues another trial's save, its replay buffer and step count
 included, under this command's config (a one-change arm beside the trial it forks from).
@@ -302,11 +303,12 @@ def run_trial(trial: Trial, out: str, schedule: Schedule) -> dict:
             result["stopped_at"] = start + trained
         result["env_steps_total"] = result.get("init_from_env_steps", 0) + start + trained
         result.update(wall_s=wall_seconds(folder), segments=[first for first, _ in segments(folder)])
-        for _, old in segments(folder):
-            shutil.rmtree(old / "checkpoints", ignore_errors=True)  # the final save below supersedes them
+        for _, old in segments(folder):  # the final save supersedes the earlier buffers; the models stay
+            buffers = [*(old / "checkpoints").glob("rl_model_replay_buffer_*_steps.pkl")]
             if old != segment:
-                for buffer in (old / "logs").glob("*/*/replay_buffer.pkl"):
-                    buffer.unlink()
+                buffers += (old / "logs").glob("*/*/replay_buffer.pkl")
+            for buffer in buffers:
+                buffer.unlink()
         done.write_text(json.dumps(result, indent=2))
     return result
 

@@ -51,7 +51,7 @@ def wall_seconds(trial: Path) -> float:
 
 def saves(trial: Path) -> list[Checkpoint]:
     """Every save over all segments (CheckpointCallback's and each finished segment's), by env step;
-    a finished trial has deleted the buffers (and checkpoints) its final save supersedes."""
+    a finished trial has deleted the replay buffers its final save supersedes."""
     return sorted((c for start, folder in segments(trial) for c in _checkpoints(start, folder)), key=lambda c: c.step)
 
 

@@ -44,25 +44,41 @@ class ReplanRule:
     many steps in a row (a reached subgoal or a new goal re-plan at once), so an atom that flickers
     under observation noise does not throw the action under way over. Walking away from an atom
     the action consumes (a room's centre, leaving for its door) is no reason to re-plan.
+
+    ``settle``: the action counts as done (its subgoal reached, or G_sub holding) only once that has
+    lasted more than this many steps in a row, so a block carried through its target at speed is
+    not let go there: the next subgoal starts from objects that have come to rest.
     """
 
-    def __init__(self, patience: int = 0):
-        whole = isinstance(patience, (int, np.integer)) and not isinstance(patience, bool)
-        if not whole or patience < 0:
-            raise ValueError(f"replan_patience must be >= 0 and a whole number of steps, got {patience!r}")
-        self.patience = int(patience)
-        self._unsettled = 0
+    def __init__(self, patience: int = 0, settle: int = 0):
+        for name, value in (("replan_patience", patience), ("settle_steps", settle)):
+            whole = isinstance(value, (int, np.integer)) and not isinstance(value, bool)
+            if not whole or value < 0:
+                raise ValueError(f"{name} must be >= 0 and a whole number of steps, got {value!r}")
+        self.patience, self.settle = int(patience), int(settle)
+        self._run = 0
 
     def reset(self) -> None:
-        self._unsettled = 0
+        self._run = 0
 
     def __call__(self, plan: ActivePlan, state: frozenset[str], reached: bool, goal_changed: bool) -> bool:
-        if goal_changed or (reached and plan.pursuing and state != plan.state):
-            self._unsettled = 0
+        if goal_changed:
+            self._run = 0
             return True
-        over = state != plan.state and (not plan.pursuing or plan.sub_state <= state or not plan.kept <= state)
-        self._unsettled = self._unsettled + 1 if over else 0
-        if self._unsettled > self.patience:
-            self._unsettled = 0
+        changed = state != plan.state
+        done = changed and plan.pursuing and (reached or plan.sub_state <= state)
+        lost = changed and (not plan.pursuing or not plan.kept <= state)
+        if done and reached:
+            needed = self.settle
+        elif done:
+            needed = max(self.patience, self.settle)
+        elif lost:
+            needed = self.patience
+        else:
+            self._run = 0
+            return False
+        self._run += 1
+        if self._run > needed:
+            self._run = 0
             return True
         return False

@@ -127,13 +127,14 @@ def test_killed_trial_resumes_from_its_checkpoint_and_a_finished_one_extends(tmp
     assert json.loads((trial / "done.json").read_text())["segments"] == [0, 1000, 1500]
     assert merged_evaluations(trial)["timesteps"].tolist() == [500, 1000, 1500, 2000]
     assert len(list(trial.rglob("replay_buffer.pkl"))) == 1  # only the final save keeps its buffer
-    assert not list(trial.rglob("checkpoints/*"))
+    assert not list(trial.rglob("checkpoints/*replay_buffer*"))
+    assert (trial / "checkpoints" / "rl_model_1000_steps.zip").exists()  # kept, to evaluate again
     from trace_episode import checkpoint_files
 
     model, stats = checkpoint_files(trial, "final")  # the furthest save, in the last segment
     assert model.is_relative_to(trial / "from1500") and model.exists() and stats.exists()
     assert checkpoint_files(trial, "1500")[0].is_relative_to(trial / "from1000")
-    with pytest.raises(SystemExit, match="no save at step 999; its saves: 1500, 2000"):
+    with pytest.raises(SystemExit, match="no save at step 999; its saves: 1000, 1500, 2000"):
         checkpoint_files(trial, "999")
 
     # A new variant fine-tunes the finished trial's agent: its model and statistics, not its buffer.

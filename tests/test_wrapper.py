@@ -288,6 +288,28 @@ def test_replan_patience_lets_an_atom_flicker_and_replans_once_the_change_lasts(
     assert lasting == [False, False, True]  # re-planned once the loss had lasted more than 2 steps
 
 
+def test_settle_steps_moves_on_only_once_the_subgoal_has_been_reached_for_longer():
+    envs = []
+    for settle in (0, 2):
+        env = PlannerSubgoalWrapper(PointGoalEnv(), _pad_domain(), settle_steps=settle)
+        env.reset(seed=0)
+        env.unwrapped.goal = np.full(3, 0.8)
+        _visit(env, [OFF])  # a new goal: re-planned from S = {}
+        assert env.next_action == "go_near"
+        envs.append(env)
+    hasty, settling = envs
+    assert _visit(hasty, [ON])["subgoal_switched"] and hasty.next_action == "go_goal"
+    passing = [_visit(settling, [pos])["subgoal_switched"] for pos in (ON, ON, OFF)]  # reached, then gone
+    assert passing == [False, False, False] and settling.next_action == "go_near"
+    resting = [_visit(settling, [ON])["subgoal_switched"] for _ in range(3)]
+    assert resting == [False, False, True] and settling.next_action == "go_goal"
+
+
+def test_settle_steps_must_be_a_whole_number_of_steps():
+    with pytest.raises(ValueError, match="settle_steps must be >= 0 and a whole number"):
+        PlannerSubgoalWrapper(PointGoalEnv(), _pad_domain(), settle_steps=1.5)
+
+
 def test_reach_requires_atoms_pays_nothing_for_a_stale_subgoal_and_keeps_it():
     env, (obs, reward, _, _, info) = _stale_step(reach_requires_atoms=True)
     assert not info["subgoal_switched"] and reward == -1.0 and info["subgoals_reached"] == 0

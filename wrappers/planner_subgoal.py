@@ -104,6 +104,9 @@ class PlannerSubgoalWrapper(gym.Wrapper):
             function of the two vectors, so HER relabels with it.
         replan_patience: a change of S that would re-plan does so only once it has lasted more than
             this many steps in a row (for noisy observations); 0 re-plans on the first step.
+        settle_steps: the plan moves on from an action only once its subgoal has been reached (or its
+            effects have held) for more than this many steps in a row, so objects come to rest first
+            (a block carried through its target at speed is not let go there); 0 moves on at once.
         subgoal_slots: ``"held"`` or ``"free"`` (above): whether the slots that no atom of the
             subgoal sets hold their planning-time value or are left free, the mask in the goals.
         success_key: the env's ``info`` entry that says whether the final goal is reached;
@@ -123,6 +126,7 @@ class PlannerSubgoalWrapper(gym.Wrapper):
         on_no_plan: Literal["final_goal", "raise"] = "final_goal",
         reach_requires_atoms: bool | None = None,
         replan_patience: int = 0,
+        settle_steps: int = 0,
         success_key: str | None = None,
         subgoal_slots: Literal["held", "free"] = "held",
     ):
@@ -138,7 +142,7 @@ class PlannerSubgoalWrapper(gym.Wrapper):
         self.reach_requires_atoms = (
             self.domain.reach_requires_atoms if reach_requires_atoms is None else bool(reach_requires_atoms)
         )
-        self.replan = ReplanRule(replan_patience)
+        self.replan = ReplanRule(replan_patience, settle_steps)
         self.success_key = success_key
         if subgoal_slots not in ("held", "free"):
             raise ValueError(f"subgoal_slots must be 'held' or 'free', got {subgoal_slots!r}")
