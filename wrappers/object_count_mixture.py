@@ -114,11 +114,13 @@ def fetch_stack_mixture(
     counts: Sequence[int] = (1, 2, 3),
     weights: Sequence[float] | None = None,
     count_env_kwargs: Mapping[int, Mapping[str, Any]] | None = None,
+    domain_kwargs: Mapping[str, Any] | None = None,
     **wrapper_kwargs,
 ):
     """sb3_plan/FetchStackMix-v0 (and -Mix2-v0, one and two blocks): FetchStack with each count of
     ``counts`` through its planner; ``count_env_kwargs`` gives a count's env its constructor
-    arguments (``{1: {"air_target_prob": 0.5}}``: one-block episodes with lifted targets)."""
+    arguments (``{1: {"air_target_prob": 0.5}}``: one-block episodes with lifted targets), and
+    ``domain_kwargs`` every count's blocks domain more arguments (``{"lift": 0.1}``)."""
     from sb3_plan.wrappers import PlannerSubgoalWrapper
 
     count_env_kwargs = dict(count_env_kwargs or {})
@@ -127,7 +129,7 @@ def fetch_stack_mixture(
     envs = [
         PlannerSubgoalWrapper(
             gym.make(f"sb3_plan/FetchStack{n}-v0", **count_env_kwargs.get(n, {})), "blocks",
-            domain_kwargs={"n_blocks": n, "gripper_in_goal": True}, **wrapper_kwargs,
+            domain_kwargs={**(domain_kwargs or {}), "n_blocks": n, "gripper_in_goal": True}, **wrapper_kwargs,
         )
         for n in counts
     ]  # fmt: skip

@@ -36,22 +36,35 @@ def block_names(n_blocks: int) -> list[str]:
     return [f"o{i}" for i in range(1, n_blocks + 1)]
 
 
-def strips_domain(n_blocks: int) -> StripsDomain:
-    """The appendix domain with its ``forall`` effects unrolled over ``n_blocks`` blocks."""
+def strips_domain(n_blocks: int, lift: bool = False) -> StripsDomain:
+    """The appendix domain with its ``forall`` effects unrolled over ``n_blocks`` blocks; with
+    ``lift``, the gripper leaves a block it is at only by ``lift_from_oX`` (module docstring)."""
     objs = block_names(n_blocks)
     actions = []
+    over = tuple(f"(gripper_over {x})" for x in objs) if lift else ()
     for o in objs:
         others = [x for x in objs if x != o]
         carried = tuple(f"(on {x} {o})" for x in others)  # a block with another on it stays put
         actions.append(
             StripsAction(
                 f"move_gripper_to_{o}",
+                neg_pre=tuple(f"(gripper_at {x})" for x in others) if lift else (),
                 add=(f"(gripper_at {o})",),
                 delete=tuple(f"(gripper_at {x})" for x in others)
                 + tuple(f"(on {x} {o})" for x in others)
-                + ("(gripper_at_target)",),
+                + ("(gripper_at_target)",)
+                + over,
             )
         )
+        if lift:
+            actions.append(
+                StripsAction(
+                    f"lift_from_{o}",
+                    pre=(f"(gripper_at {o})",),
+                    add=(f"(gripper_over {o})",),
+                    delete=(f"(gripper_at {o})", "(gripper_at_target)"),
+                )
+            )
         actions.append(
             StripsAction(
                 f"move_{o}_to_target",
@@ -75,11 +88,12 @@ def strips_domain(n_blocks: int) -> StripsDomain:
     actions.append(
         StripsAction(
             "move_gripper_to_target",
+            neg_pre=tuple(f"(gripper_at {o})" for o in objs) if lift else (),
             add=("(gripper_at_target)",),
-            delete=tuple(f"(gripper_at {o})" for o in objs),
+            delete=tuple(f"(gripper_at {o})" for o in objs) + over,
         )
     )
-    return StripsDomain(f"blocks{n_blocks}", actions)
+    return StripsDomain(f"blocks{n_blocks}" + ("_lift" if lift else ""), actions)
 
 
 def domain(
@@ -90,6 +104,7 @@ def domain(
     grasp_offset: float = GRASP_OFFSET,
     threshold: float = THRESHOLD,
     thresholds: dict[str, float] | None = None,
+    lift: float | None = None,
 ) -> PlanningDomain:
     """The block-stacking domain bound to a Fetch env's observation.
 
@@ -105,6 +120,9 @@ def domain(
         grasp_offset: how far above a block's centre the gripper holds it (m): ``gripper_at oX``'s target.
         threshold: every slot's reach threshold and so every predicate's (m); ``thresholds`` sets
             single slots (``{"gripper": 0.02}``) or atoms (``{"(on o1 o2)": 0.03}``) apart.
+        lift: None for the paper's actions; else how far above a block's centre (m) the gripper
+            rises straight up from a block it is at (``lift_from_oX``, atom ``(gripper_over oX)``)
+            before it moves to another block or to its goal.
     """
     for name, value in (("block_size", block_size), ("grasp_offset", grasp_offset)):
         if not value >= 0:
@@ -113,6 +131,11 @@ def domain(
     grip_offset, block_height = np.array([0.0, 0.0, grasp_offset]), np.array([0.0, 0.0, block_size])
     if isinstance(n_blocks, bool) or not isinstance(n_blocks, int) or n_blocks < 1:
         raise ValueError(f"n_blocks must be an int >= 1, got {n_blocks!r}")
+    if lift is not None and not lift > block_size / 2 + grasp_offset:
+        raise ValueError(
+            f"lift must be more than the grasp point's height above a block's centre (block_size / 2 + "
+            f"grasp_offset = {block_size / 2 + grasp_offset:g} m) or None, got {lift!r}"
+        )
     if table_z is None and n_blocks > 1:
         table_z = FETCH_TABLE_Z
     objs = block_names(n_blocks)
@@ -133,6 +156,9 @@ def domain(
     targets = [("(gripper_at_target)", "gripper", lambda s, g: g["gripper"])] if gripper_in_goal else []
     for o in objs:
         targets.append((f"(gripper_at {o})", "gripper", lambda s, g, o=o: s[o] + grip_offset))
+        if lift is not None:
+            raised = np.array([0.0, 0.0, lift])
+            targets.append((f"(gripper_over {o})", "gripper", lambda s, g, o=o, raised=raised: s[o] + raised))
         targets.append((f"(at_target {o})", o, _at_target(o, table_z)))
         for under in objs:
             if under != o:
@@ -140,7 +166,8 @@ def domain(
     predicates = [Predicate(atom, slot, target, thresholds.pop(atom, None)) for atom, slot, target in targets]
     if thresholds:
         raise ValueError(f"thresholds names no slot or atom of this domain: {sorted(thresholds)}")
-    return PlanningDomain.from_strips(strips_domain(n_blocks), slots, predicates, reach_requires_atoms=True)
+    strips = strips_domain(n_blocks, lift=lift is not None)
+    return PlanningDomain.from_strips(strips, slots, predicates, reach_requires_atoms=True)
 
 
 def _at_target(o: str, table_z: float | None):
