@@ -37,6 +37,7 @@ def run(
     reach_requires_atoms: bool | None = None,
     replan_patience: int = 0,
     subgoal_slots: str = "held",
+    settle_steps: int = 0,
 ) -> dict:
     """``reach_requires_atoms`` None: the domain's choice, as the wrapper's default."""
     gym.register_envs(gymnasium_robotics)
@@ -44,7 +45,7 @@ def run(
     domain = sb3_plan.domains.for_env(env_id)
     env = PlannerSubgoalWrapper(
         inner, domain, reach_requires_atoms=reach_requires_atoms, replan_patience=replan_patience,
-        subgoal_slots=subgoal_slots,
+        subgoal_slots=subgoal_slots, settle_steps=settle_steps,
     )  # fmt: skip
     controller = CONTROLLERS[env_id]
     successes, reached, sequences = [], [], collections.Counter()
@@ -69,6 +70,7 @@ def run(
         "reach_requires_atoms": env.reach_requires_atoms,
         "replan_patience": replan_patience,
         "subgoal_slots": subgoal_slots,
+        "settle_steps": settle_steps,
         "success_rate": float(np.mean(successes)),
         "mean_subgoals_reached": float(np.mean(reached)),
         "min_subgoals_reached": int(np.min(reached)),
@@ -88,10 +90,11 @@ def main() -> None:
     )
     parser.add_argument("--replan-patience", type=int, default=0, help="PlannerSubgoalWrapper's replan_patience")
     parser.add_argument("--subgoal-slots", choices=["held", "free"], default="held", help="PlannerSubgoalWrapper's")
+    parser.add_argument("--settle-steps", type=int, default=0, help="PlannerSubgoalWrapper's settle_steps")
     args = parser.parse_args()
     result = run(
         args.env, args.episodes, args.seed, args.kappa, args.reach_requires_atoms, args.replan_patience,
-        args.subgoal_slots,
+        args.subgoal_slots, args.settle_steps,
     )  # fmt: skip
     print(json.dumps(result, indent=2))
 

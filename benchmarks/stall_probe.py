@@ -31,6 +31,7 @@ from collections import Counter
 from pathlib import Path
 
 import numpy as np
+from run_grid import parse_key_values
 from trace_episode import active_planner, load_trial_agent
 
 import sb3_plan  # noqa: F401  (registers the sb3_plan/ envs)
@@ -106,8 +107,16 @@ def main() -> None:
     parser.add_argument("--checkpoint", default="final", help="env step of a checkpoint, or 'final'")
     parser.add_argument("--episodes", type=int, default=20)
     parser.add_argument("--algo", default="ddpg")
+    parser.add_argument(
+        "--env-kwargs", nargs="*", default=[], metavar="KEY=VALUE",
+        help="env constructor arguments over the trial's (a mixture's planner arguments too: settle_steps=2)",
+    )  # fmt: skip
     args = parser.parse_args()
-    task, env_kwargs, model, venv = load_trial_agent(args.trial, args.checkpoint, args.algo)
+    try:
+        overrides = parse_key_values(args.env_kwargs, "--env-kwargs")
+    except ValueError as error:
+        parser.error(str(error))
+    task, env_kwargs, model, venv = load_trial_agent(args.trial, args.checkpoint, args.algo, overrides)
     found, successes = stalls(model, venv, args.episodes)
     print(f"{args.trial} at {args.checkpoint}, {args.episodes} episodes of {task} {env_kwargs}")
     print(

@@ -335,3 +335,13 @@ def test_a_mixture_gives_each_count_its_own_env_arguments_and_names_a_stray_coun
     assert all(env.observation_space[key] == space for key, space in two_blocks.items())  # the two-block layout
     with pytest.raises(ValueError, match=r"counts \[3\] that are not among counts \(1, 2\)"):
         gym.make("sb3_plan/FetchStackMix2-v0", count_env_kwargs={3: {}})
+
+
+def test_a_mixture_gives_every_count_the_domain_arguments_and_the_planner_its_own():
+    import gymnasium as gym
+
+    env = gym.make("sb3_plan/FetchStackMix2-v0", domain_kwargs={"lift": 0.1}, settle_steps=2)
+    for planner, n in zip(env.unwrapped.envs, (1, 2)):
+        assert planner.replan.settle == 2
+        planner.reset(seed=0)
+        assert planner.plan_length == 3 * n + 1  # each block: to it, place it, lift from it; then the goal

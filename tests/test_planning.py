@@ -63,6 +63,44 @@ def test_placing_a_block_deletes_its_other_location():
     assert "(at_target o2)" not in plan.states[1]
 
 
+def test_with_lift_the_gripper_rises_over_each_block_it_put_down_before_it_moves_on():
+    planner = blocks.domain(n_blocks=3, lift=0.1).make_planner()
+    plan = planner.plan(frozenset(), tower_goal(3))
+    assert list(plan.actions) == [
+        "move_gripper_to_o1", "move_o1_to_target", "lift_from_o1",
+        "move_gripper_to_o2", "move_o2_on_o1", "lift_from_o2",
+        "move_gripper_to_o3", "move_o3_on_o2", "lift_from_o3",
+        "move_gripper_to_target",
+    ]  # fmt: skip
+    assert plan.states[3] == frozenset({"(at_target o1)", "(gripper_over o1)"})
+    # a gripper already away from every block goes straight on
+    assert planner.plan(frozenset({"(at_target o1)"}), tower_goal(2)).actions[0] == "move_gripper_to_o2"
+
+
+def test_lift_grounds_the_gripper_straight_over_the_block():
+    import numpy as np
+
+    from sb3_plan.grounding import ground_subgoal
+
+    domain = blocks.domain(n_blocks=2, gripper_in_goal=True, lift=0.1)
+    z = blocks.FETCH_TABLE_Z
+    achieved = np.array([1.3, 0.7, z + 0.02, 1.3, 0.7, z, 1.2, 0.8, z])  # o1 put down, the gripper at it
+    goal = np.array([1.1, 0.9, 0.6, 1.3, 0.7, z, 1.3, 0.7, z + 0.05])
+    state = domain.abstraction.state(achieved, goal)
+    assert state == {"(gripper_at o1)", "(at_target o1)"}
+    plan = domain.make_planner().plan(state, domain.abstraction.goal(goal))
+    assert plan.actions[0] == "lift_from_o1"
+    subgoal = ground_subgoal(domain.layout, domain.by_atom, plan.next_state, achieved, goal)
+    np.testing.assert_allclose(subgoal[:3], [1.3, 0.7, z + 0.1])  # 10 cm over the block's centre
+    np.testing.assert_allclose(subgoal[3:], achieved[3:])  # the blocks stay
+
+
+@pytest.mark.parametrize("lift", [0.0, 0.04])
+def test_lift_must_clear_the_grasp_point(lift):
+    with pytest.raises(ValueError, match="lift must be more than the grasp point's height"):
+        blocks.domain(n_blocks=2, lift=lift)
+
+
 def test_cache_hits_on_a_repeated_state_and_goal():
     cached = CachedPlanner(blocks.domain(n_blocks=2).make_planner())
     first = cached.plan(frozenset(), tower_goal(2))
