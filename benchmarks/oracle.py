@@ -26,6 +26,8 @@ import sb3_plan.domains
 from sb3_plan.wrappers import ObservationNoiseWrapper, PlannerSubgoalWrapper
 
 sys.path.insert(0, str(Path(__file__).parent))
+from run_grid import parse_key_values  # noqa: E402
+
 from controllers import CONTROLLERS  # noqa: E402
 
 
@@ -38,11 +40,13 @@ def run(
     replan_patience: int = 0,
     subgoal_slots: str = "held",
     settle_steps: int = 0,
+    domain_kwargs: dict | None = None,
 ) -> dict:
     """``reach_requires_atoms`` None: the domain's choice, as the wrapper's default."""
     gym.register_envs(gymnasium_robotics)
     inner = ObservationNoiseWrapper(gym.make(env_id), kappa, seed=seed)
-    domain = sb3_plan.domains.for_env(env_id)
+    name, registered = sb3_plan.domains.ENV_DOMAINS[env_id]
+    domain = sb3_plan.domains.make(name, **{**registered, **(domain_kwargs or {})})
     env = PlannerSubgoalWrapper(
         inner, domain, reach_requires_atoms=reach_requires_atoms, replan_patience=replan_patience,
         subgoal_slots=subgoal_slots, settle_steps=settle_steps,
@@ -71,6 +75,7 @@ def run(
         "replan_patience": replan_patience,
         "subgoal_slots": subgoal_slots,
         "settle_steps": settle_steps,
+        "domain_kwargs": domain_kwargs or {},
         "success_rate": float(np.mean(successes)),
         "mean_subgoals_reached": float(np.mean(reached)),
         "min_subgoals_reached": int(np.min(reached)),
@@ -91,10 +96,17 @@ def main() -> None:
     parser.add_argument("--replan-patience", type=int, default=0, help="PlannerSubgoalWrapper's replan_patience")
     parser.add_argument("--subgoal-slots", choices=["held", "free"], default="held", help="PlannerSubgoalWrapper's")
     parser.add_argument("--settle-steps", type=int, default=0, help="PlannerSubgoalWrapper's settle_steps")
+    parser.add_argument(
+        "--domain-kwargs", nargs="*", default=[], metavar="KEY=VALUE", help="the env's domain's arguments (lift=0.1)"
+    )
     args = parser.parse_args()
+    try:
+        domain_kwargs = parse_key_values(args.domain_kwargs, "--domain-kwargs")
+    except ValueError as error:
+        parser.error(str(error))
     result = run(
         args.env, args.episodes, args.seed, args.kappa, args.reach_requires_atoms, args.replan_patience,
-        args.subgoal_slots, args.settle_steps,
+        args.subgoal_slots, args.settle_steps, domain_kwargs,
     )  # fmt: skip
     print(json.dumps(result, indent=2))
 

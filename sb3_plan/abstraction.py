@@ -15,8 +15,9 @@ class Abstraction:
 
     A slot is in one place: where several atoms on the same slot hold at once (two blocks side
     by side, the gripper between them, perceptual noise), only the atom whose target is nearest,
-    relative to its threshold, is kept. Without this a state could hold ``(gripper_at o2)`` and
-    ``(gripper_at o3)`` together, and no subgoal can ground both.
+    relative to its threshold, is kept, and one that ``yields`` only where no other holds. Without
+    this a state could hold ``(gripper_at o2)`` and ``(gripper_at o3)`` together, and no subgoal
+    can ground both.
     """
 
     def __init__(self, layout: SlotLayout, predicates: Sequence[AnyPredicate]):
@@ -29,6 +30,7 @@ class Abstraction:
         for i in self._groundable:
             by_slot.setdefault(self.predicates[i].slot, []).append(i)
         self._slot_groups = [group for group in by_slot.values() if len(group) > 1]
+        self._yielding = [np.array([self.predicates[i].yields for i in group]) for group in self._slot_groups]
         self._groundable_slot = np.array([layout.names.index(self.predicates[i].slot) for i in self._groundable])
         free = {s.name for s in layout.slots if s.goal_from is None}
         self._goal_eligible = [
@@ -82,9 +84,13 @@ class Abstraction:
         """Truth of every atom for a batch, ``(B, n)`` bools, one atom per slot at most."""
         ratios = self.ratios(achieved, final_goal)
         truth = ratios < 1.0
-        for group in self._slot_groups:
+        for group, yielding in zip(self._slot_groups, self._yielding):
+            near = ratios[:, group]
+            if yielding.any():  # a yielding atom gives way to any other that holds
+                firm = ((near < 1.0) & ~yielding).any(axis=1, keepdims=True)
+                near = np.where(firm & yielding, np.inf, near)
             keep = np.zeros((len(truth), len(group)), dtype=bool)
-            keep[np.arange(len(truth)), np.argmin(ratios[:, group], axis=1)] = True
+            keep[np.arange(len(truth)), np.argmin(near, axis=1)] = True
             truth[:, group] &= keep
         return truth
 

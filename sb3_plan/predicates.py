@@ -26,13 +26,16 @@ RegionFn = Callable[[SlotView, SlotView], np.ndarray]
 class Predicate:
     """A groundable atom: ``atom`` holds when ``|x[slot] - target(x, g)| < threshold``.
 
-    ``threshold`` defaults to the slot's reward threshold.
+    ``threshold`` defaults to the slot's reward threshold. ``yields``: where an atom on the same
+    slot that does not yield holds too, this one is false, however near (a gripper that carries
+    a block over another is at the one it carries, not over the other).
     """
 
     atom: str
     slot: str
     target: TargetFn
     threshold: float | None = None
+    yields: bool = False
 
     def __post_init__(self) -> None:
         if self.threshold is not None and not self.threshold > 0:  # NaN fails this too

@@ -95,6 +95,20 @@ def test_lift_grounds_the_gripper_straight_over_the_block():
     np.testing.assert_allclose(subgoal[3:], achieved[3:])  # the blocks stay
 
 
+def test_a_gripper_carrying_a_block_over_another_is_at_the_one_it_carries():
+    import numpy as np
+
+    domain = blocks.domain(n_blocks=2, gripper_in_goal=True, lift=0.1)
+    z = blocks.FETCH_TABLE_Z
+    # o1 carried over o2 at o2's lift height: nearer to "over o2" (0.5 cm) than to "at o1" (1 cm)
+    achieved = np.array([1.3, 0.7, z + 0.105, 1.3, 0.7, z + 0.075, 1.3, 0.7, z])
+    goal = np.array([1.1, 0.9, 0.6, 1.3, 0.7, z, 1.3, 0.7, z + 0.05])
+    state = domain.abstraction.state(achieved, goal)
+    assert "(gripper_at o1)" in state and "(gripper_over o2)" not in state
+    achieved[3:6] = [1.2, 0.8, z]  # o1 put down elsewhere: now the gripper is over o2
+    assert "(gripper_over o2)" in domain.abstraction.state(achieved, goal)
+
+
 @pytest.mark.parametrize("lift", [0.0, 0.04])
 def test_lift_must_clear_the_grasp_point(lift):
     with pytest.raises(ValueError, match="lift must be more than the grasp point's height"):

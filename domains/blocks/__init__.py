@@ -163,7 +163,10 @@ def domain(
         for under in objs:
             if under != o:
                 targets.append((f"(on {o} {under})", o, lambda s, g, under=under: s[under] + block_height))
-    predicates = [Predicate(atom, slot, target, thresholds.pop(atom, None)) for atom, slot, target in targets]
+    predicates = [  # the gripper over a block gives way to its being at one: it carries that one over the other
+        Predicate(atom, slot, target, thresholds.pop(atom, None), yields=atom.startswith("(gripper_over"))
+        for atom, slot, target in targets
+    ]
     if thresholds:
         raise ValueError(f"thresholds names no slot or atom of this domain: {sorted(thresholds)}")
     strips = strips_domain(n_blocks, lift=lift is not None)
