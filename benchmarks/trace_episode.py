@@ -13,7 +13,9 @@ unchanged on a task of another object count (its VecNormalize statistics carried
 spec, as a curriculum stage starts: a zero-shot test). ``--add-wrapper NAME`` wraps the env in one
 more Gymnasium wrapper (``sb3_plan.wrappers.SubgoalObjectMask``) after the task's own. ``--summary``
 prints only the success rate and the plan progress over the episodes; ``--positions N`` adds the
-slots, the subgoal and the action every N steps (where the agent is stuck).
+slots, the subgoal and the action every N steps (where the agent is stuck). ``--progress-skipping
+PREFIX`` also counts plan progress over the plans' other actions only (``lift_from_``: the seed
+paper's plan steps in a blocks domain with ``lift``).
 """
 
 from __future__ import annotations
@@ -126,6 +128,10 @@ def main() -> None:
     parser.add_argument(
         "--positions", type=int, default=0, metavar="N", help="also print the slots, subgoal and action every N steps"
     )
+    parser.add_argument(
+        "--progress-skipping", default="", metavar="PREFIX",
+        help="also count plan progress without the actions whose names start with PREFIX (lift_from_)",
+    )  # fmt: skip
     args = parser.parse_args()
     if args.task and args.task_from:
         parser.error("--task and --task-from name the same thing; give one")
@@ -154,13 +160,16 @@ def main() -> None:
     else:
         model, venv = load_normalised(args.algo, model_path, stats_path, make)
 
-    successes, progress = [], []
+    successes, progress, progress_without = [], [], []
     for episode in range(args.episodes):
         venv.seed(episode)
         obs, steps, actions, done = venv.reset(), [], [], [False]
+        lengths = [plan_length_without(active_planner(venv), args.progress_skipping)] if args.progress_skipping else []
         while not done[0]:
             action, _ = model.predict(obs, deterministic=True)
             actions.append(action[0])
+            if args.progress_skipping:  # the plan from the state the last step led to
+                lengths.append(plan_length_without(active_planner(venv), args.progress_skipping))
             obs, reward, done, infos = venv.step(action)
             info = infos[0]
             switched = "*" if info["subgoal_switched"] else ""
@@ -172,6 +181,9 @@ def main() -> None:
                 )
         successes.append(info["is_success"])
         progress.append(info["plan_progress"])
+        if lengths:  # the last step's state is gone with the reset: at the goal, no step is left
+            found = [n for n in lengths if n >= 0] + ([0] if info["is_success"] else [])
+            progress_without.append(max(found[0] - min(found), 0) if found else 0)
         if args.summary:
             continue
         print(
@@ -187,6 +199,19 @@ def main() -> None:
         f"{task}: success {np.mean(successes):.0%} over {args.episodes} episodes (seeds 0-{args.episodes - 1}); "
         f"episodes by plan progress 0, 1, ...: {episodes_by_progress.tolist()}"
     )
+    if progress_without:
+        by_progress = np.bincount(np.array(progress_without, dtype=int)).tolist()
+        print(
+            f"plan progress without the {args.progress_skipping}* actions: mean {np.mean(progress_without):.2f}; "
+            f"episodes by it 0, 1, ...: {by_progress}"
+        )
+
+
+def plan_length_without(planner: PlannerSubgoalWrapper, prefix: str) -> int:
+    """How many actions of a plan from the planner's latest state to its goal do not start with
+    ``prefix`` (-1 without a plan)."""
+    plan = planner.planner.plan(planner.abstract_state, planner.goal_atoms)
+    return -1 if plan is None else sum(not name.startswith(prefix) for name in plan.actions)
 
 
 if __name__ == "__main__":

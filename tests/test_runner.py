@@ -256,6 +256,11 @@ def test_curriculum_carries_each_stage_to_the_next_and_counts_every_stage(tmp_pa
     traced = subprocess.run(zero_shot + ["--carry", "fetch_blocks", "--episodes", "1", "--summary"],
                             cwd=ROOT / "benchmarks", capture_output=True, text=True, timeout=300)  # fmt: skip
     assert traced.returncode == 0 and "sb3_plan/FetchStack3-v0: success" in traced.stdout, traced.stderr[-2000:]
+    lifted = ["--wrapper-kwargs", "domain_kwargs={lift: 0.1}", "settle_steps=2", "--progress-skipping", "lift_from_"]
+    traced = subprocess.run(zero_shot + ["--carry", "fetch_blocks", "--episodes", "1", "--summary", *lifted],
+                            cwd=ROOT / "benchmarks", capture_output=True, text=True, timeout=300)  # fmt: skip
+    assert traced.returncode == 0, traced.stderr[-2000:]
+    assert "plan progress without the lift_from_* actions: mean" in traced.stdout
 
 
 def test_env_kwargs_reach_the_env_and_eval_env_kwargs_the_evaluations(tmp_path):
