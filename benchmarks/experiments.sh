@@ -334,3 +334,44 @@ for s in 0 1 2; do (cd benchmarks
     > ../docs/results/three_blocks/FetchStackMix-v0_from_stack2_1M_seed${s}_125000_on_2_blocks.txt); done
 # Plan steps per training episode by block count, the three-block stage
 $PY benchmarks/progress_by_count.py --window 25000 runs/grid/sb3_plan_FetchStackMix-v0/ddpg-entities+from_stack2_1M/kappa0/seed*
+
+# Session 16. A placement reached in passing: PlannerSubgoalWrapper(settle_steps=N) moves on only once the subgoal has been
+# reached (or its effects held) for more than N steps in a row. At inference on the 1M two-block agents (trained
+# without it), 100 two-block episodes per seed, N = 0 (as trained), 2 and 4
+for p in 0 2 4; do for s in 0 1 2; do (cd benchmarks && OMP_NUM_THREADS=1 ../$PY trace_episode.py --trial ../$F/seed$s \
+  --checkpoint final --episodes 100 --summary --env-kwargs settle_steps=$p \
+  > ../docs/results/settle/FetchStackMix2-v0_object_focus_seed${s}_700000_settle$p.txt); done; done
+# ... where their failures end with N = 2 (40 episodes per seed)
+for s in 0 1 2; do (cd benchmarks && OMP_NUM_THREADS=1 ../$PY stall_probe.py --trial ../$F/seed$s --checkpoint final \
+  --episodes 40 --env-kwargs "counts=[2]" settle_steps=2 \
+  > ../docs/results/settle/stall_FetchStackMix2-v0_object_focus_seed${s}_700000_settle2.md); done
+# ... the three-block stage's 125k and 150k agents on three blocks (50 episodes), and at 150k on four (20, never trained on)
+for c in 125000 150000; do for p in 0 2; do for s in 0 1 2; do (cd benchmarks
+  OMP_NUM_THREADS=1 ../$PY trace_episode.py --trial ../$S/seed$s --checkpoint $c --episodes 50 --summary \
+    --env-kwargs "counts=[3]" settle_steps=$p > ../docs/results/settle/FetchStackMix-v0_from_stack2_1M_seed${s}_${c}_on_3_blocks_settle$p.txt
+  if [ $c = 150000 ]; then OMP_NUM_THREADS=1 ../$PY trace_episode.py --trial ../$S/seed$s --checkpoint $c --episodes 20 --summary \
+    --task sb3_plan/FetchStack4-v0 --carry fetch_blocks --add-wrapper sb3_plan.wrappers.SubgoalObjectMask \
+    --wrapper-kwargs settle_steps=$p > ../docs/results/settle/FetchStack4-v0_from_stack2_1M_seed${s}_${c}_settle$p.txt; fi); done; done; done
+# ... and where its three-block failures end at 125k with N = 2 (40 episodes per seed)
+for s in 0 1 2; do (cd benchmarks && OMP_NUM_THREADS=1 ../$PY stall_probe.py --trial ../$S/seed$s --checkpoint 125000 \
+  --episodes 40 --env-kwargs "counts=[3]" settle_steps=2 \
+  > ../docs/results/settle/stall_FetchStackMix-v0_from_stack2_1M_seed${s}_125000_on_3_blocks_settle2.md); done
+# (the three-block stage stopped at 150k, 1.15M in all, for the runs below; its command above resumes it)
+# The blocks domain's lift step (lift_from_oX: the gripper rises 10 cm over a block it put down before it moves on), with
+# settle_steps=2, at inference on the same agents; progress also counted in the paper's steps (without the lifts)
+for s in 0 1 2; do (cd benchmarks && OMP_NUM_THREADS=1 ../$PY trace_episode.py --trial ../$F/seed$s --checkpoint final \
+  --episodes 100 --summary --env-kwargs settle_steps=2 "domain_kwargs={lift: 0.1}" --progress-skipping lift_from_ \
+  > ../docs/results/lift/FetchStackMix2-v0_object_focus_seed${s}_700000_settle2_lift0.1.txt); done
+for c in 125000 150000; do for s in 0 1 2; do (cd benchmarks && OMP_NUM_THREADS=1 ../$PY trace_episode.py --trial ../$S/seed$s \
+  --checkpoint $c --episodes 50 --summary --env-kwargs "counts=[3]" settle_steps=2 "domain_kwargs={lift: 0.1}" \
+  --progress-skipping lift_from_ > ../docs/results/lift/FetchStackMix-v0_from_stack2_1M_seed${s}_${c}_on_3_blocks_settle2_lift0.1.txt); done; done
+# The three-block stage forked at its 150k saves (replay buffer included) and trained on with settle_steps=2 and the lift, to its 300k
+$G --num-cpus 3 --tasks sb3_plan/FetchStackMix-v0 --variants entities --seeds 0 1 2 --steps 300000 --checkpoint-freq 25000 \
+    --fork-from "$S/seed{seed}" --fork-at 150000 \
+    --env-kwargs "count_env_kwargs={1: {air_target_prob: 0.5, target_min_distance: 0}}" settle_steps=2 "domain_kwargs={lift: 0.1}" \
+    --eval-env-kwargs "counts=[3]" settle_steps=2 "domain_kwargs={lift: 0.1}" --tag from_stack2_1M+settle2+lift10+forked_150k
+# The scripted controllers with settle_steps=2, and with the lift too (50 episodes each; docs/results/oracle_settle/)
+for e in FetchStack2-v0 FetchStack3-v0; do (cd benchmarks
+  $PY oracle.py --env sb3_plan/$e --episodes 50 --settle-steps 2 > ../docs/results/oracle_settle/oracle_${e}_settle2.json
+  $PY oracle.py --env sb3_plan/$e --episodes 50 --settle-steps 2 --domain-kwargs lift=0.1 \
+    > ../docs/results/oracle_settle/oracle_${e}_settle2_lift0.1.json); done
