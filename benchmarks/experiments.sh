@@ -356,7 +356,8 @@ for c in 125000 150000; do for p in 0 2; do for s in 0 1 2; do (cd benchmarks
 for s in 0 1 2; do (cd benchmarks && OMP_NUM_THREADS=1 ../$PY stall_probe.py --trial ../$S/seed$s --checkpoint 125000 \
   --episodes 40 --env-kwargs "counts=[3]" settle_steps=2 \
   > ../docs/results/settle/stall_FetchStackMix-v0_from_stack2_1M_seed${s}_125000_on_3_blocks_settle2.md); done
-# (the three-block stage stopped at 150k, 1.15M in all, for the runs below; its command above resumes it)
+# (the three-block stage stopped at 150k, 1.15M in all, for the runs below. Since session 16 the zoo's mixtures settle and
+# lift (sb3_plan.zoo.MIXTURE_PLANNING), so its command above would not resume the same run: the fork below continues it)
 # The blocks domain's lift step (lift_from_oX: the gripper rises 10 cm over a block it put down before it moves on), with
 # settle_steps=2, at inference on the same agents; progress also counted in the paper's steps (without the lifts)
 for s in 0 1 2; do (cd benchmarks && OMP_NUM_THREADS=1 ../$PY trace_episode.py --trial ../$F/seed$s --checkpoint final \
@@ -375,3 +376,8 @@ for e in FetchStack2-v0 FetchStack3-v0; do (cd benchmarks
   $PY oracle.py --env sb3_plan/$e --episodes 50 --settle-steps 2 > ../docs/results/oracle_settle/oracle_${e}_settle2.json
   $PY oracle.py --env sb3_plan/$e --episodes 50 --settle-steps 2 --domain-kwargs lift=0.1 \
     > ../docs/results/oracle_settle/oracle_${e}_settle2_lift0.1.json); done
+# The traces behind the two failure kinds (every step's slots, subgoal and action; the episodes named kept)
+(cd benchmarks && OMP_NUM_THREADS=1 ../$PY trace_episode.py --trial ../$F/seed0 --checkpoint final --episodes 28 \
+  --env-kwargs "counts=[2]" --positions 1)  # episodes 12, 25, 27: docs/results/settle/trace_*_seed0_*
+(cd benchmarks && OMP_NUM_THREADS=1 ../$PY trace_episode.py --trial ../$F/seed2 --checkpoint final --episodes 37 \
+  --env-kwargs "counts=[2]" settle_steps=2 --positions 1)  # episodes 21, 35: docs/results/settle/trace_*_seed2_*

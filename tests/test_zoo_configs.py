@@ -76,7 +76,11 @@ def test_a_mixture_is_object_centric_and_discounts_as_a_50_step_task(algo):
     kwargs = entry["policy_kwargs"]
     assert f"features_extractor_kwargs={zoo.RELATIONAL}" in kwargs and "net_arch=[256, 256]" in kwargs
     assert ("target_q_bounds=(-50, 0)" in kwargs and "action_l2=1.0" in kwargs) == (algo in ("ddpg", "td3"))
-    assert entry["env_kwargs"] == {"count_env_kwargs": {1: zoo.TRAINING_ENV_KWARGS["sb3_plan/FetchStack1-v0"]}}
+    assert entry["env_kwargs"] == {
+        "count_env_kwargs": {1: zoo.TRAINING_ENV_KWARGS["sb3_plan/FetchStack1-v0"]},
+        "settle_steps": 2,
+        "domain_kwargs": {"lift": 0.1},
+    }
 
 
 def test_object_centric_keeps_the_clamp_and_leaves_an_object_centric_entry_as_it_is():

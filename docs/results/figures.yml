@@ -102,7 +102,7 @@
 - suffix: three_blocks
   tasks: [sb3_plan/FetchStackMix-v0]
   kappas: [0]
-  variants: [ddpg-entities+from_stack2_1M]
+  variants: [ddpg-entities+from_stack2_1M, ddpg-entities+from_stack2_1M+settle2+lift10+forked_150k]
 - suffix: held
   tasks: [sb3_plan/FetchStackMix2-v0]
   kappas: [0]
