@@ -381,3 +381,14 @@ for e in FetchStack2-v0 FetchStack3-v0; do (cd benchmarks
   --env-kwargs "counts=[2]" --positions 1)  # episodes 12, 25, 27: docs/results/settle/trace_*_seed0_*
 (cd benchmarks && OMP_NUM_THREADS=1 ../$PY trace_episode.py --trial ../$F/seed2 --checkpoint final --episodes 37 \
   --env-kwargs "counts=[2]" settle_steps=2 --positions 1)  # episodes 21, 35: docs/results/settle/trace_*_seed2_*
+# The object-focus arm again from the 300k FetchStack1 agents, trained and evaluated with settle_steps=2 (the zoo's
+# mixtures since session 16), 700k (1M in all), resumable
+SRC='runs/grid/sb3_plan_FetchStack1-v0/ddpg-entities+relational+l2+pnp_targets/kappa0/seed{seed}'
+$G --num-cpus 3 --tasks sb3_plan/FetchStackMix2-v0 --variants entities --seeds 0 1 2 --steps 700000 --checkpoint-freq 25000 \
+    --init-from "$SRC" --entities fetch_blocks \
+    --env-kwargs "count_env_kwargs={1: {air_target_prob: 0.5, target_min_distance: 0}}" settle_steps=2 \
+    --eval-env-kwargs "counts=[2]" settle_steps=2 \
+    --hyperparams gamma=0.98 "policy_kwargs=dict(net_arch=[256, 256], target_q_bounds=(-50, 0), action_l2=1.0, $X)" \
+    "replay_buffer_class=__import__('sb3_plan.replay', fromlist=['x']).SubgoalHerReplayBuffer" \
+    "env_wrapper=[sb3_plan.wrappers.SubgoalObjectMask]" \
+    --tag relational+l2+subgoal_her+object_focus+settle2+masked_mix_from_stack1

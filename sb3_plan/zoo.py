@@ -16,7 +16,7 @@ relational ``EntityExtractor`` with 256 x 2 heads, discounted as a 50-step task,
 ``action_l2``, ``SubgoalHerReplayBuffer`` and ``SubgoalObjectMask``, one-block episodes on lifted
 targets. That is the configuration whose two-block agents learn (docs/results.md, sessions 12-13;
 they began as FetchStack1 agents, carried by ``benchmarks/run_grid.py --init-from --entities``).
-Their planner settles each placement and lifts the gripper off it (:data:`MIXTURE_PLANNING`).
+Their planner lets each placement settle before it moves on (:data:`MIXTURE_PLANNING`).
 
 ``zoo_configs/ddpg.py``, ``ddpg_plain_her.py``, ``td3.py``, ``sac.py`` and ``tqc.py`` are rl-zoo3
 config files built from :func:`hyperparams`::
@@ -75,9 +75,10 @@ TRAINING_ENV_KWARGS = {"sb3_plan/FetchStack1-v0": {"air_target_prob": 0.5, "targ
 """Arguments of a task's training env (rl-zoo3's ``env_kwargs`` entry; its evaluation env keeps the
 task's own): FetchStack1 trains on FetchPickAndPlace's targets, half of them lifted, none kept from
 the block, which a one-block agent needs to learn the grasp (docs/results.md, session 10)."""
-MIXTURE_PLANNING = {"settle_steps": 2, "domain_kwargs": {"lift": 0.1}}
-"""A mixture's planner: it moves on from a placement once the block has rested 3 steps, and the
-gripper rises 10 cm over a block it put down before it moves on (docs/results.md, session 16)."""
+MIXTURE_PLANNING = {"settle_steps": 2}
+"""A mixture's planner moves on from a placement once the block has rested there 3 steps
+(docs/results.md, session 16; the blocks domain's ``lift`` gained more at inference, but a fork
+trained with it lost lifts, the block it leaves masked)."""
 MIXTURE_DISCOUNT_HORIZON = 50
 """A mixture discounts (and clamps its target critic) as a 50-step task: each plan step is one."""
 EXTRACTOR = "__import__('sb3_plan.extractors', fromlist=['x']).EntityExtractor"

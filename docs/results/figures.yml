@@ -108,3 +108,8 @@
   kappas: [0]
   variants: [ddpg-entities+relational+l2+subgoal_her+object_focus+masked_mix_from_stack1,
              ddpg-entities+relational+l2+subgoal_her+object_focus+held_in_view+forked_700k]
+- suffix: settle
+  tasks: [sb3_plan/FetchStackMix2-v0]
+  kappas: [0]
+  variants: [ddpg-entities+relational+l2+subgoal_her+object_focus+masked_mix_from_stack1,
+             ddpg-entities+relational+l2+subgoal_her+object_focus+settle2+masked_mix_from_stack1]
