@@ -45,8 +45,7 @@ def run(
     """``reach_requires_atoms`` None: the domain's choice, as the wrapper's default."""
     gym.register_envs(gymnasium_robotics)
     inner = ObservationNoiseWrapper(gym.make(env_id), kappa, seed=seed)
-    name, registered = sb3_plan.domains.ENV_DOMAINS[env_id]
-    domain = sb3_plan.domains.make(name, **{**registered, **(domain_kwargs or {})})
+    domain = sb3_plan.domains.for_env(env_id, **(domain_kwargs or {}))
     env = PlannerSubgoalWrapper(
         inner, domain, reach_requires_atoms=reach_requires_atoms, replan_patience=replan_patience,
         subgoal_slots=subgoal_slots, settle_steps=settle_steps,

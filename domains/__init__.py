@@ -31,9 +31,10 @@ ENV_DOMAINS: dict[str, tuple[str, dict]] = {
 """The domain each known env pairs with: ``env_id -> (domain name, kwargs)``."""
 
 
-def for_env(env_id: str) -> PlanningDomain:
-    """The domain registered for ``env_id`` (see :data:`ENV_DOMAINS`)."""
+def for_env(env_id: str, **overrides) -> PlanningDomain:
+    """The domain registered for ``env_id`` (see :data:`ENV_DOMAINS`), its registered arguments
+    updated by ``overrides`` (``lift=0.1``)."""
     if env_id not in ENV_DOMAINS:
         raise KeyError(f"no domain is registered for env {env_id!r}; known: {sorted(ENV_DOMAINS)}. Pass a domain")
     name, kwargs = ENV_DOMAINS[env_id]
-    return make(name, **kwargs)
+    return make(name, **{**kwargs, **overrides})

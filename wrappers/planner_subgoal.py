@@ -407,7 +407,7 @@ class PlannerSubgoalWrapper(gym.Wrapper):
 
 
 def _resolve_domain(env: gym.Env, domain: PlanningDomain | str | None, kwargs: dict[str, Any] | None) -> PlanningDomain:
-    from sb3_plan.domains import ENV_DOMAINS, make
+    from sb3_plan.domains import ENV_DOMAINS, for_env, make
 
     if isinstance(domain, PlanningDomain):
         if kwargs:
@@ -426,8 +426,7 @@ def _resolve_domain(env: gym.Env, domain: PlanningDomain | str | None, kwargs: d
             f"no domain is registered for env {env_id!r} (known: {sorted(ENV_DOMAINS)}); pass domain=, a "
             "PlanningDomain or the name of one in sb3_plan.domains"
         )
-    name, registered = ENV_DOMAINS[env_id]
-    return make(name, **{**registered, **(kwargs or {})})
+    return for_env(env_id, **(kwargs or {}))
 
 
 def _check_goal_env(env: gym.Env) -> None:
