@@ -164,11 +164,11 @@ def main() -> None:
     for episode in range(args.episodes):
         venv.seed(episode)
         obs, steps, actions, done = venv.reset(), [], [], [False]
-        lengths = [plan_length_without(active_planner(venv), args.progress_skipping)] if args.progress_skipping else []
+        lengths = []  # plan lengths without the skipped actions, from each state the episode was in
         while not done[0]:
             action, _ = model.predict(obs, deterministic=True)
             actions.append(action[0])
-            if args.progress_skipping:  # the plan from the state the last step led to
+            if args.progress_skipping:  # the state the agent acts in (the reset's, then each step's)
                 lengths.append(plan_length_without(active_planner(venv), args.progress_skipping))
             obs, reward, done, infos = venv.step(action)
             info = infos[0]
