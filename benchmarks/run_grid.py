@@ -47,7 +47,7 @@ from pathlib import Path
 
 import yaml
 from huggingface_sb3 import EnvironmentName
-from trial_logs import Checkpoint, latest_checkpoint, saves, segments, wall_seconds
+from trial_logs import Checkpoint, env_steps_at, latest_checkpoint, saves, segments, wall_seconds
 
 from sb3_plan import zoo
 
@@ -226,7 +226,7 @@ def run_trial(trial: Trial, out: str, schedule: Schedule) -> dict:
     source = None
     if init_from and not start:
         source_trial = Path(init_from.format(seed=seed)).resolve()
-        source = latest_checkpoint(source_trial)
+        source = latest_checkpoint(source_trial, replay_buffer=False)
         if source is None:
             return {**result, "returncode": 1, "error": f"--init-from {source_trial} has no save to start from"}
     segment = folder / f"from{start}" if start else folder
@@ -333,12 +333,6 @@ def fork(source_trial: Path, step: int, folder: Path, entry: dict) -> str:
     record = json.loads(origin.read_text()) if origin.exists() else {}
     (folder / "init_from.json").write_text(json.dumps({**record, "forked_from": str(source_trial), "forked_at": step}))
     return ""
-
-
-def env_steps_at(trial: Path, step: int) -> int:
-    """The env steps a trial's save at ``step`` took in all, its own source's (every stage) counted."""
-    origin = trial / "init_from.json"
-    return step + (json.loads(origin.read_text()).get("init_from_env_steps", 0) if origin.exists() else 0)
 
 
 def _saved_files(source: Checkpoint) -> dict[str, str]:

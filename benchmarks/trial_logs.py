@@ -11,6 +11,7 @@ step = k + the segment's own step.
 from __future__ import annotations
 
 import csv
+import json
 import re
 from dataclasses import dataclass
 from pathlib import Path
@@ -55,8 +56,9 @@ def saves(trial: Path) -> list[Checkpoint]:
     return sorted((c for start, folder in segments(trial) for c in _checkpoints(start, folder)), key=lambda c: c.step)
 
 
-def latest_checkpoint(trial: Path) -> Checkpoint | None:
-    """The furthest complete checkpoint over all segments: CheckpointCallback's or a finished segment's."""
+def latest_checkpoint(trial: Path, replay_buffer: bool = True) -> Checkpoint | None:
+    """The furthest complete checkpoint over all segments: CheckpointCallback's or a finished segment's.
+    With ``replay_buffer=False`` a save without its buffer counts (enough to start another trial from)."""
     complete = []
     for start, folder in segments(trial):
         config = folder / "config.yml"
@@ -65,7 +67,9 @@ def latest_checkpoint(trial: Path) -> Checkpoint | None:
             complete += [
                 c
                 for c in _checkpoints(start, folder)
-                if c.model.exists() and c.replay_buffer.exists() and (c.vecnormalize is not None or not normalized)
+                if c.model.exists()
+                and (c.replay_buffer.exists() or not replay_buffer)
+                and (c.vecnormalize is not None or not normalized)
             ]
     return max(complete, key=lambda c: c.step, default=None)
 
@@ -95,6 +99,12 @@ def _checkpoints(start: int, folder: Path) -> list[Checkpoint]:
                 )
             )
     return found
+
+
+def env_steps_at(trial: Path, step: int) -> int:
+    """The env steps a trial's save at ``step`` took in all, its own source's (every stage) counted."""
+    origin = trial / "init_from.json"
+    return step + (json.loads(origin.read_text()).get("init_from_env_steps", 0) if origin.exists() else 0)
 
 
 def merged_evaluations(trial: Path) -> dict[str, np.ndarray] | None:

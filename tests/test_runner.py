@@ -334,7 +334,7 @@ def test_an_arms_unfinished_seeds_are_one_row_and_one_curve_wherever_they_stoppe
 
 def test_a_trial_started_from_an_unfinished_fine_tuned_trial_counts_both_sources(tmp_path):
     sys.path.insert(0, str(ROOT / "benchmarks"))
-    from run_grid import env_steps_at
+    from trial_logs import env_steps_at
 
     (tmp_path / "init_from.json").write_text(json.dumps({"init_from_step": 300000, "init_from_env_steps": 300000}))
     assert env_steps_at(tmp_path, 350000) == 650000  # 350k here, 300k in the trial it started from
@@ -367,6 +367,35 @@ def test_a_fork_continues_the_sources_save_with_its_buffer_under_its_own_config(
     record = json.loads((folder / "init_from.json").read_text())
     assert record == {"init_from_env_steps": 300000, "forked_from": str(source), "forked_at": 1500}
     assert wall_seconds(folder) == 0  # its top folder holds the save, no training of its own
+
+
+def test_a_kept_agent_is_a_save_without_its_buffer_that_a_trial_can_start_from(tmp_path):
+    sys.path.insert(0, str(ROOT / "benchmarks"))
+    import yaml
+    from keep_agents import keep, main
+    from trial_logs import env_steps_at, latest_checkpoint
+
+    trial, dest = tmp_path / "trial", tmp_path / "kept"
+    entry = {"sb3_plan/FetchStack2-v0": {"normalize": "{'norm_obs': True}"}}
+    for segment, names in ((trial, ("500",)), (trial / "from1000", ("500", "1000"))):
+        (segment / "checkpoints").mkdir(parents=True)
+        (segment / "config.yml").write_text(yaml.safe_dump(entry))
+        for n in names:
+            for kind in ("", "vecnormalize_", "replay_buffer_"):
+                suffix = ".zip" if not kind else ".pkl"
+                (segment / "checkpoints" / f"rl_model_{kind}{n}_steps{suffix}").write_text(f"{segment.name} {kind}{n}")
+    (trial / "from1000" / "checkpoints" / "rl_model_replay_buffer_1000_steps.pkl").unlink()  # a finished trial's
+    (trial / "init_from.json").write_text(json.dumps({"init_from_env_steps": 300000}))
+    assert latest_checkpoint(trial).step == 1500  # resuming needs the buffer; starting from it does not
+    assert keep(trial, dest) == 2000
+    save = latest_checkpoint(dest, replay_buffer=False)
+    assert save.step == 2000 and save.model.read_text() == "from1000 1000" and not save.replay_buffer.exists()
+    assert save.vecnormalize.read_text() == "from1000 vecnormalize_1000"
+    assert latest_checkpoint(dest) is None  # nothing to resume: a trial starts from it with an empty buffer
+    assert env_steps_at(dest, 2000) == 302000  # the stages before it still count
+    assert json.loads((dest / "kept_from.json").read_text())["env_steps"] == 302000
+    with pytest.raises(SystemExit, match="has no save"):
+        main(["--trial", str(tmp_path / "kept" / "checkpoints"), "--out", str(tmp_path / "again")])
 
 
 def test_progress_by_count_tells_a_mixture_episodes_count_from_its_length():
