@@ -60,12 +60,24 @@ def test_a_block_the_gripper_is_sent_to_is_attended_within_the_radius():
     assert mask_of(achieved, [O2 + [0, 0, 0.07], O1, O2], radius=0.08) == [0.0, 1.0]
 
 
+def test_with_a_column_a_block_the_gripper_rises_over_is_attended():
+    achieved = [GRIPPER, O1, O2]
+    over_o2 = [O2 + [0, 0, 0.1], O1, O2]  # lift_from_o2: the gripper 10 cm over the block it leaves
+    assert mask_of(achieved, over_o2) == [0.0, 0.0]
+    assert mask_of(achieved, over_o2, column=0.12) == [0.0, 1.0]
+    assert mask_of(achieved, over_o2, column=0.08) == [0.0, 0.0]  # too high over it
+    assert mask_of(achieved, [O2 + [0.06, 0, 0.1], O1, O2], column=0.12) == [0.0, 0.0]  # beside it
+    assert mask_of(achieved, [O2 - [0, 0, 0.1], O1, O2], column=0.12) == [0.0, 0.0]  # under it
+
+
 def test_it_narrows_a_mixtures_mask_and_keeps_padding_out():
     achieved = [GRIPPER, O1, O1]  # the second block repeats the first: padding
     assert mask_of(achieved, [GRIPPER, O1 + [0.1, 0, 0], O1 + [0.1, 0, 0]], mask=[1.0, 0.0]) == [1.0, 0.0]
 
 
 def test_bad_arguments_and_envs_are_named():
+    with pytest.raises(ValueError, match="column must be >= 0"):
+        SubgoalObjectMask(FixedGoals([GRIPPER, O1, O2], [GRIPPER, O1, O2]), column=-0.1)
     with pytest.raises(ValueError, match="radius must be > 0"):
         SubgoalObjectMask(FixedGoals([GRIPPER, O1, O2], [GRIPPER, O1, O2]), radius=0.0)
     with pytest.raises(TypeError, match="goal env's Dict observation"):
@@ -92,6 +104,25 @@ def test_under_the_scripted_controller_each_step_attends_the_block_its_action_na
             break
     assert info["is_success"]
     assert {"move_gripper_to", "move"} <= checked
+
+
+def test_under_a_lift_the_column_keeps_the_block_the_gripper_leaves_in_view():
+    from controllers import fetch_blocks
+
+    domain = {"n_blocks": 2, "gripper_in_goal": True, "lift": 0.1}
+    planner = PlannerSubgoalWrapper(gym.make("sb3_plan/FetchStack2-v0"), "blocks", domain, settle_steps=2)
+    env = SubgoalObjectMask(planner, column=0.12)
+    obs, _ = env.reset(seed=3)
+    lifts = set()
+    for _ in range(150):
+        named = re.match(r"lift_from_o(\d)", planner.next_action or "")
+        if named:
+            assert obs[OBJECT_MASK][int(named[1]) - 1] == 1.0, planner.next_action
+            lifts.add(planner.next_action)
+        obs, _, terminated, truncated, info = env.step(fetch_blocks(obs))
+        if terminated or truncated:
+            break
+    assert info["is_success"] and lifts
 
 
 def test_the_mixture_of_counts_takes_it_in_its_env_wrapper():

@@ -8,7 +8,9 @@ network grasps and carries the block as it does with one block (docs/results.md,
 The wrapper writes the observation's ``object_mask`` (:data:`sb3_plan.entities.OBJECT_MASK`), which
 :class:`sb3_plan.extractors.EntityExtractor` reads: an object is attended (1) while the desired goal
 moves it (its desired slot lies more than ``moved`` from its achieved slot) or puts a named
-entity's slot, such as the gripper's, within ``radius`` of it; else 0. Under an
+entity's slot, such as the gripper's, within ``radius`` of it; else 0. With ``column`` > 0 a named
+slot up to ``column`` above an object, within ``radius`` of it across, counts too: the blocks
+domain's ``lift_from_oX`` sends the gripper 10 cm over the block it leaves. Under an
 :class:`~sb3_plan.wrappers.ObjectCountMixture` it multiplies the mixture's mask, so padding stays
 out. The mask is part of the observation, computed for the goal the env gives, and HER's
 relabelled goals keep the mask of the step they come from. The reward is unchanged. Normalise only
@@ -47,6 +49,8 @@ class SubgoalObjectMask(gym.ObservationWrapper):
             the blocks domain's reach threshold by default.
         radius: how near (m) a named entity's desired slot must lie to an object's desired slot to
             count as sent to it (the gripper's grasp point is 2 cm above a block's centre).
+        column: how far (m) above an object's desired slot a named one may lie, within ``radius``
+            of it in x and y, to count as sent to it too; 0 for none.
     """
 
     def __init__(
@@ -55,12 +59,15 @@ class SubgoalObjectMask(gym.ObservationWrapper):
         entities: EntitySpec | dict | str = "fetch_blocks",
         moved: float = 0.025,
         radius: float = 0.05,
+        column: float = 0.0,
     ):
         super().__init__(env)
         for name, value in (("moved", moved), ("radius", radius)):
             if not value > 0:
                 raise ValueError(f"{name} must be > 0 m, got {value!r}")
-        self.moved, self.radius = float(moved), float(radius)
+        if not column >= 0:
+            raise ValueError(f"column must be >= 0 m (0: none), got {column!r}")
+        self.moved, self.radius, self.column = float(moved), float(radius), float(column)
         layout = check_spec(EntitySpec.from_kwargs(entities), env.observation_space)
         slots = [goal[:SLOT] for goal in layout.goal]  # xyz of each entity's slot (a free-slot mask follows)
         self._objects = np.array([ix for ix, kind in zip(slots, layout.kinds) if kind == REPEATED and len(ix)])
@@ -79,9 +86,12 @@ class SubgoalObjectMask(gym.ObservationWrapper):
         moves = np.linalg.norm(desired - achieved, axis=-1) > self.moved
         if not len(self._named):
             return moves
-        named = desired_goal[self._named]
-        sent = np.linalg.norm(desired[:, None] - named[None], axis=-1).min(axis=1) < self.radius
-        return moves | sent
+        offset = desired_goal[self._named][None] - desired[:, None]  # (object, named entity, xyz)
+        sent = np.linalg.norm(offset, axis=-1) < self.radius
+        if self.column:
+            across, up = np.linalg.norm(offset[..., :2], axis=-1), offset[..., 2]
+            sent |= (across < self.radius) & (up >= 0) & (up <= self.column)
+        return moves | sent.any(axis=1)
 
     def observation(self, observation: dict[str, Any]) -> dict[str, Any]:
         attended = self.attended(np.asarray(observation["achieved_goal"]), np.asarray(observation["desired_goal"]))
