@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass
 
 import numpy as np
@@ -48,15 +49,29 @@ class ReplanRule:
     ``settle``: the action counts as done (its subgoal reached, or G_sub holding) only once that has
     lasted more than this many steps in a row, so a block carried through its target at speed is
     not let go there: the next subgoal starts from objects that have come to rest.
+    ``settle_actions``: a regular expression; only the actions whose names it matches (``re.match``)
+    settle, the others move on at once (None: every action). A gripper's reach need not rest
+    before the grasp: settling it left a from-scratch agent hovering over the block
+    (docs/results.md, session 17).
     """
 
-    def __init__(self, patience: int = 0, settle: int = 0):
+    def __init__(self, patience: int = 0, settle: int = 0, settle_actions: str | None = None):
         for name, value in (("replan_patience", patience), ("settle_steps", settle)):
             whole = isinstance(value, (int, np.integer)) and not isinstance(value, bool)
             if not whole or value < 0:
                 raise ValueError(f"{name} must be >= 0 and a whole number of steps, got {value!r}")
         self.patience, self.settle = int(patience), int(settle)
+        try:
+            self.settle_actions = None if settle_actions is None else re.compile(settle_actions)
+        except (re.error, TypeError) as err:
+            raise ValueError(f"settle_actions must be a regular expression or None, got {settle_actions!r}: {err}")
         self._run = 0
+
+    def settles(self, action: str | None) -> int:
+        """The steps ``action``'s done must outlast: ``settle``, or 0 where ``settle_actions`` leaves it out."""
+        if self.settle_actions is None or (action is not None and self.settle_actions.match(action)):
+            return self.settle
+        return 0
 
     def reset(self) -> None:
         self._run = 0
@@ -69,9 +84,9 @@ class ReplanRule:
         done = changed and plan.pursuing and (reached or plan.sub_state <= state)
         lost = changed and (not plan.pursuing or not plan.kept <= state)
         if done and reached:
-            needed = self.settle
+            needed = self.settles(plan.action)
         elif done:
-            needed = max(self.patience, self.settle)
+            needed = max(self.patience, self.settles(plan.action))
         elif lost:
             needed = self.patience
         else:

@@ -305,9 +305,22 @@ def test_settle_steps_moves_on_only_once_the_subgoal_has_been_reached_for_longer
     assert resting == [False, False, True] and settling.next_action == "go_goal"
 
 
+def test_settle_actions_settles_only_the_actions_it_names():
+    for pattern, first_settles in (("go_goal", False), ("go_", True)):
+        env = PlannerSubgoalWrapper(PointGoalEnv(), _pad_domain(), settle_steps=2, settle_actions=pattern)
+        env.reset(seed=0)
+        env.unwrapped.goal = np.full(3, 0.8)
+        _visit(env, [OFF])
+        assert env.next_action == "go_near"
+        moved_on = _visit(env, [ON])["subgoal_switched"]
+        assert moved_on != first_settles and env.next_action == ("go_near" if first_settles else "go_goal")
+
+
 def test_settle_steps_must_be_a_whole_number_of_steps():
     with pytest.raises(ValueError, match="settle_steps must be >= 0 and a whole number"):
         PlannerSubgoalWrapper(PointGoalEnv(), _pad_domain(), settle_steps=1.5)
+    with pytest.raises(ValueError, match="settle_actions must be a regular expression or None, got '\\('"):
+        PlannerSubgoalWrapper(PointGoalEnv(), _pad_domain(), settle_steps=2, settle_actions="(")
 
 
 def test_reach_requires_atoms_pays_nothing_for_a_stale_subgoal_and_keeps_it():

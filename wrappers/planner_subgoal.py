@@ -107,6 +107,9 @@ class PlannerSubgoalWrapper(gym.Wrapper):
         settle_steps: the plan moves on from an action only once its subgoal has been reached (or its
             effects have held) for more than this many steps in a row, so objects come to rest first
             (a block carried through its target at speed is not let go there); 0 moves on at once.
+        settle_actions: a regular expression (``re.match``) naming the actions that settle; the
+            others move on at once. None (the default): every action. The blocks domain's placements
+            are ``"move_o"`` (``move_oX_to_target``, ``move_oX_on_oY``; not the gripper's reach).
         subgoal_slots: ``"held"`` or ``"free"`` (above): whether the slots that no atom of the
             subgoal sets hold their planning-time value or are left free, the mask in the goals.
         success_key: the env's ``info`` entry that says whether the final goal is reached;
@@ -127,6 +130,7 @@ class PlannerSubgoalWrapper(gym.Wrapper):
         reach_requires_atoms: bool | None = None,
         replan_patience: int = 0,
         settle_steps: int = 0,
+        settle_actions: str | None = None,
         success_key: str | None = None,
         subgoal_slots: Literal["held", "free"] = "held",
     ):
@@ -142,7 +146,7 @@ class PlannerSubgoalWrapper(gym.Wrapper):
         self.reach_requires_atoms = (
             self.domain.reach_requires_atoms if reach_requires_atoms is None else bool(reach_requires_atoms)
         )
-        self.replan = ReplanRule(replan_patience, settle_steps)
+        self.replan = ReplanRule(replan_patience, settle_steps, settle_actions)
         self.success_key = success_key
         if subgoal_slots not in ("held", "free"):
             raise ValueError(f"subgoal_slots must be 'held' or 'free', got {subgoal_slots!r}")
