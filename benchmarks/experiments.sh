@@ -392,3 +392,25 @@ $G --num-cpus 3 --tasks sb3_plan/FetchStackMix2-v0 --variants entities --seeds 0
     "replay_buffer_class=__import__('sb3_plan.replay', fromlist=['x']).SubgoalHerReplayBuffer" \
     "env_wrapper=[sb3_plan.wrappers.SubgoalObjectMask]" \
     --tag relational+l2+subgoal_her+object_focus+settle2+masked_mix_from_stack1
+
+# Session 17. A new checkout holds no runs/ (no saves): the chain starts again from FetchStack1.
+# FetchStack1 from scratch, the relational agent of session 11 (+l2+pnp_targets), trained and evaluated with
+# settle_steps=2 (stopped at 130k: two seeds hovered over the block; traced below)
+X="features_extractor_class=__import__('sb3_plan.extractors', fromlist=['x']).EntityExtractor, features_extractor_kwargs=dict(token_layers=(256,), embed_dim=128, robot_context=True)"
+TK="--env-kwargs air_target_prob=0.5 target_min_distance=0 --eval-env-kwargs air_target_prob=0 target_min_distance=0.1"
+$G --num-cpus 3 --tasks sb3_plan/FetchStack1-v0 --variants entities --seeds 0 1 2 --steps 300000 --checkpoint-freq 25000 $TK \
+    --wrapper-kwargs settle_steps=2 \
+    --hyperparams "policy_kwargs=dict(net_arch=[256, 256], target_q_bounds=(-50, 0), action_l2=1.0, $X)" --tag relational+l2+pnp_targets
+(cd benchmarks && OMP_NUM_THREADS=1 ../$PY trace_episode.py --checkpoint 125000 --episodes 2 --positions 2 --actions \
+  --trial ../runs/grid/sb3_plan_FetchStack1-v0/ddpg-entities+settle_steps=2+relational+l2+pnp_targets/kappa0/seed0 \
+  | tail -n +2 > ../docs/results/settle_reach/FetchStack1-v0_settle2_seed0_125000_trace.txt)
+# Training episodes by plan progress (0, 1, 2, 3 steps done) in 15k windows, from the committed subgoals.csv logs
+for arm in ddpg-entities+relational+l2+pnp_targets ddpg-entities+settle_steps=2+relational+l2+pnp_targets \
+    ddpg-entities+settle_actions=move_o+settle_steps=2+relational+l2+pnp_targets; do for lo in 25000 50000 75000 100000; do
+  for f in docs/results/logs/sb3_plan_FetchStack1-v0/$arm/kappa0/seed*/subgoals.csv; do
+    awk -F, -v lo=$lo -v hi=$((lo + 15000)) 'NR > 1 && $1 > lo && $1 <= hi {c[int($5)]++}
+      END {printf "[%d %d %d %d] ", c[0], c[1], c[2], c[3]}' "$f"; done; echo " $arm $lo"; done; done
+# The same with only the placements settling (settle_actions=move_o: not the gripper's reach), 300k
+$G --num-cpus 3 --tasks sb3_plan/FetchStack1-v0 --variants entities --seeds 0 1 2 --steps 300000 --checkpoint-freq 25000 $TK \
+    --wrapper-kwargs settle_steps=2 settle_actions=move_o \
+    --hyperparams "policy_kwargs=dict(net_arch=[256, 256], target_q_bounds=(-50, 0), action_l2=1.0, $X)" --tag relational+l2+pnp_targets

@@ -41,6 +41,7 @@ def run(
     subgoal_slots: str = "held",
     settle_steps: int = 0,
     domain_kwargs: dict | None = None,
+    settle_actions: str | None = None,
 ) -> dict:
     """``reach_requires_atoms`` None: the domain's choice, as the wrapper's default."""
     gym.register_envs(gymnasium_robotics)
@@ -48,7 +49,7 @@ def run(
     domain = sb3_plan.domains.for_env(env_id, **(domain_kwargs or {}))
     env = PlannerSubgoalWrapper(
         inner, domain, reach_requires_atoms=reach_requires_atoms, replan_patience=replan_patience,
-        subgoal_slots=subgoal_slots, settle_steps=settle_steps,
+        subgoal_slots=subgoal_slots, settle_steps=settle_steps, settle_actions=settle_actions,
     )  # fmt: skip
     controller = CONTROLLERS[env_id]
     successes, reached, sequences = [], [], collections.Counter()
@@ -74,6 +75,7 @@ def run(
         "replan_patience": replan_patience,
         "subgoal_slots": subgoal_slots,
         "settle_steps": settle_steps,
+        "settle_actions": settle_actions,
         "domain_kwargs": domain_kwargs or {},
         "success_rate": float(np.mean(successes)),
         "mean_subgoals_reached": float(np.mean(reached)),
@@ -95,6 +97,7 @@ def main() -> None:
     parser.add_argument("--replan-patience", type=int, default=0, help="PlannerSubgoalWrapper's replan_patience")
     parser.add_argument("--subgoal-slots", choices=["held", "free"], default="held", help="PlannerSubgoalWrapper's")
     parser.add_argument("--settle-steps", type=int, default=0, help="PlannerSubgoalWrapper's settle_steps")
+    parser.add_argument("--settle-actions", help="PlannerSubgoalWrapper's settle_actions (default: every action)")
     parser.add_argument(
         "--domain-kwargs", nargs="*", default=[], metavar="KEY=VALUE", help="the env's domain's arguments (lift=0.1)"
     )
@@ -105,7 +108,7 @@ def main() -> None:
         parser.error(str(error))
     result = run(
         args.env, args.episodes, args.seed, args.kappa, args.reach_requires_atoms, args.replan_patience,
-        args.subgoal_slots, args.settle_steps, domain_kwargs,
+        args.subgoal_slots, args.settle_steps, domain_kwargs, args.settle_actions,
     )  # fmt: skip
     print(json.dumps(result, indent=2))
 
