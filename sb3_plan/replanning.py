@@ -64,7 +64,9 @@ class ReplanRule:
         try:
             self.settle_actions = None if settle_actions is None else re.compile(settle_actions)
         except (re.error, TypeError) as err:
-            raise ValueError(f"settle_actions must be a regular expression or None, got {settle_actions!r}: {err}")
+            raise ValueError(
+                f"settle_actions must be a regular expression or None, got {settle_actions!r}: {err}"
+            ) from err
         self._run = 0
 
     def settles(self, action: str | None) -> int:
