@@ -75,10 +75,11 @@ TRAINING_ENV_KWARGS = {"sb3_plan/FetchStack1-v0": {"air_target_prob": 0.5, "targ
 """Arguments of a task's training env (rl-zoo3's ``env_kwargs`` entry; its evaluation env keeps the
 task's own): FetchStack1 trains on FetchPickAndPlace's targets, half of them lifted, none kept from
 the block, which a one-block agent needs to learn the grasp (docs/results.md, session 10)."""
-MIXTURE_PLANNING = {"settle_steps": 2}
-"""A mixture's planner moves on from a placement once the block has rested there 3 steps
-(docs/results.md, session 16; the blocks domain's ``lift`` gained more at inference, but a fork
-trained with it lost lifts, the block it leaves masked)."""
+MIXTURE_PLANNING = {"settle_steps": 2, "settle_actions": "move_o"}
+"""A mixture's planner moves on from a placement once the block has rested there 3 steps; the
+gripper's reach moves on at once (docs/results.md, sessions 16-17: settling every action costs a
+one-block episode's 50 steps, and the blocks domain's ``lift`` gained more at inference, but a
+fork trained with it lost lifts, the block it leaves masked)."""
 MIXTURE_DISCOUNT_HORIZON = 50
 """A mixture discounts (and clamps its target critic) as a 50-step task: each plan step is one."""
 EXTRACTOR = "__import__('sb3_plan.extractors', fromlist=['x']).EntityExtractor"

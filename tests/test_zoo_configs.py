@@ -79,6 +79,7 @@ def test_a_mixture_is_object_centric_and_discounts_as_a_50_step_task(algo):
     assert entry["env_kwargs"] == {
         "count_env_kwargs": {1: zoo.TRAINING_ENV_KWARGS["sb3_plan/FetchStack1-v0"]},
         "settle_steps": 2,
+        "settle_actions": "move_o",
     }
 
 
