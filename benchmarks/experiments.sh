@@ -414,3 +414,21 @@ for arm in ddpg-entities+relational+l2+pnp_targets ddpg-entities+settle_steps=2+
 $G --num-cpus 3 --tasks sb3_plan/FetchStack1-v0 --variants entities --seeds 0 1 2 --steps 300000 --checkpoint-freq 25000 $TK \
     --wrapper-kwargs settle_steps=2 settle_actions=move_o \
     --hyperparams "policy_kwargs=dict(net_arch=[256, 256], target_q_bounds=(-50, 0), action_l2=1.0, $X)" --tag relational+l2+pnp_targets
+# Its saves, committed for a later checkout (model and statistics, no replay buffer)
+$PY benchmarks/keep_agents.py --seeds 0 1 2 \
+    --trial 'runs/grid/sb3_plan_FetchStack1-v0/ddpg-entities+settle_actions=move_o+settle_steps=2+relational+l2+pnp_targets/kappa0/seed{seed}' \
+    --out 'docs/results/agents/FetchStack1-v0_relational_settle_placements/seed{seed}'
+# The scripted controllers with settling on every action and on the placements only (50 episodes; docs/results/oracle_settle/)
+(cd benchmarks && $PY oracle.py --env sb3_plan/FetchStack1-v0 --episodes 50 --settle-steps 2 \
+  > ../docs/results/oracle_settle/oracle_FetchStack1-v0_settle2.json)
+for e in FetchStack1-v0 FetchStack2-v0 FetchStack3-v0; do (cd benchmarks && $PY oracle.py --env sb3_plan/$e --episodes 50 \
+  --settle-steps 2 --settle-actions move_o > ../docs/results/oracle_settle/oracle_${e}_settle2_move_o.json); done
+# Next: the two-block arm from the kept agents, with the zoo's planning (placements settling), 700k (1M in all)
+# K='docs/results/agents/FetchStack1-v0_relational_settle_placements/seed{seed}'
+# $G --num-cpus 3 --tasks sb3_plan/FetchStackMix2-v0 --variants entities --seeds 0 1 2 --steps 700000 --checkpoint-freq 25000 \
+#     --init-from "$K" --entities fetch_blocks \
+#     --env-kwargs "count_env_kwargs={1: {air_target_prob: 0.5, target_min_distance: 0}}" settle_steps=2 settle_actions=move_o \
+#     --eval-env-kwargs "counts=[2]" settle_steps=2 settle_actions=move_o \
+#     --hyperparams gamma=0.98 "policy_kwargs=dict(net_arch=[256, 256], target_q_bounds=(-50, 0), action_l2=1.0, $X)" \
+#     "replay_buffer_class=__import__('sb3_plan.replay', fromlist=['x']).SubgoalHerReplayBuffer" \
+#     "env_wrapper=[sb3_plan.wrappers.SubgoalObjectMask]" --tag relational+l2+subgoal_her+object_focus+settle_placements+masked_mix_from_stack1

@@ -113,3 +113,8 @@
   kappas: [0]
   variants: [ddpg-entities+relational+l2+subgoal_her+object_focus+masked_mix_from_stack1,
              ddpg-entities+relational+l2+subgoal_her+object_focus+settle2+masked_mix_from_stack1]
+- suffix: settle_reach
+  tasks: [sb3_plan/FetchStack1-v0]
+  kappas: [0]
+  variants: [ddpg-entities+relational+l2+pnp_targets, ddpg-entities+settle_steps=2+relational+l2+pnp_targets,
+             ddpg-entities+settle_actions=move_o+settle_steps=2+relational+l2+pnp_targets]
