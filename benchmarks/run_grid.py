@@ -18,6 +18,7 @@ included, under this command's config (a one-change arm beside the trial it fork
 --init-from TRIAL starts each fresh trial from another trial's furthest save (model and VecNormalize
 statistics, an empty replay buffer): ``--init-from 'runs/grid/FetchPickAndPlace-v4/ddpg-planned/kappa0/seed{seed}'``
 fine-tunes each seed's pick-and-place agent on the task; the trial's env_steps_total and curves count its steps.
+The source needs no replay buffer: a folder that benchmarks/keep_agents.py wrote will do.
 With --entities fetch_blocks the source may have another number of blocks: the same object-centric
 weights start the trial (sb3_plan.curriculum.CarryAgentCallback, written into config.yml).
 The source and its step go to init_from.json and done.json; a resume continues from the trial's own
