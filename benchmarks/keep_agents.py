@@ -19,7 +19,7 @@ import shutil
 import sys
 from pathlib import Path
 
-from trial_logs import env_steps_at, latest_checkpoint, segments
+from trial_logs import env_steps_at, latest_checkpoint, lay_out_save, segments
 
 
 def keep(trial: Path, dest: Path) -> int:
@@ -28,12 +28,8 @@ def keep(trial: Path, dest: Path) -> int:
     if save is None:
         raise FileNotFoundError(f"{trial} has no save (model and VecNormalize statistics) to keep")
     config = next(folder / "config.yml" for start, folder in reversed(segments(trial)) if start < save.step)
-    checkpoints = dest / "checkpoints"
-    checkpoints.mkdir(parents=True, exist_ok=True)
+    lay_out_save(save, dest, replay_buffer=False)
     shutil.copy(config, dest / "config.yml")
-    shutil.copy(save.model, checkpoints / f"rl_model_{save.step}_steps.zip")
-    if save.vecnormalize is not None:
-        shutil.copy(save.vecnormalize, checkpoints / f"rl_model_vecnormalize_{save.step}_steps.pkl")
     origin = trial / "init_from.json"
     if origin.exists():
         shutil.copy(origin, dest / "init_from.json")

@@ -48,7 +48,7 @@ from pathlib import Path
 
 import yaml
 from huggingface_sb3 import EnvironmentName
-from trial_logs import Checkpoint, env_steps_at, latest_checkpoint, saves, segments, wall_seconds
+from trial_logs import Checkpoint, env_steps_at, latest_checkpoint, lay_out_save, saves, segments, wall_seconds
 
 from sb3_plan import zoo
 
@@ -321,14 +321,7 @@ def fork(source_trial: Path, step: int, folder: Path, entry: dict) -> str:
     if save is None or not save.replay_buffer.exists() or save.vecnormalize is None:
         found = ", ".join(str(c.step) for c in saves(source_trial) if c.replay_buffer.exists()) or "none"
         return f"--fork-from {source_trial} has no complete save at {step} (with its replay buffer: {found})"
-    (folder / "checkpoints").mkdir(parents=True, exist_ok=True)
-    for path, name in ((save.model, "rl_model"), (save.replay_buffer, "rl_model_replay_buffer"),
-                       (save.vecnormalize, "rl_model_vecnormalize")):  # fmt: skip
-        target = folder / "checkpoints" / f"{name}_{step}_steps{path.suffix}"
-        try:
-            os.link(path, target)  # the source's file may be pruned later; a hard link keeps it
-        except OSError:
-            shutil.copy(path, target)
+    lay_out_save(save, folder)
     (folder / "config.yml").write_text(yaml.safe_dump(entry))
     origin = source_trial / "init_from.json"
     record = json.loads(origin.read_text()) if origin.exists() else {}

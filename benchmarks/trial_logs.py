@@ -12,7 +12,9 @@ from __future__ import annotations
 
 import csv
 import json
+import os
 import re
+import shutil
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -99,6 +101,23 @@ def _checkpoints(start: int, folder: Path) -> list[Checkpoint]:
                 )
             )
     return found
+
+
+def lay_out_save(save: Checkpoint, folder: Path, replay_buffer: bool = True) -> None:
+    """Put ``save``'s files (its replay buffer only with ``replay_buffer``) into ``folder``'s
+    checkpoints/ under the names :func:`latest_checkpoint` reads, at the save's absolute step."""
+    (folder / "checkpoints").mkdir(parents=True, exist_ok=True)
+    files = [(save.model, "rl_model"), (save.vecnormalize, "rl_model_vecnormalize")]
+    if replay_buffer:
+        files.append((save.replay_buffer, "rl_model_replay_buffer"))
+    for path, name in files:
+        if path is None:
+            continue
+        target = folder / "checkpoints" / f"{name}_{save.step}_steps{path.suffix}"
+        try:
+            os.link(path, target)  # the source's file may be pruned later; a hard link keeps it
+        except OSError:
+            shutil.copy(path, target)
 
 
 def env_steps_at(trial: Path, step: int) -> int:
