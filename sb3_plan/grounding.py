@@ -40,15 +40,10 @@ def ground_subgoal(
     atoms: Iterable[str],
     achieved: np.ndarray,
     final_goal: np.ndarray,
-    keep_holding: bool = False,
 ) -> np.ndarray:
     """Start from ``achieved`` and apply the target of every groundable atom until nothing changes.
 
     Slots that no atom sets keep their current value. Region atoms are skipped (no target).
-    With ``keep_holding`` an atom that holds in the subgoal built so far (within its threshold)
-    leaves its slot where it is: a block already at its target stays where it stands, and the block
-    to go on it is grounded on that spot, not on the target's centre (where the two thresholds add up
-    and ``(on o2 o1)`` fails with o2 reached). Algorithm 1, the default, moves every slot to its target.
     An acyclic chain of n predicates settles within n + 1 passes; a cycle or two atoms that want
     one slot in different places never settles, and raises :class:`GroundingError`.
     """
@@ -58,8 +53,6 @@ def ground_subgoal(
     for _ in range(len(active) + 1):
         moved = []
         for p in active:
-            if keep_holding and p.truth(layout, subgoal, goal)[0]:
-                continue
             idx = layout.index(p.slot)
             value = p.target_of(layout, subgoal, goal)
             if not np.array_equal(subgoal[:, idx], value):

@@ -53,28 +53,21 @@ class ReplanRule:
     settle, the others move on at once (None: every action). A gripper's reach need not rest
     before the grasp: settling it left a from-scratch agent hovering over the block
     (docs/results.md, session 17).
-
-    ``reground``: plan again (and so ground the subgoal from the current state) once the subgoal has
-    been ``stuck`` for more than this many steps in a row: its slots reached while an atom it
-    requires does not hold. A block placed on the spot where the block under it stood when the
-    subgoal was grounded, after that block moved, is such a subgoal; S does not change and the plan
-    would keep it to the episode's end. 0: never. Only a subgoal that stays stuck is ground again,
-    so the goal stays still while the agent pursues it.
     """
 
-    def __init__(self, patience: int = 0, settle: int = 0, settle_actions: str | None = None, reground: int = 0):
-        for name, value in (("replan_patience", patience), ("settle_steps", settle), ("reground_stuck", reground)):
+    def __init__(self, patience: int = 0, settle: int = 0, settle_actions: str | None = None):
+        for name, value in (("replan_patience", patience), ("settle_steps", settle)):
             whole = isinstance(value, (int, np.integer)) and not isinstance(value, bool)
             if not whole or value < 0:
                 raise ValueError(f"{name} must be >= 0 and a whole number of steps, got {value!r}")
-        self.patience, self.settle, self.reground = int(patience), int(settle), int(reground)
+        self.patience, self.settle = int(patience), int(settle)
         try:
             self.settle_actions = None if settle_actions is None else re.compile(settle_actions)
         except (re.error, TypeError) as err:
             raise ValueError(
                 f"settle_actions must be a regular expression or None, got {settle_actions!r}: {err}"
             ) from err
-        self._run = self._stuck = 0
+        self._run = 0
 
     def settles(self, action: str | None) -> int:
         """The steps ``action``'s done must outlast: ``settle``, or 0 where ``settle_actions`` leaves it out."""
@@ -83,17 +76,11 @@ class ReplanRule:
         return 0
 
     def reset(self) -> None:
-        self._run = self._stuck = 0
+        self._run = 0
 
-    def __call__(
-        self, plan: ActivePlan, state: frozenset[str], reached: bool, goal_changed: bool, stuck: bool = False
-    ) -> bool:
+    def __call__(self, plan: ActivePlan, state: frozenset[str], reached: bool, goal_changed: bool) -> bool:
         if goal_changed:
-            self._run = self._stuck = 0
-            return True
-        self._stuck = self._stuck + 1 if stuck and self.reground else 0
-        if self._stuck > self.reground:
-            self._run = self._stuck = 0
+            self._run = 0
             return True
         changed = state != plan.state
         done = changed and plan.pursuing and (reached or plan.sub_state <= state)

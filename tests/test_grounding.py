@@ -81,22 +81,6 @@ def test_dependent_targets_settle_in_any_order():
     np.testing.assert_allclose(subgoal[0:3], subgoal[6:9] + blocks.GRIP_OFFSET)
 
 
-def test_keep_holding_grounds_the_next_block_on_the_block_as_it_stands():
-    domain = DOMAINS[(2, True)]
-    final = np.array([1.4, 0.9, 0.6, 1.3, 0.8, blocks.FETCH_TABLE_Z, 1.3, 0.8, 0.47])
-    o1 = np.array([1.3, 0.78, blocks.FETCH_TABLE_Z])  # 2 cm from its target: (at_target o1) holds
-    o2 = np.array([1.1, 0.6, 0.5])
-    achieved = np.concatenate([o2 + blocks.GRIP_OFFSET, o1, o2])  # the gripper carries o2
-    atoms = {"(at_target o1)", "(on o2 o1)", "(gripper_at o2)"}
-    exact = ground_subgoal(domain.layout, domain.by_atom, atoms, achieved, final)
-    kept = ground_subgoal(domain.layout, domain.by_atom, atoms, achieved, final, keep_holding=True)
-    np.testing.assert_allclose(exact[3:6], final[3:6])  # Algorithm 1: o1 at its target's centre, o2 above that
-    np.testing.assert_allclose(exact[6:9], final[3:6] + blocks.BLOCK_HEIGHT)
-    np.testing.assert_allclose(kept[3:6], o1)  # o1 left where it stands, o2 above it, the gripper at o2
-    np.testing.assert_allclose(kept[6:9], o1 + blocks.BLOCK_HEIGHT)
-    np.testing.assert_allclose(kept[0:3], kept[6:9] + blocks.GRIP_OFFSET)
-
-
 def test_conflicting_targets_raise_naming_the_predicates():
     layout = SlotLayout([Slot("a", ("achieved_goal", 0), ("desired_goal", 0), 0.1)])
     preds = {

@@ -316,27 +316,11 @@ def test_settle_actions_settles_only_the_actions_it_names():
         assert moved_on != first_settles and env.next_action == ("go_near" if first_settles else "go_goal")
 
 
-def test_reground_stuck_grounds_a_stale_subgoal_again_once_it_has_lasted():
-    env, (obs, reward, _, _, info) = _stale_step(reach_requires_atoms=True, reground_stuck=1)
-    assert not info["subgoal_switched"] and reward == -1.0  # on the stale spot, one step
-    np.testing.assert_allclose(obs["desired_goal"], [0.0, 0.0, 0.0])
-    *_, info = env.step(np.zeros(3, dtype=np.float32))  # two steps: more than 1
-    assert info["subgoal_switched"] and env.next_action == "go_near"
-    np.testing.assert_allclose(env.subgoal, [0.04, 0.04, 0.04])  # 'near' the pad where it is now
-    pursuing = PlannerSubgoalWrapper(PointGoalEnv(), _pad_domain(), reground_stuck=1)
-    pursuing.reset(seed=0)
-    pursuing.unwrapped.goal = np.full(3, 0.8)
-    _visit(pursuing, [OFF])
-    assert not any(_visit(pursuing, [OFF])["subgoal_switched"] for _ in range(4))  # not reached: kept still
-
-
 def test_settle_steps_must_be_a_whole_number_of_steps():
     with pytest.raises(ValueError, match="settle_steps must be >= 0 and a whole number"):
         PlannerSubgoalWrapper(PointGoalEnv(), _pad_domain(), settle_steps=1.5)
     with pytest.raises(ValueError, match="settle_actions must be a regular expression or None, got '\\('"):
         PlannerSubgoalWrapper(PointGoalEnv(), _pad_domain(), settle_steps=2, settle_actions="(")
-    with pytest.raises(ValueError, match="reground_stuck must be >= 0 and a whole number"):
-        PlannerSubgoalWrapper(PointGoalEnv(), _pad_domain(), reground_stuck=-1)
 
 
 def test_reach_requires_atoms_pays_nothing_for_a_stale_subgoal_and_keeps_it():

@@ -110,13 +110,6 @@ class PlannerSubgoalWrapper(gym.Wrapper):
         settle_actions: a regular expression (``re.match``) naming the actions that settle; the
             others move on at once. None (the default): every action. The blocks domain's placements
             are ``"move_o"`` (``move_oX_to_target``, ``move_oX_on_oY``; not the gripper's reach).
-        reground_stuck: plan and ground again once the subgoal's slots have been reached for more than
-            this many steps in a row while an atom it requires does not hold (with
-            ``reach_requires_atoms``: a block set where the block under it stood before that one
-            moved); 0 (the default) keeps such a subgoal to the episode's end.
-        keep_holding: ground the subgoal with the slots of atoms that already hold left where they are
-            (:func:`~sb3_plan.grounding.ground_subgoal`); False (the default): Algorithm 1, every
-            atom's slot at its target.
         subgoal_slots: ``"held"`` or ``"free"`` (above): whether the slots that no atom of the
             subgoal sets hold their planning-time value or are left free, the mask in the goals.
         success_key: the env's ``info`` entry that says whether the final goal is reached;
@@ -138,8 +131,6 @@ class PlannerSubgoalWrapper(gym.Wrapper):
         replan_patience: int = 0,
         settle_steps: int = 0,
         settle_actions: str | None = None,
-        reground_stuck: int = 0,
-        keep_holding: bool = False,
         success_key: str | None = None,
         subgoal_slots: Literal["held", "free"] = "held",
     ):
@@ -155,8 +146,7 @@ class PlannerSubgoalWrapper(gym.Wrapper):
         self.reach_requires_atoms = (
             self.domain.reach_requires_atoms if reach_requires_atoms is None else bool(reach_requires_atoms)
         )
-        self.replan = ReplanRule(replan_patience, settle_steps, settle_actions, reground_stuck)
-        self.keep_holding = bool(keep_holding)
+        self.replan = ReplanRule(replan_patience, settle_steps, settle_actions)
         self.success_key = success_key
         if subgoal_slots not in ("held", "free"):
             raise ValueError(f"subgoal_slots must be 'held' or 'free', got {subgoal_slots!r}")
@@ -198,11 +188,8 @@ class PlannerSubgoalWrapper(gym.Wrapper):
         reached = bool(self._reached(achieved, self.plan.subgoal, self._tested()))
         if reached:
             self.stats.reached(self.plan)
-        stuck = bool(
-            self.replan.reground and not reached and self.layout.reached(achieved, self.plan.subgoal, self._tested())
-        )
         switched = False
-        if self.replan(self.plan, self.state, reached, goal_changed, stuck):  # decide
+        if self.replan(self.plan, self.state, reached, goal_changed):  # decide
             previous = self.plan
             self.plan = self._make_plan(self.state, achieved, final_goal, goal_changed)  # plan, ground
             switched = not (
@@ -222,9 +209,7 @@ class PlannerSubgoalWrapper(gym.Wrapper):
             self._goal_atoms = self.domain.abstraction.goal(final_goal)
         plan = self._search(state, self._goal_atoms)
         if plan is not None and len(plan) > 0:
-            subgoal = ground_subgoal(
-                self.layout, self.domain.by_atom, plan.next_state, achieved, final_goal, self.keep_holding
-            )
+            subgoal = ground_subgoal(self.layout, self.domain.by_atom, plan.next_state, achieved, final_goal)
             mask = (
                 bound_slots(self.layout, self.domain.by_atom, plan.next_state)
                 if self.free_slots
