@@ -68,6 +68,10 @@ def test_with_a_column_a_block_the_gripper_rises_over_is_attended():
     assert mask_of(achieved, over_o2, column=0.08) == [0.0, 0.0]  # too high over it
     assert mask_of(achieved, [O2 + [0.06, 0, 0.1], O1, O2], column=0.12) == [0.0, 0.0]  # beside it
     assert mask_of(achieved, [O2 - [0, 0, 0.1], O1, O2], column=0.12) == [0.0, 0.0]  # under it
+    carry_onto_o2 = [O2 + [0, 0, 0.07], O2 + [0, 0, 0.05], O2]  # o1 on o2: the gripper 7 cm over o2
+    assert mask_of(achieved, carry_onto_o2, column=0.12) == [1.0, 1.0]
+    assert mask_of(achieved, carry_onto_o2, column=0.12, column_from=0.085) == [1.0, 0.0]  # o2 stays out
+    assert mask_of(achieved, over_o2, column=0.12, column_from=0.085) == [0.0, 1.0]
 
 
 def test_it_narrows_a_mixtures_mask_and_keeps_padding_out():
@@ -78,6 +82,8 @@ def test_it_narrows_a_mixtures_mask_and_keeps_padding_out():
 def test_bad_arguments_and_envs_are_named():
     with pytest.raises(ValueError, match="column must be >= 0"):
         SubgoalObjectMask(FixedGoals([GRIPPER, O1, O2], [GRIPPER, O1, O2]), column=-0.1)
+    with pytest.raises(ValueError, match="column_from must be >= 0 m and below column"):
+        SubgoalObjectMask(FixedGoals([GRIPPER, O1, O2], [GRIPPER, O1, O2]), column=0.12, column_from=0.12)
     with pytest.raises(ValueError, match="radius must be > 0"):
         SubgoalObjectMask(FixedGoals([GRIPPER, O1, O2], [GRIPPER, O1, O2]), radius=0.0)
     with pytest.raises(TypeError, match="goal env's Dict observation"):
@@ -111,18 +117,22 @@ def test_under_a_lift_the_column_keeps_the_block_the_gripper_leaves_in_view():
 
     domain = {"n_blocks": 2, "gripper_in_goal": True, "lift": 0.1}
     planner = PlannerSubgoalWrapper(gym.make("sb3_plan/FetchStack2-v0"), "blocks", domain, settle_steps=2)
-    env = SubgoalObjectMask(planner, column=0.12)
+    env = SubgoalObjectMask(planner, column=0.12, column_from=0.085)
     obs, _ = env.reset(seed=3)
-    lifts = set()
+    lifts, carries = set(), set()
     for _ in range(150):
         named = re.match(r"lift_from_o(\d)", planner.next_action or "")
         if named:
             assert obs[OBJECT_MASK][int(named[1]) - 1] == 1.0, planner.next_action
             lifts.add(planner.next_action)
+        carried = re.match(r"move_o(\d)_on_o(\d)", planner.next_action or "")
+        if carried:  # the block carried in view, the one below out of it
+            assert obs[OBJECT_MASK].tolist() == [float(i == int(carried[1]) - 1) for i in range(2)], planner.next_action
+            carries.add(planner.next_action)
         obs, _, terminated, truncated, info = env.step(fetch_blocks(obs))
         if terminated or truncated:
             break
-    assert info["is_success"] and lifts
+    assert info["is_success"] and lifts and carries
 
 
 def test_the_mixture_of_counts_takes_it_in_its_env_wrapper():

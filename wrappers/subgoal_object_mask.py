@@ -9,8 +9,12 @@ The wrapper writes the observation's ``object_mask`` (:data:`sb3_plan.entities.O
 :class:`sb3_plan.extractors.EntityExtractor` reads: an object is attended (1) while the desired goal
 moves it (its desired slot lies more than ``moved`` from its achieved slot) or puts a named
 entity's slot, such as the gripper's, within ``radius`` of it; else 0. With ``column`` > 0 a named
-slot up to ``column`` above an object, within ``radius`` of it across, counts too: the blocks
-domain's ``lift_from_oX`` sends the gripper 10 cm over the block it leaves. Under an
+slot more than ``column_from`` and up to ``column`` above an object, within ``radius`` of it across,
+counts too: the blocks domain's ``lift_from_oX`` sends the gripper 10 cm over the block it leaves.
+Carrying a block onto another sends the gripper 7 cm over the block below, which must stay out
+(session 13): ``column_from=0.085, column=0.12`` keeps the one and not the other. With the column
+from 0, the carry brought the block below back into view, and a two-block agent trained under it
+fell from 20-75 % to 0 % within 5k steps (docs/results.md, session 18). Under an
 :class:`~sb3_plan.wrappers.ObjectCountMixture` it multiplies the mixture's mask, so padding stays
 out. The mask is part of the observation, computed for the goal the env gives, and HER's
 relabelled goals keep the mask of the step they come from. The reward is unchanged. Normalise only
@@ -51,6 +55,7 @@ class SubgoalObjectMask(gym.ObservationWrapper):
             count as sent to it (the gripper's grasp point is 2 cm above a block's centre).
         column: how far (m) above an object's desired slot a named one may lie, within ``radius``
             of it in x and y, to count as sent to it too; 0 for none.
+        column_from: how far (m) above it the column starts (0: at the object's slot).
     """
 
     def __init__(
@@ -60,6 +65,7 @@ class SubgoalObjectMask(gym.ObservationWrapper):
         moved: float = 0.025,
         radius: float = 0.05,
         column: float = 0.0,
+        column_from: float = 0.0,
     ):
         super().__init__(env)
         for name, value in (("moved", moved), ("radius", radius)):
@@ -67,7 +73,10 @@ class SubgoalObjectMask(gym.ObservationWrapper):
                 raise ValueError(f"{name} must be > 0 m, got {value!r}")
         if not column >= 0:
             raise ValueError(f"column must be >= 0 m (0: none), got {column!r}")
+        if not 0 <= column_from < max(column, 1e-12):
+            raise ValueError(f"column_from must be >= 0 m and below column ({column!r}), got {column_from!r}")
         self.moved, self.radius, self.column = float(moved), float(radius), float(column)
+        self.column_from = float(column_from)
         layout = check_spec(EntitySpec.from_kwargs(entities), env.observation_space)
         slots = [goal[:SLOT] for goal in layout.goal]  # xyz of each entity's slot (a free-slot mask follows)
         self._objects = np.array([ix for ix, kind in zip(slots, layout.kinds) if kind == REPEATED and len(ix)])
@@ -90,7 +99,7 @@ class SubgoalObjectMask(gym.ObservationWrapper):
         sent = np.linalg.norm(offset, axis=-1) < self.radius
         if self.column:
             across, up = np.linalg.norm(offset[..., :2], axis=-1), offset[..., 2]
-            sent |= (across < self.radius) & (up >= 0) & (up <= self.column)
+            sent |= (across < self.radius) & (up >= self.column_from) & (up <= self.column)
         return moves | sent.any(axis=1)
 
     def observation(self, observation: dict[str, Any]) -> dict[str, Any]:
