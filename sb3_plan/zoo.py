@@ -75,11 +75,10 @@ TRAINING_ENV_KWARGS = {"sb3_plan/FetchStack1-v0": {"air_target_prob": 0.5, "targ
 """Arguments of a task's training env (rl-zoo3's ``env_kwargs`` entry; its evaluation env keeps the
 task's own): FetchStack1 trains on FetchPickAndPlace's targets, half of them lifted, none kept from
 the block, which a one-block agent needs to learn the grasp (docs/results.md, session 10)."""
-MIXTURE_PLANNING = {"settle_steps": 2, "settle_actions": "move_o"}
-"""A mixture's planner moves on from a placement once the block has rested there 3 steps; the
-gripper's reach moves on at once (docs/results.md, sessions 16-17: settling every action costs a
-one-block episode's 50 steps, and the blocks domain's ``lift`` gained more at inference, but a
-fork trained with it lost lifts, the block it leaves masked)."""
+MIXTURE_PLANNING = {"settle_steps": 2, "settle_actions": "move_o", "domain_kwargs": {"lift": 0.1}}
+"""A mixture's planner moves on from a placement once the block has rested there 3 steps (the
+gripper's reach moves on at once: settling every action costs a one-block episode's 50 steps),
+and the gripper rises 10 cm over a block it leaves before it moves on (docs/results.md, sessions 16-18)."""
 MIXTURE_DISCOUNT_HORIZON = 50
 """A mixture discounts (and clamps its target critic) as a 50-step task: each plan step is one."""
 EXTRACTOR = "__import__('sb3_plan.extractors', fromlist=['x']).EntityExtractor"
@@ -87,6 +86,9 @@ RELATIONAL = "dict(token_layers=(256,), embed_dim=128, robot_context=True)"
 """The EntityExtractor with a per-token network that relates each object to the robot."""
 SUBGOAL_HER = "__import__('sb3_plan.replay', fromlist=['x']).SubgoalHerReplayBuffer"
 OBJECT_MASK = "sb3_plan.wrappers.SubgoalObjectMask"
+LIFT_COLUMN = {"column": 0.12, "column_from": 0.085}
+"""The mask's column over a block: a lift's 10 cm keeps the block it leaves in view, a carry's 7 cm
+over the block below does not (docs/results.md, session 18)."""
 MIXTURE_NORMALIZE = f"{{'norm_obs': True, 'norm_reward': False, 'norm_obs_keys': {list(OBS_KEYS)}}}"
 """A mixture's VecNormalize: its ``object_mask`` stays 0 or 1."""
 ALGOS = ("ddpg", "td3", "sac", "tqc")
@@ -182,7 +184,7 @@ def mixture(algo_entry, largest: Task) -> dict:
         policy_kwargs = policy_kwargs[:-1] + ", action_l2=1.0)"
     return {
         **entry,
-        "env_wrapper": [OBJECT_MASK],
+        "env_wrapper": [{OBJECT_MASK: dict(LIFT_COLUMN)}],
         "env_kwargs": {
             "count_env_kwargs": {1: dict(TRAINING_ENV_KWARGS["sb3_plan/FetchStack1-v0"])},
             **copy.deepcopy(MIXTURE_PLANNING),

@@ -62,7 +62,7 @@ def test_the_planner_of_an_entry_takes_the_envs_domain_and_its_reach_test():
 
 def test_a_mixture_plans_inside_and_trains_every_50_steps():
     entry = zoo.hyperparams("ddpg")["sb3_plan/FetchStackMix-v0"]
-    assert entry["env_wrapper"] == [zoo.OBJECT_MASK] and entry["train_freq"] == [50, "step"]
+    assert entry["env_wrapper"] == [{zoo.OBJECT_MASK: zoo.LIFT_COLUMN}] and entry["train_freq"] == [50, "step"]
     assert entry["gradient_steps"] == 15 and entry["buffer_size"] == 750_000  # FetchStack3's, per 50 steps
     assert "sb3_plan/FetchStackMix-v0" not in zoo.hyperparams("ddpg", planned=False)  # it cannot plan less
     two = zoo.hyperparams("ddpg")["sb3_plan/FetchStackMix2-v0"]  # one and two blocks: FetchStack2's settings
@@ -80,6 +80,7 @@ def test_a_mixture_is_object_centric_and_discounts_as_a_50_step_task(algo):
         "count_env_kwargs": {1: zoo.TRAINING_ENV_KWARGS["sb3_plan/FetchStack1-v0"]},
         "settle_steps": 2,
         "settle_actions": "move_o",
+        "domain_kwargs": {"lift": 0.1},
     }
 
 
@@ -109,8 +110,11 @@ def test_rl_zoo3_builds_the_mixtures_learner_from_the_config_file(tmp_path):
     model = manager.setup_experiment()[0]
     venv = model.get_env()
     assert venv.env_is_wrapped(SubgoalObjectMask) == [True]
+    assert venv.get_attr("column") == [0.12] and venv.get_attr("column_from") == [0.085]
     (mixture,) = venv.get_attr("envs")
     assert [env.unwrapped.air_target_prob for env in mixture] == [0.5, 0.0]  # lifted targets for one block only
+    assert [env.replan.settle for env in mixture] == [2, 2]  # each count's planner: settling and the lift
+    assert all("(gripper_over o1)" in env.domain.by_atom for env in mixture)
     assert isinstance(model.actor.features_extractor, EntityExtractor)
     assert isinstance(model.critic.features_extractor, EntityExtractor)
     assert isinstance(model.replay_buffer, SubgoalHerReplayBuffer) and model.gamma == 0.98
