@@ -423,12 +423,59 @@ $PY benchmarks/keep_agents.py --seeds 0 1 2 \
   > ../docs/results/oracle_settle/oracle_FetchStack1-v0_settle2.json)
 for e in FetchStack1-v0 FetchStack2-v0 FetchStack3-v0; do (cd benchmarks && $PY oracle.py --env sb3_plan/$e --episodes 50 \
   --settle-steps 2 --settle-actions move_o > ../docs/results/oracle_settle/oracle_${e}_settle2_move_o.json); done
-# Next: the two-block arm from the kept agents, with the zoo's planning (placements settling), 700k (1M in all)
-# K='docs/results/agents/FetchStack1-v0_relational_settle_placements/seed{seed}'
-# $G --num-cpus 3 --tasks sb3_plan/FetchStackMix2-v0 --variants entities --seeds 0 1 2 --steps 700000 --checkpoint-freq 25000 \
-#     --init-from "$K" --entities fetch_blocks \
-#     --env-kwargs "count_env_kwargs={1: {air_target_prob: 0.5, target_min_distance: 0}}" settle_steps=2 settle_actions=move_o \
-#     --eval-env-kwargs "counts=[2]" settle_steps=2 settle_actions=move_o \
-#     --hyperparams gamma=0.98 "policy_kwargs=dict(net_arch=[256, 256], target_q_bounds=(-50, 0), action_l2=1.0, $X)" \
-#     "replay_buffer_class=__import__('sb3_plan.replay', fromlist=['x']).SubgoalHerReplayBuffer" \
-#     "env_wrapper=[sb3_plan.wrappers.SubgoalObjectMask]" --tag relational+l2+subgoal_her+object_focus+settle_placements+masked_mix_from_stack1
+
+# Session 18. The two-block arm from session 17's kept FetchStack1 agents, with the zoo's planning (placements
+# settling, sb3_plan.zoo.MIXTURE_PLANNING), 700k (1M in all); stopped at the session's end and its saves kept
+K='docs/results/agents/FetchStack1-v0_relational_settle_placements/seed{seed}'
+$G --num-cpus 3 --tasks sb3_plan/FetchStackMix2-v0 --variants entities --seeds 0 1 2 --steps 700000 --checkpoint-freq 25000 \
+    --init-from "$K" --entities fetch_blocks \
+    --env-kwargs "count_env_kwargs={1: {air_target_prob: 0.5, target_min_distance: 0}}" settle_steps=2 settle_actions=move_o \
+    --eval-env-kwargs "counts=[2]" settle_steps=2 settle_actions=move_o \
+    --hyperparams gamma=0.98 "policy_kwargs=dict(net_arch=[256, 256], target_q_bounds=(-50, 0), action_l2=1.0, $X)" \
+    "replay_buffer_class=__import__('sb3_plan.replay', fromlist=['x']).SubgoalHerReplayBuffer" \
+    "env_wrapper=[sb3_plan.wrappers.SubgoalObjectMask]" --tag relational+l2+subgoal_her+object_focus+settle_placements+masked_mix_from_stack1
+# (stopped at 200k of its 700k, 500k in all, to fork the lift arm below)
+A=runs/grid/sb3_plan_FetchStackMix2-v0/ddpg-entities+relational+l2+subgoal_her+object_focus+settle_placements+masked_mix_from_stack1/kappa0
+# Its 150k agents at inference, 100 two-block episodes per seed (docs/results/stuck/): as trained; with a subgoal that
+# stays reached with an atom missing for more than 5 steps planned and grounded again (reground_stuck=5); with the
+# slots of atoms that already hold left where they are (keep_holding=true); both. Those two options ran at commit
+# 7c3a253 and were removed after (no gain): `git checkout 7c3a253` to rerun these four arms.
+for arm in none reground_stuck=5 keep_holding=true "keep_holding=true reground_stuck=5"; do for s in 0 1 2; do
+  (cd benchmarks && OMP_NUM_THREADS=1 ../$PY trace_episode.py --trial ../$A/seed$s --checkpoint 150000 --episodes 100 --summary \
+    --env-kwargs "counts=[2]" $([ "$arm" != none ] && echo $arm) \
+    > ../docs/results/stuck/FetchStackMix2-v0_settle_placements_seed${s}_150000_$(echo "$arm" | tr ' =' '_-').txt); done; done
+# ... with the base block placed within 1.5 cm of its target before the plan goes on (the blocks domain's atom thresholds)
+for s in 0 1 2; do (cd benchmarks && OMP_NUM_THREADS=1 ../$PY trace_episode.py --trial ../$A/seed$s --checkpoint 150000 \
+  --episodes 100 --summary --env-kwargs "counts=[2]" "domain_kwargs={thresholds: {'(at_target o1)': 0.015, '(at_target o2)': 0.015}}" \
+  > ../docs/results/stuck/FetchStackMix2-v0_settle_placements_seed${s}_150000_at_target_threshold-0.015.txt); done
+# ... and where their failures end (40 episodes per seed)
+for s in 0 1 2; do (cd benchmarks && OMP_NUM_THREADS=1 ../$PY stall_probe.py --trial ../$A/seed$s --checkpoint 150000 \
+  --episodes 40 > ../docs/results/stuck/stall_FetchStackMix2-v0_settle_placements_seed${s}_150000.md); done
+# The arm forked at 200k (its replay buffer too) with the blocks domain's lift (the gripper rises 10 cm over a block it
+# leaves) in training and evaluation, and SubgoalObjectMask(column=0.12) keeping the block under the lift in view
+$G --num-cpus 3 --tasks sb3_plan/FetchStackMix2-v0 --variants entities --seeds 0 1 2 --steps 700000 --checkpoint-freq 25000 \
+    --fork-from "$A/seed{seed}" --fork-at 200000 \
+    --env-kwargs "count_env_kwargs={1: {air_target_prob: 0.5, target_min_distance: 0}}" settle_steps=2 settle_actions=move_o "domain_kwargs={lift: 0.1}" \
+    --eval-env-kwargs "counts=[2]" settle_steps=2 settle_actions=move_o "domain_kwargs={lift: 0.1}" \
+    --hyperparams gamma=0.98 "policy_kwargs=dict(net_arch=[256, 256], target_q_bounds=(-50, 0), action_l2=1.0, $X)" \
+    "replay_buffer_class=__import__('sb3_plan.replay', fromlist=['x']).SubgoalHerReplayBuffer" \
+    "env_wrapper=[{sb3_plan.wrappers.SubgoalObjectMask: {column: 0.12}}]" \
+    --tag relational+l2+subgoal_her+object_focus+settle_placements+lift10+column12+forked_200k
+# (stopped at 225k: every evaluation 0 %; the column from 0 brings the block below a carry into view, see below)
+# The arm's seed-0 agent at 200k with the lift at inference under three masks: a copy of the trial whose config.yml
+# names the mask's column (docs/results/column/)
+for v in "0.0 0.0" "0.12 0.0" "0.12 0.085"; do set -- $v; D=/tmp/col_$1_$2; rm -rf $D; mkdir -p $D
+  cp -rs "$(realpath $A/seed0)/checkpoints" $D/; cp $A/seed0/trial.json $A/seed0/init_from.json $D/
+  $PY -c "import sys, yaml; c = yaml.safe_load(open('$A/seed0/config.yml')); next(iter(c.values()))['env_wrapper'] = [
+    {'sb3_plan.wrappers.SubgoalObjectMask': {'column': $1, 'column_from': $2}}]; yaml.safe_dump(c, open('$D/config.yml', 'w'))"
+  (cd benchmarks && OMP_NUM_THREADS=1 ../$PY trace_episode.py --trial $D --checkpoint 200000 --episodes 30 --summary \
+    --env-kwargs "domain_kwargs={lift: 0.1}" | tail -n 1); done
+# The lift arm again with the column from 8.5 cm (the carry's 7 cm over the block below stays out)
+$G --num-cpus 3 --tasks sb3_plan/FetchStackMix2-v0 --variants entities --seeds 0 1 2 --steps 700000 --checkpoint-freq 25000 \
+    --fork-from "$A/seed{seed}" --fork-at 200000 \
+    --env-kwargs "count_env_kwargs={1: {air_target_prob: 0.5, target_min_distance: 0}}" settle_steps=2 settle_actions=move_o "domain_kwargs={lift: 0.1}" \
+    --eval-env-kwargs "counts=[2]" settle_steps=2 settle_actions=move_o "domain_kwargs={lift: 0.1}" \
+    --hyperparams gamma=0.98 "policy_kwargs=dict(net_arch=[256, 256], target_q_bounds=(-50, 0), action_l2=1.0, $X)" \
+    "replay_buffer_class=__import__('sb3_plan.replay', fromlist=['x']).SubgoalHerReplayBuffer" \
+    "env_wrapper=[{sb3_plan.wrappers.SubgoalObjectMask: {column: 0.12, column_from: 0.085}}]" \
+    --tag relational+l2+subgoal_her+object_focus+settle_placements+lift10+column85_120+forked_200k

@@ -118,3 +118,11 @@
   kappas: [0]
   variants: [ddpg-entities+relational+l2+pnp_targets, ddpg-entities+settle_steps=2+relational+l2+pnp_targets,
              ddpg-entities+settle_actions=move_o+settle_steps=2+relational+l2+pnp_targets]
+- suffix: settle_placements
+  tasks: [sb3_plan/FetchStackMix2-v0]
+  kappas: [0]
+  variants: [ddpg-entities+relational+l2+subgoal_her+object_focus+masked_mix_from_stack1,
+             ddpg-entities+relational+l2+subgoal_her+object_focus+settle2+masked_mix_from_stack1,
+             ddpg-entities+relational+l2+subgoal_her+object_focus+settle_placements+masked_mix_from_stack1,
+             ddpg-entities+relational+l2+subgoal_her+object_focus+settle_placements+lift10+column12+forked_200k,
+             ddpg-entities+relational+l2+subgoal_her+object_focus+settle_placements+lift10+column85_120+forked_200k]
