@@ -479,3 +479,14 @@ $G --num-cpus 3 --tasks sb3_plan/FetchStackMix2-v0 --variants entities --seeds 0
     "replay_buffer_class=__import__('sb3_plan.replay', fromlist=['x']).SubgoalHerReplayBuffer" \
     "env_wrapper=[{sb3_plan.wrappers.SubgoalObjectMask: {column: 0.12, column_from: 0.085}}]" \
     --tag relational+l2+subgoal_her+object_focus+settle_placements+lift10+column85_120+forked_200k
+# (stopped at 325k of the fork, 625k in all; its saves kept:)
+$PY benchmarks/keep_agents.py --seeds 0 1 2 \
+    --trial "runs/grid/sb3_plan_FetchStackMix2-v0/ddpg-entities+relational+l2+subgoal_her+object_focus+settle_placements+lift10+column85_120+forked_200k/kappa0/seed{seed}" \
+    --out 'docs/results/agents/FetchStackMix2-v0_relational_lift_column/seed{seed}'
+# Next: the rest of the 1M budget. Where runs/ survived, rerun the fork command above: the trial resumes from its own
+# save with its replay buffer. Else from the kept agents, with an empty buffer, 375k (the zoo's mixture entry now plans
+# and masks this way):
+# L='docs/results/agents/FetchStackMix2-v0_relational_lift_column/seed{seed}'
+# $G --num-cpus 3 --tasks sb3_plan/FetchStackMix2-v0 --variants entities --seeds 0 1 2 --steps 375000 --checkpoint-freq 25000 \
+#     --init-from "$L" --entities fetch_blocks --eval-env-kwargs "counts=[2]" settle_steps=2 settle_actions=move_o "domain_kwargs={lift: 0.1}" \
+#     --tag relational+l2+subgoal_her+object_focus+settle_placements+lift10+column85_120+from_kept_625k

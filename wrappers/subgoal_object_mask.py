@@ -9,7 +9,7 @@ The wrapper writes the observation's ``object_mask`` (:data:`sb3_plan.entities.O
 :class:`sb3_plan.extractors.EntityExtractor` reads: an object is attended (1) while the desired goal
 moves it (its desired slot lies more than ``moved`` from its achieved slot) or puts a named
 entity's slot, such as the gripper's, within ``radius`` of it; else 0. With ``column`` > 0 a named
-slot more than ``column_from`` and up to ``column`` above an object, within ``radius`` of it across,
+slot at least ``column_from`` and up to ``column`` above an object, within ``radius`` of it across,
 counts too: the blocks domain's ``lift_from_oX`` sends the gripper 10 cm over the block it leaves.
 Carrying a block onto another sends the gripper 7 cm over the block below, which must stay out
 (session 13): ``column_from=0.085, column=0.12`` keeps the one and not the other. With the column
