@@ -490,3 +490,9 @@ $PY benchmarks/keep_agents.py --seeds 0 1 2 \
 # $G --num-cpus 3 --tasks sb3_plan/FetchStackMix2-v0 --variants entities --seeds 0 1 2 --steps 375000 --checkpoint-freq 25000 \
 #     --init-from "$L" --entities fetch_blocks --eval-env-kwargs "counts=[2]" settle_steps=2 settle_actions=move_o "domain_kwargs={lift: 0.1}" \
 #     --tag relational+l2+subgoal_her+object_focus+settle_placements+lift10+column85_120+from_kept_625k
+# The kept 625k two-block agents zero-shot on three blocks (never trained on three), with the zoo's mixture planning
+# (lift, settling, column), 30 episodes per seed (docs/results/zero_shot/)
+for s in 0 1 2; do (cd benchmarks && OMP_NUM_THREADS=1 ../$PY trace_episode.py \
+  --trial ../docs/results/agents/FetchStackMix2-v0_relational_lift_column/seed$s --checkpoint final \
+  --task sb3_plan/FetchStackMix-v0 --carry fetch_blocks --episodes 30 --summary --progress-skipping lift_from_ \
+  --env-kwargs "counts=[3]" > ../docs/results/zero_shot/FetchStack3_from_FetchStackMix2-v0_lift_column_seed${s}_625k.txt); done
