@@ -452,15 +452,18 @@ for s in 0 1 2; do (cd benchmarks && OMP_NUM_THREADS=1 ../$PY trace_episode.py -
 for s in 0 1 2; do (cd benchmarks && OMP_NUM_THREADS=1 ../$PY stall_probe.py --trial ../$A/seed$s --checkpoint 150000 \
   --episodes 40 > ../docs/results/stuck/stall_FetchStackMix2-v0_settle_placements_seed${s}_150000.md); done
 # The arm forked at 200k (its replay buffer too) with the blocks domain's lift (the gripper rises 10 cm over a block it
-# leaves) in training and evaluation, and SubgoalObjectMask(column=0.12) keeping the block under the lift in view
-$G --num-cpus 3 --tasks sb3_plan/FetchStackMix2-v0 --variants entities --seeds 0 1 2 --steps 700000 --checkpoint-freq 25000 \
+# leaves) in training and evaluation; $1: the arguments of the SubgoalObjectMask that keeps the block under the lift in view
+lift_fork() {
+  $G --num-cpus 3 --tasks sb3_plan/FetchStackMix2-v0 --variants entities --seeds 0 1 2 --steps 700000 --checkpoint-freq 25000 \
     --fork-from "$A/seed{seed}" --fork-at 200000 \
     --env-kwargs "count_env_kwargs={1: {air_target_prob: 0.5, target_min_distance: 0}}" settle_steps=2 settle_actions=move_o "domain_kwargs={lift: 0.1}" \
     --eval-env-kwargs "counts=[2]" settle_steps=2 settle_actions=move_o "domain_kwargs={lift: 0.1}" \
     --hyperparams gamma=0.98 "policy_kwargs=dict(net_arch=[256, 256], target_q_bounds=(-50, 0), action_l2=1.0, $X)" \
     "replay_buffer_class=__import__('sb3_plan.replay', fromlist=['x']).SubgoalHerReplayBuffer" \
-    "env_wrapper=[{sb3_plan.wrappers.SubgoalObjectMask: {column: 0.12}}]" \
-    --tag relational+l2+subgoal_her+object_focus+settle_placements+lift10+column12+forked_200k
+    "env_wrapper=[{sb3_plan.wrappers.SubgoalObjectMask: {$1}}]" \
+    --tag relational+l2+subgoal_her+object_focus+settle_placements+lift10+$2+forked_200k
+}
+lift_fork "column: 0.12" column12
 # (stopped at 225k: every evaluation 0 %; the column from 0 brings the block below a carry into view, see below)
 # The arm's seed-0 agent at 200k with the lift at inference under three masks: a copy of the trial whose config.yml
 # names the mask's column (docs/results/column/)
@@ -471,19 +474,12 @@ for v in "0.0 0.0" "0.12 0.0" "0.12 0.085"; do set -- $v; D=/tmp/col_$1_$2; rm -
   (cd benchmarks && OMP_NUM_THREADS=1 ../$PY trace_episode.py --trial $D --checkpoint 200000 --episodes 30 --summary \
     --env-kwargs "domain_kwargs={lift: 0.1}" | tail -n 1); done
 # The lift arm again with the column from 8.5 cm (the carry's 7 cm over the block below stays out)
-$G --num-cpus 3 --tasks sb3_plan/FetchStackMix2-v0 --variants entities --seeds 0 1 2 --steps 700000 --checkpoint-freq 25000 \
-    --fork-from "$A/seed{seed}" --fork-at 200000 \
-    --env-kwargs "count_env_kwargs={1: {air_target_prob: 0.5, target_min_distance: 0}}" settle_steps=2 settle_actions=move_o "domain_kwargs={lift: 0.1}" \
-    --eval-env-kwargs "counts=[2]" settle_steps=2 settle_actions=move_o "domain_kwargs={lift: 0.1}" \
-    --hyperparams gamma=0.98 "policy_kwargs=dict(net_arch=[256, 256], target_q_bounds=(-50, 0), action_l2=1.0, $X)" \
-    "replay_buffer_class=__import__('sb3_plan.replay', fromlist=['x']).SubgoalHerReplayBuffer" \
-    "env_wrapper=[{sb3_plan.wrappers.SubgoalObjectMask: {column: 0.12, column_from: 0.085}}]" \
-    --tag relational+l2+subgoal_her+object_focus+settle_placements+lift10+column85_120+forked_200k
+lift_fork "column: 0.12, column_from: 0.085" column85_120
 # (stopped at 325k of the fork, 625k in all; its saves kept:)
 $PY benchmarks/keep_agents.py --seeds 0 1 2 \
     --trial "runs/grid/sb3_plan_FetchStackMix2-v0/ddpg-entities+relational+l2+subgoal_her+object_focus+settle_placements+lift10+column85_120+forked_200k/kappa0/seed{seed}" \
     --out 'docs/results/agents/FetchStackMix2-v0_relational_lift_column/seed{seed}'
-# Next: the rest of the 1M budget. Where runs/ survived, rerun the fork command above: the trial resumes from its own
+# Next: the rest of the 1M budget. Where runs/ survived, rerun the lift_fork line above: the trial resumes from its own
 # save with its replay buffer. Else from the kept agents, with an empty buffer, 375k (the zoo's mixture entry now plans
 # and masks this way):
 # L='docs/results/agents/FetchStackMix2-v0_relational_lift_column/seed{seed}'
