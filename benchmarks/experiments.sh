@@ -475,20 +475,36 @@ for v in "0.0 0.0" "0.12 0.0" "0.12 0.085"; do set -- $v; D=/tmp/col_$1_$2; rm -
     --env-kwargs "domain_kwargs={lift: 0.1}" | tail -n 1); done
 # The lift arm again with the column from 8.5 cm (the carry's 7 cm over the block below stays out)
 lift_fork "column: 0.12, column_from: 0.085" column85_120
-# (stopped at 325k of the fork, 625k in all; its saves kept:)
+# (stopped at 325k of the fork, 625k in all; its saves kept, replaced by its 1M saves in session 19: git checkout 4351d24 -- docs/results/agents)
 $PY benchmarks/keep_agents.py --seeds 0 1 2 \
     --trial "runs/grid/sb3_plan_FetchStackMix2-v0/ddpg-entities+relational+l2+subgoal_her+object_focus+settle_placements+lift10+column85_120+forked_200k/kappa0/seed{seed}" \
     --out 'docs/results/agents/FetchStackMix2-v0_relational_lift_column/seed{seed}'
-# Next: the rest of the 1M budget. Where runs/ survived, rerun the lift_fork line above: the trial resumes from its own
-# save with its replay buffer. Else from the kept agents, with an empty buffer, 375k (the zoo's mixture entry now plans
-# and masks this way):
-# L='docs/results/agents/FetchStackMix2-v0_relational_lift_column/seed{seed}'
-# $G --num-cpus 3 --tasks sb3_plan/FetchStackMix2-v0 --variants entities --seeds 0 1 2 --steps 375000 --checkpoint-freq 25000 \
-#     --init-from "$L" --entities fetch_blocks --eval-env-kwargs "counts=[2]" settle_steps=2 settle_actions=move_o "domain_kwargs={lift: 0.1}" \
-#     --tag relational+l2+subgoal_her+object_focus+settle_placements+lift10+column85_120+from_kept_625k
 # The kept 625k two-block agents zero-shot on three blocks (never trained on three), with the zoo's mixture planning
 # (lift, settling, column), 30 episodes per seed (docs/results/zero_shot/)
 for s in 0 1 2; do (cd benchmarks && OMP_NUM_THREADS=1 ../$PY trace_episode.py \
   --trial ../docs/results/agents/FetchStackMix2-v0_relational_lift_column/seed$s --checkpoint final \
   --task sb3_plan/FetchStackMix-v0 --carry fetch_blocks --episodes 30 --summary --progress-skipping lift_from_ \
   --env-kwargs "counts=[3]" > ../docs/results/zero_shot/FetchStack3_from_FetchStackMix2-v0_lift_column_seed${s}_625k.txt); done
+
+# Session 19. The lift fork (the lift_fork line above, rerun: the trial resumed from its 325k save with its replay buffer)
+# to its 700k, 1M in all; its final saves kept in place of the 625k ones (those: git checkout 4351d24 -- docs/results/agents)
+lift_fork "column: 0.12, column_from: 0.085" column85_120
+$PY benchmarks/keep_agents.py --seeds 0 1 2 \
+    --trial "runs/grid/sb3_plan_FetchStackMix2-v0/ddpg-entities+relational+l2+subgoal_her+object_focus+settle_placements+lift10+column85_120+forked_200k/kappa0/seed{seed}" \
+    --out 'docs/results/agents/FetchStackMix2-v0_relational_lift_column_1M/seed{seed}'
+# The 1M agents zero-shot on three blocks (30 episodes per seed) and four (20), never trained on either, with the zoo's
+# mixture planning (lift, settling, column); and where their two-block failures end (40 episodes per seed)
+F2=runs/grid/sb3_plan_FetchStackMix2-v0/ddpg-entities+relational+l2+subgoal_her+object_focus+settle_placements+lift10+column85_120+forked_200k/kappa0
+for s in 0 1 2; do for n in 3 4; do (cd benchmarks && OMP_NUM_THREADS=1 ../$PY trace_episode.py --trial ../$F2/seed$s \
+  --checkpoint final --task sb3_plan/FetchStackMix-v0 --carry fetch_blocks --episodes $((n == 3 ? 30 : 20)) --summary \
+  --progress-skipping lift_from_ --env-kwargs "counts=[$n]" \
+  > ../docs/results/zero_shot/FetchStack${n}_from_FetchStackMix2-v0_lift_column_seed${s}_1M.txt); done
+  (cd benchmarks && OMP_NUM_THREADS=1 ../$PY stall_probe.py --trial ../$F2/seed$s --checkpoint final --episodes 40 \
+    > ../docs/results/stuck/stall_FetchStackMix2-v0_lift_column_seed${s}_1M.md); done
+# ... and seed 0's at 500k of the trial (800k in all), before its evaluations fell
+(cd benchmarks && OMP_NUM_THREADS=1 ../$PY stall_probe.py --trial ../$F2/seed0 --checkpoint 500000 --episodes 40 \
+  > ../docs/results/stuck/stall_FetchStackMix2-v0_lift_column_seed0_800k.md)
+# Next: the three-block stage from the kept 1M agents, with the zoo's mixture entry as it is (lift, settling, column)
+# $G --num-cpus 3 --tasks sb3_plan/FetchStackMix-v0 --variants entities --seeds 0 1 2 --steps 300000 --checkpoint-freq 25000 \
+#     --init-from 'docs/results/agents/FetchStackMix2-v0_relational_lift_column_1M/seed{seed}' --entities fetch_blocks \
+#     --eval-env-kwargs "counts=[3]" settle_steps=2 settle_actions=move_o "domain_kwargs={lift: 0.1}" --tag lift_column+from_stack2_1M
