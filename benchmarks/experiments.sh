@@ -504,6 +504,9 @@ for s in 0 1 2; do for n in 3 4; do (cd benchmarks && OMP_NUM_THREADS=1 ../$PY t
 # ... and seed 0's at 500k of the trial (800k in all), before its evaluations fell
 (cd benchmarks && OMP_NUM_THREADS=1 ../$PY stall_probe.py --trial ../$F2/seed0 --checkpoint 500000 --episodes 40 \
   > ../docs/results/stuck/stall_FetchStackMix2-v0_lift_column_seed0_800k.md)
+# ... and seed 0's 1M agent on 5 episodes, its slots, subgoal and action every 3 steps
+(cd benchmarks && OMP_NUM_THREADS=1 ../$PY trace_episode.py --trial ../$F2/seed0 --checkpoint final --episodes 5 --positions 3 \
+  > ../docs/results/stuck/FetchStackMix2-v0_lift_column_seed0_1M_trace.txt)
 # Next: the three-block stage from the kept 1M agents, with the zoo's mixture entry as it is (lift, settling, column)
 # $G --num-cpus 3 --tasks sb3_plan/FetchStackMix-v0 --variants entities --seeds 0 1 2 --steps 300000 --checkpoint-freq 25000 \
 #     --init-from 'docs/results/agents/FetchStackMix2-v0_relational_lift_column_1M/seed{seed}' --entities fetch_blocks \
