@@ -507,6 +507,21 @@ for s in 0 1 2; do for n in 3 4; do (cd benchmarks && OMP_NUM_THREADS=1 ../$PY t
 # ... and seed 0's 1M agent on 5 episodes, its slots, subgoal and action every 3 steps
 (cd benchmarks && OMP_NUM_THREADS=1 ../$PY trace_episode.py --trial ../$F2/seed0 --checkpoint final --episodes 5 --positions 3 \
   > ../docs/results/stuck/FetchStackMix2-v0_lift_column_seed0_1M_trace.txt)
+# ... and its episode 4 as the planner saw it: abstract state, action, G_sub, subgoal and slots at a few steps
+(cd benchmarks && OMP_NUM_THREADS=1 ../$PY - > ../docs/results/stuck/FetchStackMix2-v0_lift_column_seed0_1M_episode4_atoms.txt <<PYEOF
+import sys; sys.path.insert(0, "."); from pathlib import Path; import gymnasium as gym
+gym.register_envs(__import__("gymnasium_robotics"))
+from trace_episode import load_trial_agent, active_planner
+task, kw, model, venv = load_trial_agent(Path("../$F2/seed0"), "final", "ddpg")
+venv.seed(4); obs = venv.reset(); t = 0; done = [False]
+while not done[0]:
+    obs, r, done, info = venv.step(model.predict(obs, deterministic=True)[0]); p = active_planner(venv)
+    if t in (18, 20, 23, 24, 40, 96):
+        print(t, "S:", sorted(p.abstract_state), "| action:", p.plan.action, "| G_sub:", sorted(p.plan.sub_state),
+              "| subgoal:", p.plan.subgoal.round(3).tolist(), "| achieved:", venv.get_original_obs()["achieved_goal"][0].round(3).tolist())
+    t += 1
+PYEOF
+)
 # Next: the three-block stage from the kept 1M agents, with the zoo's mixture entry as it is (lift, settling, column)
 # $G --num-cpus 3 --tasks sb3_plan/FetchStackMix-v0 --variants entities --seeds 0 1 2 --steps 300000 --checkpoint-freq 25000 \
 #     --init-from 'docs/results/agents/FetchStackMix2-v0_relational_lift_column_1M/seed{seed}' --entities fetch_blocks \
