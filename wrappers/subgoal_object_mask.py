@@ -72,7 +72,7 @@ class SubgoalObjectMask(gym.ObservationWrapper):
                 raise ValueError(f"{name} must be > 0 m, got {value!r}")
         if not column >= 0:
             raise ValueError(f"column must be >= 0 m (0: none), got {column!r}")
-        if not 0 <= column_from < max(column, 1e-12):
+        if not (column_from == 0 or 0 < column_from < column):  # 0: the column starts at the object
             raise ValueError(f"column_from must be >= 0 m and below column ({column!r}), got {column_from!r}")
         self.moved, self.radius, self.column = float(moved), float(radius), float(column)
         self.column_from = float(column_from)
