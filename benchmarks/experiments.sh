@@ -489,12 +489,11 @@ for s in 0 1 2; do (cd benchmarks && OMP_NUM_THREADS=1 ../$PY trace_episode.py \
 # Session 19. The lift fork (the lift_fork line above, rerun: the trial resumed from its 325k save with its replay buffer)
 # to its 700k, 1M in all; its final saves kept in place of the 625k ones (those: git checkout 4351d24 -- docs/results/agents)
 lift_fork "column: 0.12, column_from: 0.085" column85_120
-$PY benchmarks/keep_agents.py --seeds 0 1 2 \
-    --trial "runs/grid/sb3_plan_FetchStackMix2-v0/ddpg-entities+relational+l2+subgoal_her+object_focus+settle_placements+lift10+column85_120+forked_200k/kappa0/seed{seed}" \
+F2=runs/grid/sb3_plan_FetchStackMix2-v0/ddpg-entities+relational+l2+subgoal_her+object_focus+settle_placements+lift10+column85_120+forked_200k/kappa0
+$PY benchmarks/keep_agents.py --seeds 0 1 2 --trial "$F2/seed{seed}" \
     --out 'docs/results/agents/FetchStackMix2-v0_relational_lift_column_1M/seed{seed}'
 # The 1M agents zero-shot on three blocks (30 episodes per seed) and four (20), never trained on either, with the zoo's
 # mixture planning (lift, settling, column); and where their two-block failures end (40 episodes per seed)
-F2=runs/grid/sb3_plan_FetchStackMix2-v0/ddpg-entities+relational+l2+subgoal_her+object_focus+settle_placements+lift10+column85_120+forked_200k/kappa0
 for s in 0 1 2; do for n in 3 4; do (cd benchmarks && OMP_NUM_THREADS=1 ../$PY trace_episode.py --trial ../$F2/seed$s \
   --checkpoint final --task sb3_plan/FetchStackMix-v0 --carry fetch_blocks --episodes $((n == 3 ? 30 : 20)) --summary \
   --progress-skipping lift_from_ --env-kwargs "counts=[$n]" \
