@@ -17,7 +17,7 @@ class Abstraction:
     by side, the gripper between them, perceptual noise), only the atom whose target is nearest,
     relative to its threshold, is kept, and one that ``yields`` only where no other holds. Without
     this a state could hold ``(gripper_at o2)`` and ``(gripper_at o3)`` together, and no subgoal
-    can ground both.
+    can ground both. An atom that ``shares_slot`` stands outside the rule.
     """
 
     def __init__(self, layout: SlotLayout, predicates: Sequence[AnyPredicate]):
@@ -28,7 +28,8 @@ class Abstraction:
         self._regions = [i for i, p in enumerate(self.predicates) if not isinstance(p, Predicate)]
         by_slot: dict[str, list[int]] = {}
         for i in self._groundable:
-            by_slot.setdefault(self.predicates[i].slot, []).append(i)
+            if not self.predicates[i].shares_slot:
+                by_slot.setdefault(self.predicates[i].slot, []).append(i)
         self._slot_groups = [group for group in by_slot.values() if len(group) > 1]
         self._yielding = [np.array([self.predicates[i].yields for i in group]) for group in self._slot_groups]
         self._groundable_slot = np.array([layout.names.index(self.predicates[i].slot) for i in self._groundable])

@@ -28,7 +28,9 @@ class Predicate:
 
     ``threshold`` defaults to the slot's reward threshold. ``yields``: where an atom on the same
     slot that does not yield holds too, this one is false, however near (a gripper that carries
-    a block over another is at the one it carries, not over the other).
+    a block over another is at the one it carries, not over the other). ``shares_slot``: the atom
+    holds beside the other atoms of its slot, outside the one-atom-per-slot rule; for an atom whose
+    target agrees with theirs wherever both hold (a block at rest is at rest on its target too).
     """
 
     atom: str
@@ -36,6 +38,7 @@ class Predicate:
     target: TargetFn
     threshold: float | None = None
     yields: bool = False
+    shares_slot: bool = False
 
     def __post_init__(self) -> None:
         if self.threshold is not None and not self.threshold > 0:  # NaN fails this too

@@ -84,3 +84,15 @@ def test_one_atom_per_slot_the_nearest_wins():
     # Two blocks 4 cm apart, the hand 1.5 cm from b2: both atoms are within 5 cm, b2 is nearer.
     achieved = np.array([0.025, 0, 0, 0, 0, 0, 0.04, 0, 0])
     assert Abstraction(layout, preds).state(achieved, achieved) == {"(hand_at b2)"}
+
+
+def test_an_atom_that_shares_its_slot_holds_beside_the_nearest():
+    layout = SlotLayout(
+        [Slot(n, ("achieved_goal", 3 * i), ("desired_goal", 3 * i), 0.05) for i, n in enumerate(("hand", "b1", "b2"))]
+    )
+    preds = [Predicate(f"(hand_at {b})", "hand", lambda s, g, b=b: s[b]) for b in ("b1", "b2")]
+    low = Predicate("(hand_low)", "hand", lambda s, g: s["hand"] * [1, 1, 0], shares_slot=True)
+    achieved = np.array([0.025, 0, 0, 0, 0, 0, 0.04, 0, 0])
+    assert Abstraction(layout, [*preds, low]).state(achieved, achieved) == {"(hand_at b2)", "(hand_low)"}
+    achieved[2] = 0.1  # raised: still at neither block's height, and no longer low
+    assert Abstraction(layout, [*preds, low]).state(achieved, achieved) == set()
