@@ -72,7 +72,7 @@ def test_with_lift_the_gripper_rises_over_each_block_it_put_down_before_it_moves
         "move_gripper_to_o3", "move_o3_on_o2", "lift_from_o3",
         "move_gripper_to_target",
     ]  # fmt: skip
-    assert plan.states[3] == frozenset({"(at_target o1)", "(gripper_over o1)"})
+    assert plan.states[3] == frozenset({"(at_target o1)", "(gripper_over o1)", "(rests o1)"})
     # a gripper already away from every block goes straight on
     assert planner.plan(frozenset({"(at_target o1)"}), tower_goal(2)).actions[0] == "move_gripper_to_o2"
 
@@ -87,7 +87,7 @@ def test_lift_grounds_the_gripper_straight_over_the_block():
     achieved = np.array([1.3, 0.7, z + 0.02, 1.3, 0.7, z, 1.2, 0.8, z])  # o1 put down, the gripper at it
     goal = np.array([1.1, 0.9, 0.6, 1.3, 0.7, z, 1.3, 0.7, z + 0.05])
     state = domain.abstraction.state(achieved, goal)
-    assert state == {"(gripper_at o1)", "(at_target o1)"}
+    assert state == {"(gripper_at o1)", "(at_target o1)", "(rests o1)", "(rests o2)"}
     plan = domain.make_planner().plan(state, domain.abstraction.goal(goal))
     assert plan.actions[0] == "lift_from_o1"
     subgoal = ground_subgoal(domain.layout, domain.by_atom, plan.next_state, achieved, goal)
@@ -107,6 +107,49 @@ def test_a_gripper_carrying_a_block_over_another_is_at_the_one_it_carries():
     assert "(gripper_at o1)" in state and "(gripper_over o2)" not in state
     achieved[3:6] = [1.2, 0.8, z]  # o1 put down elsewhere: now the gripper is over o2
     assert "(gripper_over o2)" in domain.abstraction.state(achieved, goal)
+
+
+def test_a_lift_lets_a_block_held_in_the_air_come_to_rest_on_what_lies_under_it():
+    import numpy as np
+
+    from sb3_plan.grounding import ground_subgoal
+
+    domain = blocks.domain(n_blocks=2, gripper_in_goal=True, lift=0.1)
+    z = blocks.FETCH_TABLE_Z
+    goal = np.array([1.1, 0.9, 0.6, 1.3, 0.7, z, 1.3, 0.7, z + 0.05])
+    planner = domain.make_planner()
+    for o1, o2_z in (([1.2, 0.8, z], z), ([1.385, 0.7, z], z + 0.05)):  # o1 aside, then 1.5 cm off under o2
+        o2 = [1.4, 0.7, z + 0.09]  # a failed carry: o2 held 9 cm up, o1 knocked off its target
+        achieved = np.array([1.4, 0.7, z + 0.11, *o1, *o2])
+        state = domain.abstraction.state(achieved, goal)
+        assert state == {"(gripper_at o2)", "(rests o1)"}
+        plan = planner.plan(state, domain.abstraction.goal(goal))
+        assert plan.actions[0] == "lift_from_o2" and "(rests o2)" in plan.next_state
+        subgoal = ground_subgoal(domain.layout, domain.by_atom, plan.next_state, achieved, goal)
+        np.testing.assert_allclose(subgoal[6:], [1.4, 0.7, o2_z])  # down on the table, or on o1's top
+        np.testing.assert_allclose(subgoal[:3], [1.4, 0.7, o2_z + 0.1])  # the gripper 10 cm over it there
+        assert domain.abstraction.state(subgoal, goal) >= {"(gripper_over o2)"}
+
+
+def test_a_block_rests_beside_its_place_carrying_it_ends_that_and_the_lift_restores_it():
+    import numpy as np
+
+    domain = blocks.domain(n_blocks=2, gripper_in_goal=True, lift=0.1)
+    z = blocks.FETCH_TABLE_Z
+    goal = np.array([1.1, 0.9, 0.6, 1.3, 0.7, z, 1.3, 0.7, z + 0.05])
+    assert domain.abstraction.goal(goal) == {
+        "(at_target o1)", "(on o2 o1)", "(rests o1)", "(rests o2)", "(gripper_at_target)"
+    }  # fmt: skip
+    side_by_side = np.array([1.1, 0.9, 0.6, 1.3, 0.7, z, 1.31, 0.7, z - 0.004])  # o2 lower, but not under o1
+    assert {"(rests o1)", "(rests o2)", "(at_target o1)"} <= domain.abstraction.state(side_by_side, goal)
+    actions = {a.name: a for a in blocks.strips_domain(2, lift=True, rests=True).actions}
+    assert "(rests o1)" in actions["lift_from_o1"].add and "(rests o1)" in actions["move_o1_on_o2"].delete
+    assert "(rests o1)" in actions["move_o1_to_target"].delete
+    assert not any("rests" in atom for atom in actions["move_gripper_to_o1"].add + actions["move_gripper_to_o1"].delete)
+    # one block, whose target may be in the air: no table height, so its lift keeps the block in place
+    assert not any("rests" in p.atom for p in blocks.domain(n_blocks=1, gripper_in_goal=True, lift=0.1).predicates)
+    with pytest.raises(ValueError, match="rests is an effect of lift_from_oX: it needs lift=True"):
+        blocks.strips_domain(2, rests=True)
 
 
 @pytest.mark.parametrize("lift", [0.0, 0.04])

@@ -1,6 +1,7 @@
 """Block stacking (seed appendix A) for any number of blocks, generated as grounded STRIPS.
 
-Atoms: ``(gripper_at oX)``, ``(gripper_at_target)``, ``(at_target oX)``, ``(on oA oB)``.
+Atoms: ``(gripper_at oX)``, ``(gripper_at_target)``, ``(at_target oX)``, ``(on oA oB)``; with ``lift``,
+``(gripper_over oX)`` and, where the table's height is known, ``(rests oX)``.
 Targets and thresholds follow the authors' implementation: ``gripper_at oX`` = block + 2 cm z,
 ``on oA oB`` = B + 5 cm z, ``at_target oX`` = the goal's x, y at table-top height,
 ``gripper_at_target`` = the gripper goal; eps = 0.025 m everywhere.
@@ -12,6 +13,13 @@ only go to the target, or onto another block, while no other block is there (neg
 preconditions, compiled to STRIPS; else two blocks are grounded into one spot), and only a block
 with nothing on it moves (else a plan can pass through a cycle of ``on`` atoms: the gripper reads
 as at ``o1`` while ``o2`` sits on it, ``o1`` goes onto ``o3`` on top of ``o2``).
+
+``(rests oX)``: the block lies on what is under it, the table or a block at least half a block lower
+whose centre is within half a block of its own in x and y. It holds beside ``at_target`` and ``on``,
+whose targets it agrees with. Carrying a block deletes it; ``lift_from_oX`` adds it: the gripper
+lets the block go, so the lift's subgoal puts the block where it comes to rest. Without it a block
+still held in the air after a failed carry keeps its place in the lift's subgoal, where nothing
+holds it once the gripper rises.
 """
 
 from __future__ import annotations
@@ -36,15 +44,19 @@ def block_names(n_blocks: int) -> list[str]:
     return [f"o{i}" for i in range(1, n_blocks + 1)]
 
 
-def strips_domain(n_blocks: int, lift: bool = False) -> StripsDomain:
+def strips_domain(n_blocks: int, lift: bool = False, rests: bool = False) -> StripsDomain:
     """The appendix domain with its ``forall`` effects unrolled over ``n_blocks`` blocks; with
-    ``lift``, the gripper leaves a block it is at only by ``lift_from_oX`` (module docstring)."""
+    ``lift``, the gripper leaves a block it is at only by ``lift_from_oX``, and with ``rests`` too the
+    block it leaves comes to rest (module docstring)."""
+    if rests and not lift:
+        raise ValueError("rests is an effect of lift_from_oX: it needs lift=True")
     objs = block_names(n_blocks)
     actions = []
     over = tuple(f"(gripper_over {x})" for x in objs) if lift else ()
     for o in objs:
         others = [x for x in objs if x != o]
         carried = tuple(f"(on {x} {o})" for x in others)  # a block with another on it stays put
+        rest = (f"(rests {o})",) if rests else ()
         actions.append(
             StripsAction(
                 f"move_gripper_to_{o}",
@@ -61,7 +73,7 @@ def strips_domain(n_blocks: int, lift: bool = False) -> StripsDomain:
                 StripsAction(
                     f"lift_from_{o}",
                     pre=(f"(gripper_at {o})",),
-                    add=(f"(gripper_over {o})",),
+                    add=(f"(gripper_over {o})",) + rest,
                     delete=(f"(gripper_at {o})", "(gripper_at_target)"),
                 )
             )
@@ -71,7 +83,7 @@ def strips_domain(n_blocks: int, lift: bool = False) -> StripsDomain:
                 pre=(f"(gripper_at {o})",),
                 neg_pre=tuple(f"(at_target {x})" for x in others) + carried,
                 add=(f"(at_target {o})",),
-                delete=tuple(f"(on {o} {x})" for x in others),
+                delete=tuple(f"(on {o} {x})" for x in others) + rest,
             )
         )
         for under in others:
@@ -82,7 +94,8 @@ def strips_domain(n_blocks: int, lift: bool = False) -> StripsDomain:
                     neg_pre=tuple(f"(on {x} {under})" for x in others if x != under) + carried,
                     add=(f"(on {o} {under})",),
                     delete=(f"(on {under} {o})", f"(at_target {o})")
-                    + tuple(f"(on {o} {x})" for x in others if x != under),
+                    + tuple(f"(on {o} {x})" for x in others if x != under)
+                    + rest,
                 )
             )
     actions.append(
@@ -93,7 +106,7 @@ def strips_domain(n_blocks: int, lift: bool = False) -> StripsDomain:
             delete=tuple(f"(gripper_at {o})" for o in objs) + over,
         )
     )
-    return StripsDomain(f"blocks{n_blocks}" + ("_lift" if lift else ""), actions)
+    return StripsDomain(f"blocks{n_blocks}" + ("_lift" if lift else "") + ("_rests" if rests else ""), actions)
 
 
 def domain(
@@ -122,7 +135,8 @@ def domain(
             single slots (``{"gripper": 0.02}``) or atoms (``{"(on o1 o2)": 0.03}``) apart.
         lift: None for the paper's actions; else how far above a block's centre (m) the gripper
             rises straight up from a block it is at (``lift_from_oX``, atom ``(gripper_over oX)``)
-            before it moves to another block or to its goal.
+            before it moves to another block or to its goal; with a ``table_z`` (two or more blocks)
+            the lift's subgoal also puts that block at rest (``(rests oX)``, module docstring).
     """
     for name, value in (("block_size", block_size), ("grasp_offset", grasp_offset)):
         if not value >= 0:
@@ -159,17 +173,26 @@ def domain(
         if lift is not None:
             raised = np.array([0.0, 0.0, lift])
             targets.append((f"(gripper_over {o})", "gripper", lambda s, g, o=o, raised=raised: s[o] + raised))
+        if lift is not None and table_z is not None:
+            targets.append((f"(rests {o})", o, _rests(o, objs, table_z, block_size)))
         targets.append((f"(at_target {o})", o, _at_target(o, table_z)))
         for under in objs:
             if under != o:
                 targets.append((f"(on {o} {under})", o, lambda s, g, under=under: s[under] + block_height))
     predicates = [  # the gripper over a block gives way to its being at one: it carries that one over the other
-        Predicate(atom, slot, target, thresholds.pop(atom, None), yields=atom.startswith("(gripper_over"))
+        Predicate(
+            atom,
+            slot,
+            target,
+            thresholds.pop(atom, None),
+            yields=atom.startswith("(gripper_over"),
+            shares_slot=atom.startswith("(rests"),
+        )
         for atom, slot, target in targets
     ]
     if thresholds:
         raise ValueError(f"thresholds names no slot or atom of this domain: {sorted(thresholds)}")
-    strips = strips_domain(n_blocks, lift=lift is not None)
+    strips = strips_domain(n_blocks, lift=lift is not None, rests=lift is not None and table_z is not None)
     return PlanningDomain.from_strips(strips, slots, predicates, reach_requires_atoms=True)
 
 
@@ -180,5 +203,24 @@ def _at_target(o: str, table_z: float | None):
     def target(s, g):
         xy = g[o][..., :2]
         return np.concatenate([xy, np.full(xy.shape[:-1] + (1,), table_z)], axis=-1)
+
+    return target
+
+
+def _rests(o: str, objs: list[str], table_z: float, block_size: float):
+    """Block ``o`` where it is in x and y, at the top of what lies under it: the table, or the
+    highest block at least half a block lower whose centre is within half a block of its own."""
+    others = [x for x in objs if x != o]
+
+    def target(s, g):
+        pos = s[o]
+        support = np.full(pos.shape[:-1], table_z, dtype=np.float64)
+        for x in others:
+            below = s[x]
+            under = (np.linalg.norm(below[..., :2] - pos[..., :2], axis=-1) < block_size / 2) & (
+                below[..., 2] < pos[..., 2] - block_size / 2
+            )
+            support = np.where(under, np.maximum(support, below[..., 2] + block_size), support)
+        return np.concatenate([pos[..., :2], support[..., None]], axis=-1)
 
     return target
