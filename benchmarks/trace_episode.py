@@ -13,7 +13,9 @@ unchanged on a task of another object count (its VecNormalize statistics carried
 spec, as a curriculum stage starts: a zero-shot test). ``--add-wrapper NAME`` wraps the env in one
 more Gymnasium wrapper (``sb3_plan.wrappers.SubgoalObjectMask``) after the task's own. ``--summary``
 prints only the success rate and the plan progress over the episodes; ``--positions N`` adds the
-slots, the subgoal and the action every N steps (where the agent is stuck). ``--progress-skipping
+slots, the subgoal and the action every N steps (where the agent is stuck); ``--atoms`` prints the
+planner's abstract state S, its action and G_sub at each step where S or the action changed (what
+the planner saw). ``--progress-skipping
 PREFIX`` also counts plan progress over the plans' other actions only (``lift_from_``: the seed
 paper's plan steps in a blocks domain with ``lift``).
 """
@@ -129,6 +131,9 @@ def main() -> None:
         "--positions", type=int, default=0, metavar="N", help="also print the slots, subgoal and action every N steps"
     )
     parser.add_argument(
+        "--atoms", action="store_true", help="also print S, the action and G_sub wherever S or the action changed"
+    )
+    parser.add_argument(
         "--progress-skipping", default="", metavar="PREFIX",
         help="also count plan progress without the actions whose names start with PREFIX (lift_from_)",
     )  # fmt: skip
@@ -165,6 +170,7 @@ def main() -> None:
         venv.seed(episode)
         obs, steps, actions, done = venv.reset(), [], [], [False]
         lengths = []  # plan lengths without the skipped actions, from each state the episode was in
+        atoms, seen = [], None
         while not done[0]:
             action, _ = model.predict(obs, deterministic=True)
             actions.append(action[0])
@@ -173,6 +179,14 @@ def main() -> None:
             obs, reward, done, infos = venv.step(action)
             info = infos[0]
             switched = "*" if info["subgoal_switched"] else ""
+            if args.atoms:
+                planner = active_planner(venv)
+                if (planner.abstract_state, planner.plan.action) != seen:
+                    seen = planner.abstract_state, planner.plan.action
+                    atoms.append(
+                        f"  {len(steps)} S: {sorted(seen[0])} | action: {seen[1] or 'final goal'} "
+                        f"| G_sub: {sorted(planner.plan.sub_state)}"
+                    )
             steps.append(f"{len(steps)}:{active_planner(venv).next_action or 'final goal'}|{int(reward[0])}{switched}")
             if args.positions and (len(steps) - 1) % args.positions == 0:
                 raw = {key: np.round(value[0], 2).tolist() for key, value in venv.get_original_obs().items()}
@@ -194,6 +208,8 @@ def main() -> None:
             saturated = np.mean(np.abs(np.array(actions)) > 0.99, axis=0)
             print("  saturated share per action dimension: " + " ".join(f"{x:.2f}" for x in saturated))
         print("  " + " ".join(steps))
+        for line in atoms:
+            print(line)
     episodes_by_progress = np.bincount(np.array(progress, dtype=int))
     print(
         f"{task}: success {np.mean(successes):.0%} over {args.episodes} episodes (seeds 0-{args.episodes - 1}); "

@@ -261,6 +261,11 @@ def test_curriculum_carries_each_stage_to_the_next_and_counts_every_stage(tmp_pa
                             cwd=ROOT / "benchmarks", capture_output=True, text=True, timeout=300)  # fmt: skip
     assert traced.returncode == 0, traced.stderr[-2000:]
     assert "plan progress without the lift_from_* actions: mean" in traced.stdout
+    traced = subprocess.run(zero_shot + ["--carry", "fetch_blocks", "--episodes", "1", "--atoms", *lifted],
+                            cwd=ROOT / "benchmarks", capture_output=True, text=True, timeout=300)  # fmt: skip
+    assert traced.returncode == 0, traced.stderr[-2000:]
+    first = next(line for line in traced.stdout.splitlines() if line.startswith("  0 S: "))
+    assert "(rests o1)" in first and "| action: move_gripper_to_o" in first and "| G_sub: [" in first
 
 
 def test_env_kwargs_reach_the_env_and_eval_env_kwargs_the_evaluations(tmp_path):
