@@ -9,6 +9,7 @@ Each kept folder holds config.yml (the segment's rl-zoo3 file), checkpoints/ wit
 absolute step, init_from.json (so a trial started from it counts every earlier stage's steps) and
 kept_from.json (the trial and step it came from). A trial's replay buffer (0.5-1 GB) is not kept:
 a trial started from a kept agent begins with an empty one, as every ``--init-from`` does.
+``--step STEP`` keeps the save at that step of the trial instead of its furthest.
 """
 
 from __future__ import annotations
@@ -19,14 +20,20 @@ import shutil
 import sys
 from pathlib import Path
 
-from trial_logs import env_steps_at, latest_checkpoint, lay_out_save, segments
+from trial_logs import env_steps_at, latest_checkpoint, lay_out_save, saves, segments
 
 
-def keep(trial: Path, dest: Path) -> int:
-    """Copy ``trial``'s furthest save into ``dest`` as a trial folder; the save's absolute step."""
-    save = latest_checkpoint(trial, replay_buffer=False)
+def keep(trial: Path, dest: Path, step: int | None = None) -> int:
+    """Copy ``trial``'s save at ``step`` (None: its furthest) into ``dest`` as a trial folder; the
+    save's absolute step."""
+    if step is None:
+        save = latest_checkpoint(trial, replay_buffer=False)
+    else:
+        found = [c for c in saves(trial) if c.step == step and c.model.exists() and c.vecnormalize is not None]
+        save = found[-1] if found else None
     if save is None:
-        raise FileNotFoundError(f"{trial} has no save (model and VecNormalize statistics) to keep")
+        at = "" if step is None else f" at step {step} (its saves: {[c.step for c in saves(trial)]})"
+        raise FileNotFoundError(f"{trial} has no save (model and VecNormalize statistics){at} to keep")
     config = next(folder / "config.yml" for start, folder in reversed(segments(trial)) if start < save.step)
     lay_out_save(save, dest, replay_buffer=False)
     shutil.copy(config, dest / "config.yml")
@@ -43,13 +50,14 @@ def main(argv: list[str] | None = None) -> None:
     parser.add_argument("--trial", required=True, help="a trial folder, {seed} for the seed")
     parser.add_argument("--seeds", type=int, nargs="+", default=[0])
     parser.add_argument("--out", required=True, help="the kept folder, {seed} for the seed")
+    parser.add_argument("--step", type=int, default=None, help="the trial's step to keep (default: its furthest)")
     args = parser.parse_args(argv)
     for seed in args.seeds:
         trial, dest = Path(args.trial.format(seed=seed)), Path(args.out.format(seed=seed))
         if not trial.is_dir():
             parser.error(f"no trial folder {trial}")
         try:
-            step = keep(trial, dest)
+            step = keep(trial, dest, args.step)
         except FileNotFoundError as error:
             sys.exit(str(error))
         size = sum(path.stat().st_size for path in dest.rglob("*") if path.is_file())

@@ -401,6 +401,10 @@ def test_a_kept_agent_is_a_save_without_its_buffer_that_a_trial_can_start_from(t
     assert json.loads((dest / "kept_from.json").read_text())["env_steps"] == 302000
     with pytest.raises(SystemExit, match="has no save"):
         main(["--trial", str(tmp_path / "kept" / "checkpoints"), "--out", str(tmp_path / "again")])
+    assert keep(trial, tmp_path / "earlier", step=1500) == 1500  # an earlier save, on request
+    assert latest_checkpoint(tmp_path / "earlier", replay_buffer=False).model.read_text() == "from1000 500"
+    with pytest.raises(FileNotFoundError, match=r"at step 1200 \(its saves: \[500, 1500, 2000\]\)"):
+        keep(trial, tmp_path / "none", step=1200)
 
 
 def test_progress_by_count_tells_a_mixture_episodes_count_from_its_length():
