@@ -8,10 +8,10 @@ from sb3_plan.domains import blocks
 from sb3_plan.grounding import ground_subgoal
 
 DOMAINS = {
-    (n, g, lift): blocks.domain(n_blocks=n, gripper_in_goal=g, lift=lift)
+    (n, g, lift, hover): blocks.domain(n_blocks=n, gripper_in_goal=g, lift=lift, hover=hover)
     for n in (1, 2, 3)
     for g in (False, True)
-    for lift in (None, 0.1)
+    for lift, hover in ((None, None), (0.1, None), (0.1, 0.12))
 }
 PLANNERS = {key: d.make_planner() for key, d in DOMAINS.items()}
 
@@ -19,10 +19,11 @@ PLANNERS = {key: d.make_planner() for key, d in DOMAINS.items()}
 @st.composite
 def scenes(draw):
     """A blocks scene: random block positions, some stacked, the gripper maybe at a block (holding it
-    up in the air, as after a failed carry); a tower goal; the paper's domain or the lift's."""
+    up in the air, as after a failed carry); a tower goal; the paper's domain, the lift's, or the
+    lift's with the hover over a block before a block is put on it."""
     n = draw(st.integers(1, 3))
     gripper_in_goal = draw(st.booleans())
-    lift = draw(st.sampled_from([None, 0.1]))
+    lift, hover = draw(st.sampled_from([(None, None), (0.1, None), (0.1, 0.12)]))
     rng = np.random.default_rng(draw(st.integers(0, 2**32 - 1)))
     table = blocks.FETCH_TABLE_Z
     pos = np.empty((n, 3))
@@ -39,7 +40,8 @@ def scenes(draw):
         clear.append(i)
     gripper = rng.uniform([1.1, 0.5, 0.45], [1.5, 0.9, 0.7])
     if rng.random() < 0.5:
-        held = rng.integers(0, n) if rng.random() < 0.5 else clear[rng.integers(0, len(clear))]
+        # with the lift the gripper is at a block with nothing on it: over one under a tower it is inside the tower
+        held = rng.integers(0, n) if lift is None and rng.random() < 0.5 else clear[rng.integers(0, len(clear))]
         if held in clear and rng.random() < 0.5:
             pos[held, 2] += rng.uniform(0.03, 0.1)
         gripper = pos[held] + blocks.GRIP_OFFSET
@@ -51,7 +53,7 @@ def scenes(draw):
     gripper_goal = base + np.array([0.15, 0.0, 0.2])
     achieved = np.concatenate([gripper, pos.ravel()])
     final = np.concatenate([gripper_goal if gripper_in_goal else gripper, goal_pos.ravel()])
-    return (n, gripper_in_goal, lift), achieved, final
+    return (n, gripper_in_goal, lift, hover), achieved, final
 
 
 @settings(max_examples=150, deadline=None)
@@ -81,7 +83,7 @@ def test_slots_no_atom_sets_keep_their_current_value(scene):
 
 
 def test_dependent_targets_settle_in_any_order():
-    domain = DOMAINS[(2, True, None)]
+    domain = DOMAINS[(2, True, None, None)]
     achieved = np.array([1.0, 0.5, 0.6, 1.2, 0.7, 0.42, 1.3, 0.6, 0.42])
     final = np.array([1.4, 0.9, 0.6, 1.3, 0.8, 0.42, 1.3, 0.8, 0.47])
     atoms = {"(at_target o1)", "(on o2 o1)", "(gripper_at o2)"}
@@ -119,9 +121,11 @@ def test_cyclic_targets_raise():
 def test_the_planner_does_not_move_a_block_from_under_another():
     """Found by the property test above: o2 on o1, o3 on o2, o1's spot within the threshold of the
     tower's base; the plan moves o1 onto o3 while o2 sits on o1, through a state with a cycle of on atoms."""
-    domain = DOMAINS[(3, False, None)]
+    domain = DOMAINS[(3, False, None, None)]
     achieved = np.array([1.154, 0.5317, 0.4447, 1.154, 0.5317, 0.4247, 1.154, 0.5317, 0.4747, 1.154, 0.5317, 0.5247])
     final = np.array([1.154, 0.5317, 0.4447, 1.1475, 0.5203, 0.5247, 1.1475, 0.5203, 0.4247, 1.1475, 0.5203, 0.4747])
-    plan = PLANNERS[(3, False, None)].plan(domain.abstraction.state(achieved, final), domain.abstraction.goal(final))
+    plan = PLANNERS[(3, False, None, None)].plan(
+        domain.abstraction.state(achieved, final), domain.abstraction.goal(final)
+    )
     for state in plan.states:
         assert not {"(on o1 o3)", "(on o2 o1)", "(on o3 o2)"} <= state

@@ -152,6 +152,45 @@ def test_a_block_rests_beside_its_place_carrying_it_ends_that_and_the_lift_resto
         blocks.strips_domain(2, rests=True)
 
 
+def test_with_hover_a_block_goes_straight_over_the_one_below_then_down_onto_it():
+    import gymnasium as gym
+    import numpy as np
+
+    from sb3_plan.grounding import ground_subgoal
+    from sb3_plan.wrappers import PlannerSubgoalWrapper, SubgoalObjectMask
+
+    kwargs = {"n_blocks": 2, "gripper_in_goal": True, "lift": 0.1, "hover": 0.12}
+    domain = blocks.domain(**kwargs)
+    z = blocks.FETCH_TABLE_Z
+    achieved = np.array([1.34, 0.75, 0.53, 1.2, 0.8, z, 1.45, 0.6, z])
+    goal = np.array([1.1, 0.9, 0.6, 1.3, 0.7, z, 1.3, 0.7, z + 0.05])
+    planner, wanted = domain.make_planner(), domain.abstraction.goal(goal)
+    plan = planner.plan(domain.abstraction.state(achieved, goal), wanted)
+    assert list(plan.actions) == [
+        "move_gripper_to_o1", "move_o1_to_target", "lift_from_o1", "move_gripper_to_o2",
+        "move_o2_over_o1", "move_o2_on_o1", "lift_from_o2", "move_gripper_to_target",
+    ]  # fmt: skip
+    over, on = plan.states[5], plan.states[6]
+    assert "(above o2 o1)" in over and "(rests o2)" not in over and "(above o2 o1)" not in on
+    at_o2 = np.array([1.45, 0.6, z + 0.02, 1.3, 0.7, z, 1.45, 0.6, z])  # o1 put down on its target
+    assert planner.plan(domain.abstraction.state(at_o2, goal), wanted).actions[0] == "move_o2_over_o1"
+    subgoal = ground_subgoal(domain.layout, domain.by_atom, over, at_o2, goal)
+    np.testing.assert_allclose(subgoal[6:], [1.3, 0.7, z + 0.12])  # 12 cm over o1's centre
+    np.testing.assert_allclose(subgoal[:3], [1.3, 0.7, z + 0.14])  # the gripper holding it there
+    env = PlannerSubgoalWrapper(gym.make("sb3_plan/FetchStack2-v0"), "blocks", domain_kwargs=kwargs)
+    mask = SubgoalObjectMask(env, column=0.12, column_from=0.085)
+    np.testing.assert_array_equal(mask.attended(at_o2, subgoal), [False, True])  # o1 below stays out of view
+
+
+def test_hover_needs_the_lift_and_must_clear_a_block_on_the_one_below():
+    with pytest.raises(ValueError, match="hover needs lift"):
+        blocks.domain(n_blocks=2, hover=0.12)
+    with pytest.raises(ValueError, match="hover must be more than a block on another's height"):
+        blocks.domain(n_blocks=2, lift=0.1, hover=0.07)
+    with pytest.raises(ValueError, match="hover needs lift=True"):
+        blocks.strips_domain(2, hover=True)
+
+
 @pytest.mark.parametrize("lift", [0.0, 0.04])
 def test_lift_must_clear_the_grasp_point(lift):
     with pytest.raises(ValueError, match="lift must be more than the grasp point's height"):

@@ -1,7 +1,8 @@
 """Block stacking (seed appendix A) for any number of blocks, generated as grounded STRIPS.
 
 Atoms: ``(gripper_at oX)``, ``(gripper_at_target)``, ``(at_target oX)``, ``(on oA oB)``; with ``lift``,
-``(gripper_over oX)`` and, where the table's height is known, ``(rests oX)``.
+``(gripper_over oX)`` and, where the table's height is known, ``(rests oX)``; with ``hover``,
+``(above oA oB)``.
 Targets and thresholds follow the authors' implementation: ``gripper_at oX`` = block + 2 cm z,
 ``on oA oB`` = B + 5 cm z, ``at_target oX`` = the goal's x, y at table-top height,
 ``gripper_at_target`` = the gripper goal; eps = 0.025 m everywhere.
@@ -20,6 +21,11 @@ whose targets it agrees with. Carrying a block deletes it; ``lift_from_oX`` adds
 lets the block go, so the lift's subgoal puts the block where it comes to rest. Without it a block
 still held in the air after a failed carry keeps its place in the lift's subgoal, where nothing
 holds it once the gripper rises.
+
+``hover``: a block goes onto another in two steps, ``move_oA_over_oB`` (straight over oB, ``hover``
+above its centre: ``(above oA oB)``) and then ``move_oA_on_oB`` (down onto it). The agent carries a
+block with oB out of its view (``SubgoalObjectMask``), so a carry straight to oB's top passes
+through oB's side wherever it runs low; the point over oB puts the margin into the subgoal.
 """
 
 from __future__ import annotations
@@ -44,15 +50,22 @@ def block_names(n_blocks: int) -> list[str]:
     return [f"o{i}" for i in range(1, n_blocks + 1)]
 
 
-def strips_domain(n_blocks: int, lift: bool = False, rests: bool = False) -> StripsDomain:
+def strips_domain(n_blocks: int, lift: bool = False, rests: bool = False, hover: bool = False) -> StripsDomain:
     """The appendix domain with its ``forall`` effects unrolled over ``n_blocks`` blocks; with
-    ``lift``, the gripper leaves a block it is at only by ``lift_from_oX``, and with ``rests`` too the
-    block it leaves comes to rest (module docstring)."""
+    ``lift``, the gripper leaves a block it is at only by ``lift_from_oX``, with ``rests`` too the
+    block it leaves comes to rest, and with ``hover`` a block goes onto another by way of the point
+    over it (module docstring)."""
     if rests and not lift:
         raise ValueError("rests is an effect of lift_from_oX: it needs lift=True")
+    if hover and not lift:
+        raise ValueError("hover needs lift=True: the gripper leaves a block only by lifting off it")
     objs = block_names(n_blocks)
     actions = []
     over = tuple(f"(gripper_over {x})" for x in objs) if lift else ()
+
+    def above(o: str, *but: str) -> tuple[str, ...]:  # o's (above o x) atoms, but for x in ``but``
+        return tuple(f"(above {o} {x})" for x in objs if x != o and x not in but) if hover else ()
+
     for o in objs:
         others = [x for x in objs if x != o]
         carried = tuple(f"(on {x} {o})" for x in others)  # a block with another on it stays put
@@ -65,7 +78,8 @@ def strips_domain(n_blocks: int, lift: bool = False, rests: bool = False) -> Str
                 delete=tuple(f"(gripper_at {x})" for x in others)
                 + tuple(f"(on {x} {o})" for x in others)
                 + ("(gripper_at_target)",)
-                + over,
+                + over
+                + sum((above(x) for x in others), ()),
             )
         )
         if lift:
@@ -74,7 +88,7 @@ def strips_domain(n_blocks: int, lift: bool = False, rests: bool = False) -> Str
                     f"lift_from_{o}",
                     pre=(f"(gripper_at {o})",),
                     add=(f"(gripper_over {o})",) + rest,
-                    delete=(f"(gripper_at {o})", "(gripper_at_target)"),
+                    delete=(f"(gripper_at {o})", "(gripper_at_target)") + above(o),
                 )
             )
         actions.append(
@@ -83,19 +97,34 @@ def strips_domain(n_blocks: int, lift: bool = False, rests: bool = False) -> Str
                 pre=(f"(gripper_at {o})",),
                 neg_pre=tuple(f"(at_target {x})" for x in others) + carried,
                 add=(f"(at_target {o})",),
-                delete=tuple(f"(on {o} {x})" for x in others) + rest,
+                delete=tuple(f"(on {o} {x})" for x in others) + rest + above(o),
             )
         )
         for under in others:
+            clear = tuple(f"(on {x} {under})" for x in others if x != under) + carried
+            if hover:
+                actions.append(
+                    StripsAction(
+                        f"move_{o}_over_{under}",
+                        pre=(f"(gripper_at {o})",),
+                        neg_pre=clear,
+                        add=(f"(above {o} {under})",),
+                        delete=(f"(on {under} {o})", f"(at_target {o})")
+                        + tuple(f"(on {o} {x})" for x in others)
+                        + rest
+                        + above(o, under),
+                    )
+                )
             actions.append(
                 StripsAction(
                     f"move_{o}_on_{under}",
-                    pre=(f"(gripper_at {o})",),
-                    neg_pre=tuple(f"(on {x} {under})" for x in others if x != under) + carried,
+                    pre=(f"(gripper_at {o})",) + ((f"(above {o} {under})",) if hover else ()),
+                    neg_pre=clear,
                     add=(f"(on {o} {under})",),
                     delete=(f"(on {under} {o})", f"(at_target {o})")
                     + tuple(f"(on {o} {x})" for x in others if x != under)
-                    + rest,
+                    + rest
+                    + above(o),
                 )
             )
     actions.append(
@@ -106,7 +135,8 @@ def strips_domain(n_blocks: int, lift: bool = False, rests: bool = False) -> Str
             delete=tuple(f"(gripper_at {o})" for o in objs) + over,
         )
     )
-    return StripsDomain(f"blocks{n_blocks}" + ("_lift" if lift else "") + ("_rests" if rests else ""), actions)
+    suffix = ("_lift" if lift else "") + ("_rests" if rests else "") + ("_hover" if hover else "")
+    return StripsDomain(f"blocks{n_blocks}{suffix}", actions)
 
 
 def domain(
@@ -118,6 +148,7 @@ def domain(
     threshold: float = THRESHOLD,
     thresholds: dict[str, float] | None = None,
     lift: float | None = None,
+    hover: float | None = None,
 ) -> PlanningDomain:
     """The block-stacking domain bound to a Fetch env's observation.
 
@@ -137,6 +168,8 @@ def domain(
             rises straight up from a block it is at (``lift_from_oX``, atom ``(gripper_over oX)``)
             before it moves to another block or to its goal; with a ``table_z`` (two or more blocks)
             the lift's subgoal also puts that block at rest (``(rests oX)``, module docstring).
+        hover: None to put a block straight onto another; else how far above the lower block's
+            centre (m) it first goes (``move_oA_over_oB``, atom ``(above oA oB)``); needs ``lift``.
     """
     for name, value in (("block_size", block_size), ("grasp_offset", grasp_offset)):
         if not value >= 0:
@@ -149,6 +182,13 @@ def domain(
         raise ValueError(
             f"lift must be more than the grasp point's height above a block's centre (block_size / 2 + "
             f"grasp_offset = {block_size / 2 + grasp_offset:g} m) or None, got {lift!r}"
+        )
+    if hover is not None and lift is None:
+        raise ValueError("hover needs lift: the gripper leaves a block only by lifting off it (lift=0.1)")
+    if hover is not None and not hover > block_size + threshold:
+        raise ValueError(
+            f"hover must be more than a block on another's height (block_size + threshold = "
+            f"{block_size + threshold:g} m) or None, got {hover!r}"
         )
     if table_z is None and n_blocks > 1:
         table_z = FETCH_TABLE_Z
@@ -179,6 +219,9 @@ def domain(
         for under in objs:
             if under != o:
                 targets.append((f"(on {o} {under})", o, lambda s, g, under=under: s[under] + block_height))
+                if hover is not None:
+                    raised_by = np.array([0.0, 0.0, hover])
+                    targets.append((f"(above {o} {under})", o, lambda s, g, under=under, h=raised_by: s[under] + h))
     predicates = [  # the gripper over a block gives way to its being at one: it carries that one over the other
         Predicate(
             atom,
@@ -192,7 +235,9 @@ def domain(
     ]
     if thresholds:
         raise ValueError(f"thresholds names no slot or atom of this domain: {sorted(thresholds)}")
-    strips = strips_domain(n_blocks, lift=lift is not None, rests=lift is not None and table_z is not None)
+    strips = strips_domain(
+        n_blocks, lift=lift is not None, rests=lift is not None and table_z is not None, hover=hover is not None
+    )
     return PlanningDomain.from_strips(strips, slots, predicates, reach_requires_atoms=True)
 
 
