@@ -261,6 +261,8 @@ def run_trial(trial: Trial, out: str, schedule: Schedule) -> dict:
         trial.hyperparams,
         schedule.keep_replay_buffers,
     )
+    if trial.env_kwargs:  # rl-zoo3 trains on --env-kwargs over the entry's: the segment's config.yml says so too
+        entry[task]["env_kwargs"] = trial.env_kwargs
     if source and entities:  # the same object-centric weights on another object count: rl-zoo3's -i cannot load it
         carry = {**_saved_files(source), "entities": entities}
         entry[task].setdefault("callback", []).append({"sb3_plan.curriculum.CarryAgentCallback": carry})

@@ -269,6 +269,8 @@ def test_curriculum_carries_each_stage_to_the_next_and_counts_every_stage(tmp_pa
 
 
 def test_env_kwargs_reach_the_env_and_eval_env_kwargs_the_evaluations(tmp_path):
+    import yaml
+
     command = [
         *(sys.executable, str(ROOT / "benchmarks" / "run_grid.py"), "--tasks", "sb3_plan/PointFourRooms-v0"),
         *("--seeds", "0", "--steps", "1100", "--eval-freq", "1000", "--eval-episodes", "1", "--num-cpus", "1"),
@@ -285,6 +287,8 @@ def test_env_kwargs_reach_the_env_and_eval_env_kwargs_the_evaluations(tmp_path):
     assert written["eval_env_kwargs"] == {"continuing_task": True}
     log = (trial / "train.log").read_text()
     assert "env_kwargs={'continuing_task': False}" in log and "eval_env_kwargs={'continuing_task': True}" in log
+    config = yaml.safe_load((trial / "config.yml").read_text())["sb3_plan/PointFourRooms-v0"]
+    assert config["env_kwargs"] == {"continuing_task": False}  # the file says what the segment trained on
     probe = [sys.executable, "critic_probe.py", "--trial", str(trial), "--episodes", "1", "--every", "50"]
     probed = subprocess.run([*probe, "--levels", "3", "--out", str(tmp_path / "probe.json")], cwd=ROOT / "benchmarks",
                             capture_output=True, text=True, timeout=300)  # fmt: skip
@@ -544,3 +548,17 @@ def test_trace_refuses_wrapper_kwargs_that_no_planner_wrapper_would_take(tmp_pat
     command = [sys.executable, "trace_episode.py", "--trial", str(tmp_path), "--wrapper-kwargs", "replan_patience=3"]
     refused = subprocess.run(command, cwd=ROOT / "benchmarks", capture_output=True, text=True, timeout=300)
     assert refused.returncode == 2 and "give them as --env-kwargs" in refused.stderr
+
+
+def test_carry_probe_tells_a_carry_that_meets_the_base_from_the_side_from_one_over_it():
+    sys.path.insert(0, str(ROOT / "benchmarks"))
+    from carry_probe import carry_record
+
+    base = np.array([1.3, 0.7, 0.425])
+    low = [(np.array([1.3 - dx, 0.7, 0.44]), base + [0.05 * (dx < 0.03), 0, 0]) for dx in (0.12, 0.08, 0.04, 0.0)]
+    record = carry_record(low, placed=False)
+    assert record["clearance"] == pytest.approx(0.44 - 0.425 - 0.05) and record["pushed"]  # met 3.5 cm low; pushed
+    high = [(np.array([1.3 - dx, 0.7, 0.49]), base) for dx in (0.12, 0.04, 0.0)]
+    record = carry_record(high, placed=True)
+    assert record["clearance"] == pytest.approx(0.015) and not record["pushed"] and record["placed"]
+    assert carry_record([(base + [0.2, 0, 0], base)], placed=False)["clearance"] is None  # never over the base
