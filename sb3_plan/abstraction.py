@@ -17,7 +17,8 @@ class Abstraction:
     by side, the gripper between them, perceptual noise), only the atom whose target is nearest,
     relative to its threshold, is kept, and one that ``yields`` only where no other holds. Without
     this a state could hold ``(gripper_at o2)`` and ``(gripper_at o3)`` together, and no subgoal
-    can ground both. An atom that ``shares_slot`` stands outside the rule.
+    can ground both. An atom that ``shares_slot`` stands outside the rule, but one that yields
+    gives way to it too.
     """
 
     def __init__(self, layout: SlotLayout, predicates: Sequence[AnyPredicate]):
@@ -27,10 +28,13 @@ class Abstraction:
         self._groundable = [i for i, p in enumerate(self.predicates) if isinstance(p, Predicate)]
         self._regions = [i for i, p in enumerate(self.predicates) if not isinstance(p, Predicate)]
         by_slot: dict[str, list[int]] = {}
+        sharing: dict[str, list[int]] = {}
         for i in self._groundable:
-            if not self.predicates[i].shares_slot:
-                by_slot.setdefault(self.predicates[i].slot, []).append(i)
-        self._slot_groups = [group for group in by_slot.values() if len(group) > 1]
+            slot = self.predicates[i].slot
+            (sharing if self.predicates[i].shares_slot else by_slot).setdefault(slot, []).append(i)
+        groups = [(group, sharing.get(slot, [])) for slot, group in by_slot.items() if len(group) > 1]
+        self._slot_groups = [group for group, _ in groups]
+        self._sharing = [shared for _, shared in groups]  # a yielding atom gives way to these too
         self._yielding = [np.array([self.predicates[i].yields for i in group]) for group in self._slot_groups]
         self._groundable_slot = np.array([layout.names.index(self.predicates[i].slot) for i in self._groundable])
         free = {s.name for s in layout.slots if s.goal_from is None}
@@ -85,10 +89,12 @@ class Abstraction:
         """Truth of every atom for a batch, ``(B, n)`` bools, one atom per slot at most."""
         ratios = self.ratios(achieved, final_goal)
         truth = ratios < 1.0
-        for group, yielding in zip(self._slot_groups, self._yielding):
+        for group, yielding, shared in zip(self._slot_groups, self._yielding, self._sharing):
             near = ratios[:, group]
             if yielding.any():  # a yielding atom gives way to any other that holds
                 firm = ((near < 1.0) & ~yielding).any(axis=1, keepdims=True)
+                if shared:
+                    firm |= (ratios[:, shared] < 1.0).any(axis=1, keepdims=True)
                 near = np.where(firm & yielding, np.inf, near)
             keep = np.zeros((len(truth), len(group)), dtype=bool)
             keep[np.arange(len(truth)), np.argmin(near, axis=1)] = True

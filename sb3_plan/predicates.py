@@ -28,9 +28,10 @@ class Predicate:
 
     ``threshold`` defaults to the slot's reward threshold. ``yields``: where an atom on the same
     slot that does not yield holds too, this one is false, however near (a gripper that carries
-    a block over another is at the one it carries, not over the other). ``shares_slot``: the atom
-    holds beside the other atoms of its slot, outside the one-atom-per-slot rule; for an atom whose
-    target agrees with theirs wherever both hold (a block at rest is at rest on its target too).
+    a block over another is at the one it carries, not over the other; a block at rest is not held
+    over another). ``shares_slot``: the atom holds beside the other atoms of its slot, outside the
+    one-atom-per-slot rule, for an atom whose target agrees with theirs wherever both hold (a block
+    at rest is at rest on its target too); the atoms that yield give way to it all the same.
     """
 
     atom: str

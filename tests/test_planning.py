@@ -182,6 +182,21 @@ def test_with_hover_a_block_goes_straight_over_the_one_below_then_down_onto_it()
     np.testing.assert_array_equal(mask.attended(at_o2, subgoal), [False, True])  # o1 below stays out of view
 
 
+def test_a_block_lying_on_a_tower_reads_as_on_it_not_as_held_over_the_block_below():
+    import numpy as np
+
+    from sb3_plan.grounding import ground_subgoal
+
+    domain = blocks.domain(n_blocks=3, gripper_in_goal=True, lift=0.1, hover=0.12)
+    # o1 lies on o2 on o3, 1.8 cm off centre: as near "over o3" (12 cm up) as "on o2" (found zero-shot)
+    achieved = np.array([1.197, 0.659, 0.567, 1.220, 0.659, 0.536, 1.205, 0.649, 0.475, 1.206, 0.665, 0.425])
+    goal = np.array([1.1, 0.9, 0.6, 1.206, 0.665, 0.525, 1.206, 0.665, 0.475, 1.206, 0.665, 0.425])
+    state = domain.abstraction.state(achieved, goal)
+    assert "(rests o1)" in state and "(above o1 o3)" not in state
+    plan = domain.make_planner().plan(state, domain.abstraction.goal(goal))
+    ground_subgoal(domain.layout, domain.by_atom, plan.next_state, achieved, goal)  # no two places for o1
+
+
 def test_hover_needs_the_lift_and_must_clear_a_block_on_the_one_below():
     with pytest.raises(ValueError, match="hover needs lift"):
         blocks.domain(n_blocks=2, hover=0.12)

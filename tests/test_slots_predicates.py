@@ -96,3 +96,13 @@ def test_an_atom_that_shares_its_slot_holds_beside_the_nearest():
     assert Abstraction(layout, [*preds, low]).state(achieved, achieved) == {"(hand_at b2)", "(hand_low)"}
     achieved[2] = 0.1  # raised: still at neither block's height, and no longer low
     assert Abstraction(layout, [*preds, low]).state(achieved, achieved) == set()
+
+
+def test_an_atom_that_yields_gives_way_to_one_that_shares_its_slot():
+    layout = SlotLayout([Slot(n, ("achieved_goal", 3 * i), ("desired_goal", 3 * i), 0.05) for i, n in enumerate("ab")])
+    over = Predicate("(a_over_b)", "a", lambda s, g: s["b"] + [0, 0, 0.12], yields=True)
+    on = Predicate("(a_on_b)", "a", lambda s, g: s["b"] + [0, 0, 0.05])
+    low = Predicate("(a_low)", "a", lambda s, g: s["a"] * [1, 1, 0], shares_slot=True)  # a at z = 0
+    abstraction = Abstraction(layout, [over, on, low])
+    assert abstraction.state(np.array([0, 0, 0.12, 0, 0, 0]), np.zeros(6)) == {"(a_over_b)"}
+    assert abstraction.state(np.array([0, 0, 0.02, 0, 0, -0.1]), np.zeros(6)) == {"(a_low)"}  # over b, but low

@@ -222,13 +222,15 @@ def domain(
                 if hover is not None:
                     raised_by = np.array([0.0, 0.0, hover])
                     targets.append((f"(above {o} {under})", o, lambda s, g, under=under, h=raised_by: s[under] + h))
-    predicates = [  # the gripper over a block gives way to its being at one: it carries that one over the other
+    # The gripper over a block gives way to its being at one (it carries that one over the other), a
+    # block over another to its lying anywhere (on a block on that one, in a tower, it is at rest).
+    predicates = [
         Predicate(
             atom,
             slot,
             target,
             thresholds.pop(atom, None),
-            yields=atom.startswith("(gripper_over"),
+            yields=atom.startswith(("(gripper_over", "(above")),
             shares_slot=atom.startswith("(rests"),
         )
         for atom, slot, target in targets
