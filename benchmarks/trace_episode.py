@@ -16,14 +16,16 @@ prints only the success rate and the plan progress over the episodes; ``--positi
 slots, the subgoal and the action every N steps (where the agent is stuck); ``--atoms`` prints the
 planner's abstract state S, its action and G_sub at each step where S or the action changed (what
 the planner saw). ``--progress-skipping
-PREFIX`` also counts plan progress over the plans' other actions only (``lift_from_``: the seed
-paper's plan steps in a blocks domain with ``lift``).
+PATTERN`` also counts plan progress over the plans' other actions only, those whose names the
+regular expression does not match (``lift_from_``: the seed paper's plan steps in a blocks domain
+with ``lift``; ``lift_from_|move_o\d+_over_`` with ``hover`` too).
 """
 
 from __future__ import annotations
 
 import argparse
 import json
+import re
 from pathlib import Path
 
 import gymnasium as gym
@@ -134,8 +136,8 @@ def main() -> None:
         "--atoms", action="store_true", help="also print S, the action and G_sub wherever S or the action changed"
     )
     parser.add_argument(
-        "--progress-skipping", default="", metavar="PREFIX",
-        help="also count plan progress without the actions whose names start with PREFIX (lift_from_)",
+        "--progress-skipping", default="", metavar="PATTERN",
+        help="also count plan progress without the actions whose names PATTERN matches (re.match: lift_from_)",
     )  # fmt: skip
     args = parser.parse_args()
     if args.task and args.task_from:
@@ -218,16 +220,16 @@ def main() -> None:
     if progress_without:
         by_progress = np.bincount(np.array(progress_without, dtype=int)).tolist()
         print(
-            f"plan progress without the {args.progress_skipping}* actions: mean {np.mean(progress_without):.2f}; "
+            f"plan progress without the {args.progress_skipping} actions: mean {np.mean(progress_without):.2f}; "
             f"episodes by it 0, 1, ...: {by_progress}"
         )
 
 
-def plan_length_without(planner: PlannerSubgoalWrapper, prefix: str) -> int:
-    """How many actions of a plan from the planner's latest state to its goal do not start with
-    ``prefix`` (-1 without a plan)."""
+def plan_length_without(planner: PlannerSubgoalWrapper, pattern: str) -> int:
+    """How many actions of a plan from the planner's latest state to its goal ``pattern`` does not
+    match (``re.match``; -1 without a plan)."""
     plan = planner.planner.plan(planner.abstract_state, planner.goal_atoms)
-    return -1 if plan is None else sum(not name.startswith(prefix) for name in plan.actions)
+    return -1 if plan is None else sum(not re.match(pattern, name) for name in plan.actions)
 
 
 if __name__ == "__main__":

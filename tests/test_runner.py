@@ -260,7 +260,7 @@ def test_curriculum_carries_each_stage_to_the_next_and_counts_every_stage(tmp_pa
     traced = subprocess.run(zero_shot + ["--carry", "fetch_blocks", "--episodes", "1", "--summary", *lifted],
                             cwd=ROOT / "benchmarks", capture_output=True, text=True, timeout=300)  # fmt: skip
     assert traced.returncode == 0, traced.stderr[-2000:]
-    assert "plan progress without the lift_from_* actions: mean" in traced.stdout
+    assert "plan progress without the lift_from_ actions: mean" in traced.stdout
     traced = subprocess.run(zero_shot + ["--carry", "fetch_blocks", "--episodes", "1", "--atoms", *lifted],
                             cwd=ROOT / "benchmarks", capture_output=True, text=True, timeout=300)  # fmt: skip
     assert traced.returncode == 0, traced.stderr[-2000:]
