@@ -75,10 +75,11 @@ TRAINING_ENV_KWARGS = {"sb3_plan/FetchStack1-v0": {"air_target_prob": 0.5, "targ
 """Arguments of a task's training env (rl-zoo3's ``env_kwargs`` entry; its evaluation env keeps the
 task's own): FetchStack1 trains on FetchPickAndPlace's targets, half of them lifted, none kept from
 the block, which a one-block agent needs to learn the grasp (docs/results.md, session 10)."""
-MIXTURE_PLANNING = {"settle_steps": 2, "settle_actions": "move_o", "domain_kwargs": {"lift": 0.1}}
+MIXTURE_PLANNING = {"settle_steps": 2, "settle_actions": "move_o", "domain_kwargs": {"lift": 0.1, "hover": 0.12}}
 """A mixture's planner moves on from a placement once the block has rested there 3 steps (the
 gripper's reach moves on at once: settling every action costs a one-block episode's 50 steps),
-and the gripper rises 10 cm over a block it leaves before it moves on (docs/results.md, sessions 16-18)."""
+the gripper rises 10 cm over a block it leaves before it moves on, and a block goes onto another
+by way of the point 12 cm over it (docs/results.md, sessions 16-20)."""
 MIXTURE_DISCOUNT_HORIZON = 50
 """A mixture discounts (and clamps its target critic) as a 50-step task: each plan step is one."""
 EXTRACTOR = "__import__('sb3_plan.extractors', fromlist=['x']).EntityExtractor"

@@ -80,7 +80,7 @@ def test_a_mixture_is_object_centric_and_discounts_as_a_50_step_task(algo):
         "count_env_kwargs": {1: zoo.TRAINING_ENV_KWARGS["sb3_plan/FetchStack1-v0"]},
         "settle_steps": 2,
         "settle_actions": "move_o",
-        "domain_kwargs": {"lift": 0.1},
+        "domain_kwargs": {"lift": 0.1, "hover": 0.12},
     }
 
 
@@ -115,6 +115,7 @@ def test_rl_zoo3_builds_the_mixtures_learner_from_the_config_file(tmp_path):
     assert [env.unwrapped.air_target_prob for env in mixture] == [0.5, 0.0]  # lifted targets for one block only
     assert [env.replan.settle for env in mixture] == [2, 2]  # each count's planner: settling and the lift
     assert all("(gripper_over o1)" in env.domain.by_atom for env in mixture)
+    assert "(above o2 o1)" in mixture[1].domain.by_atom  # two blocks: the second goes over the first, then down
     assert isinstance(model.actor.features_extractor, EntityExtractor)
     assert isinstance(model.critic.features_extractor, EntityExtractor)
     assert isinstance(model.replay_buffer, SubgoalHerReplayBuffer) and model.gamma == 0.98
