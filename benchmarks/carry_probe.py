@@ -4,7 +4,7 @@
         --checkpoints 500000 600000 final --episodes 40
 
 Runs the agent (deterministic) on its evaluation env and follows every carry: the steps under one
-``move_oA_on_oB`` subgoal. For each it records the carried block's height over the base block's
+``move_oA_on_oB`` subgoal (and the ``move_oA_over_oB`` before it, with the blocks domain's hover). For each it records the carried block's height over the base block's
 top where the two first overlap in x and y (their centres within a block's width: a negative
 clearance means oA meets oB from the side), the highest oA rose over oB's top before that, and how
 far oB moved during the carry (more than the 2.5 cm threshold: pushed off its place). Prints one
@@ -25,7 +25,7 @@ from trial_logs import env_steps_at, saves
 import sb3_plan  # noqa: F401  (registers the sb3_plan/ envs)
 from sb3_plan.domains.blocks import BLOCK_SIZE, THRESHOLD
 
-CARRY = re.compile(r"move_(o\d+)_on_(o\d+)$")
+CARRY = re.compile(r"move_(o\d+)_(?:on|over)_(o\d+)$")  # with hover, one carry is two steps
 
 
 def carry_record(path: list[tuple[np.ndarray, np.ndarray]], placed: bool) -> dict:

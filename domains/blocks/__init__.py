@@ -222,8 +222,8 @@ def domain(
                 if hover is not None:
                     raised_by = np.array([0.0, 0.0, hover])
                     targets.append((f"(above {o} {under})", o, lambda s, g, under=under, h=raised_by: s[under] + h))
-    # The gripper over a block gives way to its being at one (it carries that one over the other), a
-    # block over another to its lying anywhere (on a block on that one, in a tower, it is at rest).
+    # The gripper over a block gives way to its being at one (it carries that one over the other); a
+    # block held over another gives way to any place it lies in (on a block on that one, it is at rest).
     predicates = [
         Predicate(
             atom,
