@@ -4,12 +4,13 @@
         --checkpoints 500000 600000 final --episodes 40
 
 Runs the agent (deterministic) on its evaluation env and follows every carry: the steps under one
-``move_oA_on_oB`` subgoal (and the ``move_oA_over_oB`` before it, with the blocks domain's hover). For each it records the carried block's height over the base block's
-top where the two first overlap in x and y (their centres within a block's width: a negative
-clearance means oA meets oB from the side), the highest oA rose over oB's top before that, and how
-far oB moved during the carry (more than the 2.5 cm threshold: pushed off its place). Prints one
-row per checkpoint: carries, the share that meet the base from the side, the share that push it,
-the medians of both heights and whether the carries end with ``(on oA oB)`` holding.
+``move_oA_on_oB`` subgoal (and the ``move_oA_over_oB`` before it, with the blocks domain's hover).
+For each it records the carried block's height over the base block's top where the two first
+overlap in x and y (their centres within a block's width: a negative clearance means oA meets oB
+from the side), the highest oA rose over oB's top before that, and how far oB moved during the
+carry (more than the 2.5 cm threshold: pushed off its place). Prints one row per checkpoint:
+carries, the share that meet the base from the side, the share that push it, the medians of both
+heights and the share of carries that end with ``(on oA oB)`` holding.
 """
 
 from __future__ import annotations
