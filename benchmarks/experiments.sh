@@ -521,7 +521,73 @@ while not done[0]:
     t += 1
 PYEOF
 )
-# Next: the three-block stage from the kept 1M agents, with the zoo's mixture entry as it is (lift, settling, column)
-# $G --num-cpus 3 --tasks sb3_plan/FetchStackMix-v0 --variants entities --seeds 0 1 2 --steps 300000 --checkpoint-freq 25000 \
-#     --init-from 'docs/results/agents/FetchStackMix2-v0_relational_lift_column_1M/seed{seed}' --entities fetch_blocks \
-#     --eval-env-kwargs "counts=[3]" settle_steps=2 settle_actions=move_o "domain_kwargs={lift: 0.1}" --tag lift_column+from_stack2_1M
+
+# Session 20. The lift lets the block it leaves come to rest ((rests oX), domains/blocks). First at inference, on the
+# 1M agents: 100 two-block episodes per seed with the evaluation's planning (the same loop at commit b612d7a, before the
+# change, wrote ..._100_episodes_lift_before_rests.txt); the stall probes again; seed 0's first 5 episodes with the
+# planner's S, action and G_sub
+for s in 0 1 2; do (cd benchmarks && OMP_NUM_THREADS=1 ../$PY trace_episode.py --trial ../$F2/seed$s --checkpoint final \
+  --episodes 100 --summary --progress-skipping lift_from_ \
+  > ../docs/results/stuck/FetchStackMix2-v0_lift_column_seed${s}_1M_100_episodes_lift_rests.txt)
+  (cd benchmarks && OMP_NUM_THREADS=1 ../$PY stall_probe.py --trial ../$F2/seed$s --checkpoint final --episodes 40 \
+    > ../docs/results/stuck/stall_FetchStackMix2-v0_lift_column_seed${s}_1M_rests.md); done
+(cd benchmarks && OMP_NUM_THREADS=1 ../$PY trace_episode.py --trial ../$F2/seed0 --checkpoint final --episodes 5 --atoms \
+  --positions 4 > ../docs/results/stuck/FetchStackMix2-v0_lift_column_seed0_1M_rests_trace.txt)
+# The two-block agents at 800k in all (the trial's step 500k, before their evaluations fell) kept, and zero-shot on three
+# blocks (30 episodes per seed)
+$PY benchmarks/keep_agents.py --seeds 0 1 2 --step 500000 --trial "$F2/seed{seed}" \
+    --out 'docs/results/agents/FetchStackMix2-v0_relational_lift_column_800k/seed{seed}'
+for s in 0 1 2; do (cd benchmarks && OMP_NUM_THREADS=1 ../$PY trace_episode.py \
+  --trial ../docs/results/agents/FetchStackMix2-v0_relational_lift_column_800k/seed$s --checkpoint final \
+  --task sb3_plan/FetchStackMix-v0 --carry fetch_blocks --episodes 30 --summary --progress-skipping lift_from_ \
+  --env-kwargs "counts=[3]" > ../docs/results/zero_shot/FetchStack3_from_FetchStackMix2-v0_lift_column_seed${s}_800k_rests.txt); done
+# The three-block stage from them, the zoo's mixture entry as it then was (lift with rests, settling, column)
+$G --num-cpus 3 --tasks sb3_plan/FetchStackMix-v0 --variants entities --seeds 0 1 2 --steps 300000 --checkpoint-freq 25000 \
+    --init-from 'docs/results/agents/FetchStackMix2-v0_relational_lift_column_800k/seed{seed}' --entities fetch_blocks \
+    --eval-env-kwargs "counts=[3]" settle_steps=2 settle_actions=move_o "domain_kwargs={lift: 0.1}" \
+    --tag lift_column_rests+from_stack2_800k
+# (stopped at 40k, 0-15 % at its evaluations, for the hover arm below; not a result)
+# How the lift arm's carries meet the block below, at its saves from 500k to 1M in all (40 episodes each)
+for s in 0 1 2; do (cd benchmarks && OMP_NUM_THREADS=1 ../$PY carry_probe.py --trial ../$F2/seed$s --episodes 40 \
+  --checkpoints 200000 300000 400000 450000 500000 550000 600000 650000 final \
+  > ../docs/results/stuck/carry_FetchStackMix2-v0_lift_column_seed$s.md); done
+# The scripted controllers with the hover (and without it), 30 episodes each
+for e in sb3_plan/FetchStack2-v0 sb3_plan/FetchStack3-v0; do for k in "lift=0.1" "lift=0.1 hover=0.12"; do
+  $PY benchmarks/oracle.py --env $e --episodes 30 --settle-steps 2 --settle-actions move_o --domain-kwargs $k; done; done
+# The 1M agents with the hover at evaluation: 100 two-block episodes per seed, and the last five saves, 20 each
+for s in 0 1 2; do (cd benchmarks && OMP_NUM_THREADS=1 ../$PY trace_episode.py --trial ../$F2/seed$s --checkpoint final \
+  --episodes 100 --summary --progress-skipping lift_from_ --env-kwargs "domain_kwargs={lift: 0.1, hover: 0.12}" \
+  > ../docs/results/stuck/FetchStackMix2-v0_lift_column_seed${s}_1M_100_episodes_hover_at_inference.txt); done
+O=docs/results/stuck/FetchStackMix2-v0_lift_column_last5_hover_at_inference.txt; : > $O
+for s in 0 1 2; do for c in 600000 625000 650000 675000 700000; do echo "seed $s checkpoint $c" >> $O
+  (cd benchmarks && OMP_NUM_THREADS=1 ../$PY trace_episode.py --trial ../$F2/seed$s --checkpoint $c --episodes 20 --summary \
+    --env-kwargs "domain_kwargs={lift: 0.1, hover: 0.12}") >> $O; done; done
+# The 800k and 1M agents zero-shot on three (30 episodes) and four blocks (20) with the hover; the 800k ones on 100
+# three-block episodes; seed 1's 800k agent on 3 of them, traced
+SKIP="lift_from_|move_o\d+_over_"
+for ag in 800k 1M; do for s in 0 1 2; do for n in 3 4; do (cd benchmarks && OMP_NUM_THREADS=1 ../$PY trace_episode.py \
+  --trial ../docs/results/agents/FetchStackMix2-v0_relational_lift_column_$ag/seed$s --checkpoint final \
+  --task sb3_plan/FetchStackMix-v0 --carry fetch_blocks --episodes $((n == 3 ? 30 : 20)) --summary --progress-skipping "$SKIP" \
+  --env-kwargs "counts=[$n]" "domain_kwargs={lift: 0.1, hover: 0.12}" \
+  > ../docs/results/zero_shot/FetchStack${n}_from_FetchStackMix2-v0_lift_column_seed${s}_${ag}_hover.txt); done; done; done
+for s in 0 1 2; do (cd benchmarks && OMP_NUM_THREADS=1 ../$PY trace_episode.py \
+  --trial ../docs/results/agents/FetchStackMix2-v0_relational_lift_column_800k/seed$s --checkpoint final \
+  --task sb3_plan/FetchStackMix-v0 --carry fetch_blocks --episodes 100 --summary --progress-skipping "$SKIP" \
+  --env-kwargs "counts=[3]" "domain_kwargs={lift: 0.1, hover: 0.12}" \
+  > ../docs/results/zero_shot/FetchStack3_from_FetchStackMix2-v0_lift_column_seed${s}_800k_hover_100_episodes.txt); done
+(cd benchmarks && OMP_NUM_THREADS=1 ../$PY trace_episode.py --trial ../docs/results/agents/FetchStackMix2-v0_relational_lift_column_800k/seed1 \
+  --checkpoint final --task sb3_plan/FetchStackMix-v0 --carry fetch_blocks --episodes 3 --atoms --positions 5 \
+  --env-kwargs "counts=[3]" "domain_kwargs={lift: 0.1, hover: 0.12}" \
+  > ../docs/results/stuck/FetchStack3_from_FetchStackMix2-v0_lift_column_seed1_800k_hover_trace.txt)
+# The hover in training: the lift arm with hover 0.12, forked at the same 500k saves (with their buffers); budget 1M in all
+hover_fork() {
+  $G --num-cpus 3 --tasks sb3_plan/FetchStackMix2-v0 --variants entities --seeds 0 1 2 --steps 700000 --checkpoint-freq 25000 \
+    --fork-from "$A/seed{seed}" --fork-at 200000 \
+    --env-kwargs "count_env_kwargs={1: {air_target_prob: 0.5, target_min_distance: 0}}" settle_steps=2 settle_actions=move_o "domain_kwargs={lift: 0.1, hover: 0.12}" \
+    --eval-env-kwargs "counts=[2]" settle_steps=2 settle_actions=move_o "domain_kwargs={lift: 0.1, hover: 0.12}" \
+    --hyperparams gamma=0.98 "policy_kwargs=dict(net_arch=[256, 256], target_q_bounds=(-50, 0), action_l2=1.0, $X)" \
+    "replay_buffer_class=__import__('sb3_plan.replay', fromlist=['x']).SubgoalHerReplayBuffer" \
+    "env_wrapper=[{sb3_plan.wrappers.SubgoalObjectMask: {column: 0.12, column_from: 0.085}}]" \
+    --tag relational+l2+subgoal_her+object_focus+settle_placements+lift10+column85_120+hover12+forked_200k
+}
+hover_fork

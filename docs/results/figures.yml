@@ -126,3 +126,9 @@
              ddpg-entities+relational+l2+subgoal_her+object_focus+settle_placements+masked_mix_from_stack1,
              ddpg-entities+relational+l2+subgoal_her+object_focus+settle_placements+lift10+column12+forked_200k,
              ddpg-entities+relational+l2+subgoal_her+object_focus+settle_placements+lift10+column85_120+forked_200k]
+- suffix: hover
+  tasks: [sb3_plan/FetchStackMix2-v0]
+  kappas: [0]
+  variants: [ddpg-entities+relational+l2+subgoal_her+object_focus+settle_placements+masked_mix_from_stack1,
+             ddpg-entities+relational+l2+subgoal_her+object_focus+settle_placements+lift10+column85_120+forked_200k,
+             ddpg-entities+relational+l2+subgoal_her+object_focus+settle_placements+lift10+column85_120+hover12+forked_200k]
