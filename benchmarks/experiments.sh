@@ -591,3 +591,8 @@ hover_fork() {
     --tag relational+l2+subgoal_her+object_focus+settle_placements+lift10+column85_120+hover12+forked_200k
 }
 hover_fork
+# (stopped at its 450k, 750k in all; it resumes from there) and seed 0's carries with the hover, at 600k and 750k in all
+H=runs/grid/sb3_plan_FetchStackMix2-v0/ddpg-entities+relational+l2+subgoal_her+object_focus+settle_placements+lift10+column85_120+hover12+forked_200k/kappa0
+(cd benchmarks && OMP_NUM_THREADS=1 ../$PY carry_probe.py --trial ../$H/seed0 --checkpoints 300000 450000 --episodes 40 \
+  > ../docs/results/stuck/carry_FetchStackMix2-v0_lift_column_hover_seed0.md)
+# Next: hover_fork again (to 1M in all); then the three-block stage from its saves with the zoo's mixture entry
