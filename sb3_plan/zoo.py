@@ -89,7 +89,7 @@ SUBGOAL_HER = "__import__('sb3_plan.replay', fromlist=['x']).SubgoalHerReplayBuf
 OBJECT_MASK = "sb3_plan.wrappers.SubgoalObjectMask"
 LIFT_COLUMN = {"column": 0.12, "column_from": 0.085}
 """The mask's column over a block: a lift's 10 cm keeps the block it leaves in view, a carry's 7 cm
-over the block below does not (docs/results.md, session 18)."""
+over the block below does not, nor the hover's 14 cm (docs/results.md, sessions 18 and 20)."""
 MIXTURE_NORMALIZE = f"{{'norm_obs': True, 'norm_reward': False, 'norm_obs_keys': {list(OBS_KEYS)}}}"
 """A mixture's VecNormalize: its ``object_mask`` stays 0 or 1."""
 ALGOS = ("ddpg", "td3", "sac", "tqc")

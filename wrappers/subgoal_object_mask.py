@@ -11,9 +11,9 @@ moves it (its desired slot lies more than ``moved`` from its achieved slot) or p
 entity's slot, such as the gripper's, within ``radius`` of it; else 0. With ``column`` > 0 a named
 slot at least ``column_from`` and up to ``column`` above an object, within ``radius`` of it across,
 counts too: the blocks domain's ``lift_from_oX`` sends the gripper 10 cm over the block it leaves.
-Carrying a block onto another sends the gripper 7 cm over the block below, which must stay out:
-``column_from=0.085, column=0.12`` keeps the one and not the other (why: docs/results.md, sessions
-13 and 18). Under an
+Carrying a block onto another sends the gripper 7 cm over the block below (14 cm under the blocks
+domain's hover), which must stay out: ``column_from=0.085, column=0.12`` keeps the one and not the
+other (why: docs/results.md, sessions 13, 18 and 20). Under an
 :class:`~sb3_plan.wrappers.ObjectCountMixture` it multiplies the mixture's mask, so padding stays
 out. The mask is part of the observation, computed for the goal the env gives, and HER's
 relabelled goals keep the mask of the step they come from. The reward is unchanged. Normalise only
