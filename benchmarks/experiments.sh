@@ -452,12 +452,14 @@ for s in 0 1 2; do (cd benchmarks && OMP_NUM_THREADS=1 ../$PY trace_episode.py -
 for s in 0 1 2; do (cd benchmarks && OMP_NUM_THREADS=1 ../$PY stall_probe.py --trial ../$A/seed$s --checkpoint 150000 \
   --episodes 40 > ../docs/results/stuck/stall_FetchStackMix2-v0_settle_placements_seed${s}_150000.md); done
 # The arm forked at 200k (its replay buffer too) with the blocks domain's lift (the gripper rises 10 cm over a block it
-# leaves) in training and evaluation; $1: the arguments of the SubgoalObjectMask that keeps the block under the lift in view
+# leaves) in training and evaluation; $1: the arguments of the SubgoalObjectMask that keeps the block under the lift in view,
+# $2: the tag's part for them, $3: the blocks domain's arguments (default: the lift alone)
 lift_fork() {
+  local domain=${3:-lift: 0.1}
   $G --num-cpus 3 --tasks sb3_plan/FetchStackMix2-v0 --variants entities --seeds 0 1 2 --steps 700000 --checkpoint-freq 25000 \
     --fork-from "$A/seed{seed}" --fork-at 200000 \
-    --env-kwargs "count_env_kwargs={1: {air_target_prob: 0.5, target_min_distance: 0}}" settle_steps=2 settle_actions=move_o "domain_kwargs={lift: 0.1}" \
-    --eval-env-kwargs "counts=[2]" settle_steps=2 settle_actions=move_o "domain_kwargs={lift: 0.1}" \
+    --env-kwargs "count_env_kwargs={1: {air_target_prob: 0.5, target_min_distance: 0}}" settle_steps=2 settle_actions=move_o "domain_kwargs={$domain}" \
+    --eval-env-kwargs "counts=[2]" settle_steps=2 settle_actions=move_o "domain_kwargs={$domain}" \
     --hyperparams gamma=0.98 "policy_kwargs=dict(net_arch=[256, 256], target_q_bounds=(-50, 0), action_l2=1.0, $X)" \
     "replay_buffer_class=__import__('sb3_plan.replay', fromlist=['x']).SubgoalHerReplayBuffer" \
     "env_wrapper=[{sb3_plan.wrappers.SubgoalObjectMask: {$1}}]" \
@@ -580,19 +582,9 @@ for s in 0 1 2; do (cd benchmarks && OMP_NUM_THREADS=1 ../$PY trace_episode.py \
   --env-kwargs "counts=[3]" "domain_kwargs={lift: 0.1, hover: 0.12}" \
   > ../docs/results/stuck/FetchStack3_from_FetchStackMix2-v0_lift_column_seed1_800k_hover_trace.txt)
 # The hover in training: the lift arm with hover 0.12, forked at the same 500k saves (with their buffers); budget 1M in all
-hover_fork() {
-  $G --num-cpus 3 --tasks sb3_plan/FetchStackMix2-v0 --variants entities --seeds 0 1 2 --steps 700000 --checkpoint-freq 25000 \
-    --fork-from "$A/seed{seed}" --fork-at 200000 \
-    --env-kwargs "count_env_kwargs={1: {air_target_prob: 0.5, target_min_distance: 0}}" settle_steps=2 settle_actions=move_o "domain_kwargs={lift: 0.1, hover: 0.12}" \
-    --eval-env-kwargs "counts=[2]" settle_steps=2 settle_actions=move_o "domain_kwargs={lift: 0.1, hover: 0.12}" \
-    --hyperparams gamma=0.98 "policy_kwargs=dict(net_arch=[256, 256], target_q_bounds=(-50, 0), action_l2=1.0, $X)" \
-    "replay_buffer_class=__import__('sb3_plan.replay', fromlist=['x']).SubgoalHerReplayBuffer" \
-    "env_wrapper=[{sb3_plan.wrappers.SubgoalObjectMask: {column: 0.12, column_from: 0.085}}]" \
-    --tag relational+l2+subgoal_her+object_focus+settle_placements+lift10+column85_120+hover12+forked_200k
-}
-hover_fork
+lift_fork "column: 0.12, column_from: 0.085" column85_120+hover12 "lift: 0.1, hover: 0.12"
 # (stopped at its 450k, 750k in all; it resumes from there) and seed 0's carries with the hover, at 600k and 750k in all
 H=runs/grid/sb3_plan_FetchStackMix2-v0/ddpg-entities+relational+l2+subgoal_her+object_focus+settle_placements+lift10+column85_120+hover12+forked_200k/kappa0
 (cd benchmarks && OMP_NUM_THREADS=1 ../$PY carry_probe.py --trial ../$H/seed0 --checkpoints 300000 450000 --episodes 40 \
   > ../docs/results/stuck/carry_FetchStackMix2-v0_lift_column_hover_seed0.md)
-# Next: hover_fork again (to 1M in all); then the three-block stage from its saves with the zoo's mixture entry
+# Next: the hover arm's lift_fork line again (to 1M in all); then the three-block stage from its saves with the zoo's mixture entry
