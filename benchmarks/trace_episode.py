@@ -181,15 +181,14 @@ def main() -> None:
             obs, reward, done, infos = venv.step(action)
             info = infos[0]
             switched = "*" if info["subgoal_switched"] else ""
-            if args.atoms:
-                planner = active_planner(venv)
-                if (planner.abstract_state, planner.plan.action) != seen:
-                    seen = planner.abstract_state, planner.plan.action
-                    atoms.append(
-                        f"  {len(steps)} S: {sorted(seen[0])} | action: {seen[1] or 'final goal'} "
-                        f"| G_sub: {sorted(planner.plan.sub_state)}"
-                    )
-            steps.append(f"{len(steps)}:{active_planner(venv).next_action or 'final goal'}|{int(reward[0])}{switched}")
+            planner = active_planner(venv)
+            if args.atoms and (planner.abstract_state, planner.plan.action) != seen:
+                seen = planner.abstract_state, planner.plan.action
+                atoms.append(
+                    f"  {len(steps)} S: {sorted(seen[0])} | action: {seen[1] or 'final goal'} "
+                    f"| G_sub: {sorted(planner.plan.sub_state)}"
+                )
+            steps.append(f"{len(steps)}:{planner.next_action or 'final goal'}|{int(reward[0])}{switched}")
             if args.positions and (len(steps) - 1) % args.positions == 0:
                 raw = {key: np.round(value[0], 2).tolist() for key, value in venv.get_original_obs().items()}
                 steps[-1] += (
