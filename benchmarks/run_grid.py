@@ -139,7 +139,7 @@ def trial_config(
     if callbacks:
         entry["callback"] = callbacks
     if features == "entities":
-        entry["policy_kwargs"] = zoo.object_centric(entry["policy_kwargs"])
+        entry["policy_kwargs"] = zoo.object_centric(entry["policy_kwargs"], task=task)
     entry.update(hyperparams or {})
     return {task: entry}
 

@@ -85,6 +85,9 @@ MIXTURE_DISCOUNT_HORIZON = 50
 EXTRACTOR = "__import__('sb3_plan.extractors', fromlist=['x']).EntityExtractor"
 RELATIONAL = "dict(token_layers=(256,), embed_dim=128, robot_context=True)"
 """The EntityExtractor with a per-token network that relates each object to the robot."""
+ENTITY_SPECS = {"sb3_plan/FetchToolUse-v0": "fetch_tool_use"}
+"""The :data:`sb3_plan.entities.SPECS` name of a task whose entities are not the blocks' (the
+extractor's default, ``"fetch_blocks"``)."""
 SUBGOAL_HER = "__import__('sb3_plan.replay', fromlist=['x']).SubgoalHerReplayBuffer"
 OBJECT_MASK = "sb3_plan.wrappers.SubgoalObjectMask"
 LIFT_COLUMN = {"column": 0.12, "column_from": 0.085}
@@ -165,12 +168,16 @@ def tqc(task: Task, planned: bool = True, plans_inside: bool = False) -> dict:
     }
 
 
-def object_centric(policy_kwargs: str, net_arch: str = "[256, 256]", extractor_kwargs: str = "") -> str:
-    """An entry's ``policy_kwargs`` with the EntityExtractor (its default "fetch_blocks" spec, or
-    ``extractor_kwargs``, a ``dict(...)`` of its arguments) and a smaller head in place of the
-    entry's MLP; the rest (the target clamp) kept. Already object-centric: returned as it is."""
+def object_centric(policy_kwargs: str, net_arch: str = "[256, 256]", extractor_kwargs: str = "", task: str = "") -> str:
+    """An entry's ``policy_kwargs`` with the EntityExtractor (``extractor_kwargs``, a ``dict(...)`` of
+    its arguments, with ``task``'s entity spec where :data:`ENTITY_SPECS` names one) and a smaller
+    head in place of the entry's MLP; the rest (the target clamp) kept. Already object-centric:
+    returned as it is."""
     if "features_extractor_class" in policy_kwargs:
         return policy_kwargs
+    if task in ENTITY_SPECS:
+        spec = f"entities={ENTITY_SPECS[task]!r}"
+        extractor_kwargs = extractor_kwargs[:-1] + f", {spec})" if extractor_kwargs else f"dict({spec})"
     kwargs = re.sub(r"net_arch=\[[^\]]*\]", f"net_arch={net_arch}", policy_kwargs)
     extractor = f", features_extractor_kwargs={extractor_kwargs}" if extractor_kwargs else ""
     return kwargs[:-1] + f", features_extractor_class={EXTRACTOR}{extractor})"

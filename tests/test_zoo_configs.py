@@ -5,6 +5,7 @@ from pathlib import Path
 
 import gymnasium as gym
 import pytest
+import torch as th
 
 import sb3_plan  # noqa: F401  (registers the sb3_plan/ envs)
 from sb3_plan import zoo
@@ -92,6 +93,25 @@ def test_object_centric_keeps_the_clamp_and_leaves_an_object_centric_entry_as_it
         "features_extractor_kwargs": {"token_layers": (256,), "embed_dim": 128, "robot_context": True},
     }  # fmt: skip
     assert zoo.object_centric(kwargs) == kwargs
+
+
+def test_object_centric_gives_a_task_its_entity_spec_and_the_extractor_fits_the_tool_use_env():
+    from sb3_plan.extractors import EntityExtractor
+
+    task = "sb3_plan/FetchToolUse-v0"
+    mlp = zoo.hyperparams("ddpg")[task]["policy_kwargs"]
+    relational = zoo.object_centric(mlp, extractor_kwargs=zoo.RELATIONAL, task=task)
+    kwargs = eval(relational.replace(zoo.EXTRACTOR, "None"))
+    assert kwargs["features_extractor_kwargs"] == {**eval(zoo.RELATIONAL), "entities": "fetch_tool_use"}
+    plain = eval(zoo.object_centric(mlp, task=task).replace(zoo.EXTRACTOR, "None"))
+    assert plain["features_extractor_kwargs"] == {"entities": "fetch_tool_use"}
+    assert "features_extractor_kwargs" not in zoo.object_centric(mlp, task="sb3_plan/FetchStack2-v0")
+    env = PlannerSubgoalWrapper(gym.make("sb3_plan/FetchToolUse-v0"), "tool_use")
+    extractor = EntityExtractor(env.observation_space, **kwargs["features_extractor_kwargs"])
+    obs, _ = env.reset(seed=0)
+    features = extractor({key: th.as_tensor(value, dtype=th.float32)[None] for key, value in obs.items()})
+    assert features.shape == (1, extractor.features_dim) and th.isfinite(features).all()
+    env.close()
 
 
 def test_rl_zoo3_builds_the_mixtures_learner_from_the_config_file(tmp_path):
