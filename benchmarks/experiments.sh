@@ -587,4 +587,24 @@ lift_fork "column: 0.12, column_from: 0.085" column85_120+hover12 "lift: 0.1, ho
 H=runs/grid/sb3_plan_FetchStackMix2-v0/ddpg-entities+relational+l2+subgoal_her+object_focus+settle_placements+lift10+column85_120+hover12+forked_200k/kappa0
 (cd benchmarks && OMP_NUM_THREADS=1 ../$PY carry_probe.py --trial ../$H/seed0 --checkpoints 300000 450000 --episodes 40 \
   > ../docs/results/stuck/carry_FetchStackMix2-v0_lift_column_hover_seed0.md)
-# Next: the hover arm's lift_fork line again (to 1M in all); then the three-block stage from its saves with the zoo's mixture entry
+
+# Session 21. The hover arm resumed from its 750k saves (with their buffers) to its 1M budget: the lift_fork line above, rerun
+lift_fork "column: 0.12, column_from: 0.085" column85_120+hover12 "lift: 0.1, hover: 0.12"
+# Its 1M agents kept; zero-shot on three blocks (100 episodes per seed) and four (20); every seed's carries at 800k, 900k, 1M
+K=docs/results/agents/FetchStackMix2-v0_relational_lift_column_hover_1M
+$PY benchmarks/keep_agents.py --seeds 0 1 2 --trial "$H/seed{seed}" --out "$K/seed{seed}"
+for s in 0 1 2; do for n in 3 4; do (cd benchmarks && OMP_NUM_THREADS=1 ../$PY trace_episode.py --trial ../$K/seed$s \
+  --checkpoint final --task sb3_plan/FetchStackMix-v0 --carry fetch_blocks --episodes $((n == 3 ? 100 : 20)) --summary \
+  --progress-skipping "$SKIP" --env-kwargs "counts=[$n]" "domain_kwargs={lift: 0.1, hover: 0.12}" \
+  > ../docs/results/zero_shot/FetchStack${n}_from_FetchStackMix2-v0_lift_column_hover_seed${s}_1M$([ $n = 3 ] && echo _100_episodes).txt); done
+  (cd benchmarks && OMP_NUM_THREADS=1 ../$PY carry_probe.py --trial ../$H/seed$s --checkpoints 500000 600000 final \
+    --episodes 40 > ../docs/results/stuck/carry_FetchStackMix2-v0_lift_column_hover_seed${s}_800k_1M.md); done
+# Seed 0's agent on 2 three-block episodes, traced
+(cd benchmarks && OMP_NUM_THREADS=1 ../$PY trace_episode.py --trial ../$K/seed0 --checkpoint final --task sb3_plan/FetchStackMix-v0 \
+  --carry fetch_blocks --episodes 2 --atoms --positions 5 --env-kwargs "counts=[3]" "domain_kwargs={lift: 0.1, hover: 0.12}" \
+  > ../docs/results/stuck/FetchStack3_from_FetchStackMix2-v0_lift_column_hover_seed0_1M_trace.txt)
+# The three-block stage from them: one to three blocks (the zoo's mixture entry, hover included), evaluated on three
+$G --num-cpus 3 --tasks sb3_plan/FetchStackMix-v0 --variants entities --seeds 0 1 2 --steps 300000 --checkpoint-freq 25000 \
+    --init-from "$K/seed{seed}" --entities fetch_blocks \
+    --eval-env-kwargs "counts=[3]" settle_steps=2 settle_actions=move_o "domain_kwargs={lift: 0.1, hover: 0.12}" \
+    --tag hover+from_stack2_hover_1M
