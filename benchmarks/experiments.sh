@@ -608,3 +608,10 @@ $G --num-cpus 3 --tasks sb3_plan/FetchStackMix-v0 --variants entities --seeds 0 
     --init-from "$K/seed{seed}" --entities fetch_blocks \
     --eval-env-kwargs "counts=[3]" settle_steps=2 settle_actions=move_o "domain_kwargs={lift: 0.1, hover: 0.12}" \
     --tag hover+from_stack2_hover_1M
+# (stopped at its 100k, 1.1M in all; it resumes from its 100k checkpoints with their buffers) and 30 three-block
+# episodes per seed at that save
+T=runs/grid/sb3_plan_FetchStackMix-v0/ddpg-entities+hover+from_stack2_hover_1M/kappa0
+for s in 0 1 2; do (cd benchmarks && OMP_NUM_THREADS=1 ../$PY trace_episode.py --trial ../$T/seed$s --checkpoint 100000 \
+  --episodes 30 --summary --progress-skipping "$SKIP" --env-kwargs "counts=[3]" \
+  > ../docs/results/stuck/FetchStack3_stage_hover_seed${s}_100k_30_episodes.txt); done
+# Next: the stage's line above again (to its 300k); FetchToolUse with the relational extractor (--variants entities)

@@ -132,3 +132,7 @@
   variants: [ddpg-entities+relational+l2+subgoal_her+object_focus+settle_placements+masked_mix_from_stack1,
              ddpg-entities+relational+l2+subgoal_her+object_focus+settle_placements+lift10+column85_120+forked_200k,
              ddpg-entities+relational+l2+subgoal_her+object_focus+settle_placements+lift10+column85_120+hover12+forked_200k]
+- suffix: three_blocks_hover
+  tasks: [sb3_plan/FetchStackMix-v0]
+  kappas: [0]
+  variants: [ddpg-entities+from_stack2_1M+settle2+lift10+forked_150k, ddpg-entities+hover+from_stack2_hover_1M]
