@@ -614,4 +614,5 @@ T=runs/grid/sb3_plan_FetchStackMix-v0/ddpg-entities+hover+from_stack2_hover_1M/k
 for s in 0 1 2; do (cd benchmarks && OMP_NUM_THREADS=1 ../$PY trace_episode.py --trial ../$T/seed$s --checkpoint 100000 \
   --episodes 30 --summary --progress-skipping "$SKIP" --env-kwargs "counts=[3]" \
   > ../docs/results/stuck/FetchStack3_stage_hover_seed${s}_100k_30_episodes.txt); done
+# The stage's line again, stopped at its 125k (1.125M in all)
 # Next: the stage's line above again (to its 300k); FetchToolUse with the relational extractor (--variants entities)
