@@ -64,8 +64,8 @@ def main() -> None:
         mlp_kwargs = zoo.hyperparams(args.algo, planned)[args.env]["policy_kwargs"]
         policies = {
             "mlp": None,
-            "entities": zoo.object_centric(mlp_kwargs),
-            "relational": zoo.object_centric(mlp_kwargs, extractor_kwargs=zoo.RELATIONAL),
+            "entities": zoo.object_centric(mlp_kwargs, task=args.env),
+            "relational": zoo.object_centric(mlp_kwargs, extractor_kwargs=zoo.RELATIONAL, task=args.env),
         }
         for policy, kwargs in policies.items():
             steps_per_s = measure(args.env, args.algo, planned, args.steps, kwargs)
