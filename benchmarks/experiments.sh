@@ -615,4 +615,23 @@ for s in 0 1 2; do (cd benchmarks && OMP_NUM_THREADS=1 ../$PY trace_episode.py -
   --episodes 30 --summary --progress-skipping "$SKIP" --env-kwargs "counts=[3]" \
   > ../docs/results/stuck/FetchStack3_stage_hover_seed${s}_100k_30_episodes.txt); done
 # The stage's line again, stopped at its 125k (1.125M in all)
-# Next: the stage's line above again (to its 300k); FetchToolUse with the relational extractor (--variants entities)
+
+# --- Session 22 (2026-12-17): FetchToolUse with the object-centric agent ---
+# FetchToolUse from scratch with the relational extractor (its fetch_tool_use spec: robot, rake, block tokens) and the
+# mixtures' learner: the HER authors' action_l2, SubgoalHerReplayBuffer, discounted (and clamped) as a 50-step task
+XT="features_extractor_class=__import__('sb3_plan.extractors', fromlist=['x']).EntityExtractor, features_extractor_kwargs=dict(entities='fetch_tool_use', token_layers=(256,), embed_dim=128, robot_context=True)"
+$G --num-cpus 3 --tasks sb3_plan/FetchToolUse-v0 --variants entities --seeds 0 1 2 --steps 500000 --checkpoint-freq 25000 \
+    --eval-freq 10000 --eval-episodes 20 \
+    --hyperparams "policy_kwargs=dict(net_arch=[256, 256], target_q_bounds=(-50, 0), action_l2=1.0, $XT)" gamma=0.98 \
+      "replay_buffer_class=__import__('sb3_plan.replay', fromlist=['x']).SubgoalHerReplayBuffer" \
+    --tag relational+l2+subgoal_her+gamma98
+# (stopped at 77k: no subgoal reached; its critic at the first subgoal sits at the floor, -49 of -50, and the
+# relabelled gripper goals are clipped by VecNormalize's subgoal statistics) and the same with one normaliser for
+# the achieved and the desired goals (sb3_plan.goal_normalization)
+$G --num-cpus 3 --tasks sb3_plan/FetchToolUse-v0 --variants entities --seeds 0 1 2 --steps 500000 --checkpoint-freq 25000 \
+    --eval-freq 10000 --eval-episodes 20 \
+    --hyperparams "policy_kwargs=dict(net_arch=[256, 256], target_q_bounds=(-50, 0), action_l2=1.0, $XT)" gamma=0.98 \
+      "replay_buffer_class=__import__('sb3_plan.replay', fromlist=['x']).SubgoalHerReplayBuffer" \
+      "callback=[sb3_plan.goal_normalization.SharedGoalStatistics]" \
+    --tag relational+l2+subgoal_her+gamma98+shared_goals
+# Next: the three-block stage's line above again (to its 300k)

@@ -136,11 +136,14 @@ def trial_config(
                 }
             }
         )
+    hyperparams = dict(hyperparams or {})
+    extra = hyperparams.pop("callback", [])  # --hyperparams callbacks add to the trial's own
+    callbacks += [extra] if isinstance(extra, (str, dict)) else list(extra)
     if callbacks:
         entry["callback"] = callbacks
     if features == "entities":
         entry["policy_kwargs"] = zoo.object_centric(entry["policy_kwargs"], task=task)
-    entry.update(hyperparams or {})
+    entry.update(hyperparams)
     return {task: entry}
 
 
@@ -395,7 +398,8 @@ def main() -> None:
         default=[],
         metavar="KEY=VALUE",
         help="rl-zoo3 entries to override (values parsed as YAML, then by rl-zoo3), e.g. "
-        "policy=sb3_plan.policies.TargetBoundedMultiInputPolicy; needs --tag to name the variant",
+        "policy=sb3_plan.policies.TargetBoundedMultiInputPolicy (a callback entry adds to the trial's own "
+        "callbacks); needs --tag to name the variant",
     )
     parser.add_argument(
         "--env-kwargs",

@@ -179,6 +179,13 @@ def test_trial_config_overrides_wrapper_kwargs_and_hyperparams_and_refuses_them_
     assert variant_label("planned", {}, "v2") == "planned+v2"
     config = trial_config("FetchPickAndPlace-v4", "ddpg", "planned", 0.0, tmp_path, 0, {}, {"batch_size": 64})
     assert config["FetchPickAndPlace-v4"]["batch_size"] == 64
+    shared = "sb3_plan.goal_normalization.SharedGoalStatistics"
+    extra = parse_key_values([f"callback=[{shared}]"], "--hyperparams")
+    callbacks = trial_config("FetchPickAndPlace-v4", "ddpg", "planned", 0.0, tmp_path, 1000, {}, extra)[
+        "FetchPickAndPlace-v4"
+    ]["callback"]
+    names = [next(iter(c)) if isinstance(c, dict) else c for c in callbacks]
+    assert names == ["sb3_plan.callbacks.SubgoalMetricsCallback", "sb3_plan.callbacks.PrunedCheckpointCallback", shared]
     with pytest.raises(ValueError, match="no PlannerSubgoalWrapper"):
         trial_config("FetchPickAndPlace-v4", "ddpg", "plain", 0.0, tmp_path, 0, {"replan_patience": 3})
 
