@@ -625,9 +625,13 @@ $G --num-cpus 3 --tasks sb3_plan/FetchToolUse-v0 --variants entities --seeds 0 1
     --hyperparams "policy_kwargs=dict(net_arch=[256, 256], target_q_bounds=(-50, 0), action_l2=1.0, $XT)" gamma=0.98 \
       "replay_buffer_class=__import__('sb3_plan.replay', fromlist=['x']).SubgoalHerReplayBuffer" \
     --tag relational+l2+subgoal_her+gamma98
-# (stopped at 77k: no subgoal reached; its critic at the first subgoal sits at the floor, -49 of -50, and the
-# relabelled gripper goals are clipped by VecNormalize's subgoal statistics) and the same with one normaliser for
-# the achieved and the desired goals (sb3_plan.goal_normalization)
+# (stopped at 77k: no subgoal reached) and what its agents do at the first subgoal and at relabelled goals; which
+# relabelled goal values VecNormalize clips on each task under random actions
+A=runs/grid/sb3_plan_FetchToolUse-v0/ddpg-entities+relational+l2+subgoal_her+gamma98/kappa0
+for s in 0 1 2; do (cd benchmarks && OMP_NUM_THREADS=1 ../$PY goal_probe.py --trial ../$A/seed$s --checkpoint 60000 --episodes 2 \
+  > ../docs/results/goal_statistics/FetchToolUse_own_statistics_seed${s}_60k.txt); done
+(cd benchmarks && OMP_NUM_THREADS=1 ../$PY goal_statistics.py --episodes 10 > ../docs/results/goal_statistics/random_actions.md)
+# The same with one normaliser for the achieved and the desired goals (sb3_plan.goal_normalization)
 $G --num-cpus 3 --tasks sb3_plan/FetchToolUse-v0 --variants entities --seeds 0 1 2 --steps 500000 --checkpoint-freq 25000 \
     --eval-freq 10000 --eval-episodes 20 \
     --hyperparams "policy_kwargs=dict(net_arch=[256, 256], target_q_bounds=(-50, 0), action_l2=1.0, $XT)" gamma=0.98 \
