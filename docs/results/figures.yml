@@ -136,3 +136,9 @@
   tasks: [sb3_plan/FetchStackMix-v0]
   kappas: [0]
   variants: [ddpg-entities+from_stack2_1M+settle2+lift10+forked_150k, ddpg-entities+hover+from_stack2_hover_1M]
+- suffix: relational
+  tasks: [sb3_plan/FetchToolUse-v0]
+  kappas: [0]
+  variants: [ddpg-planned+reground, ddpg-entities+relational+l2+subgoal_her+gamma98,
+             ddpg-entities+relational+l2+subgoal_her+gamma98+shared_goals,
+             ddpg-entities+relational+l2+subgoal_her+gamma98+shared_goals+toward_rake50]
