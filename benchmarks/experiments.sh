@@ -649,4 +649,18 @@ $G --num-cpus 3 --tasks sb3_plan/FetchToolUse-v0 --variants entities --seeds 0 1
       "replay_buffer_class=__import__('sb3_plan.replay', fromlist=['x']).SubgoalHerReplayBuffer" \
       "callback=[sb3_plan.goal_normalization.SharedGoalStatistics]" \
     --tag relational+l2+subgoal_her+gamma98+shared_goals+toward_rake50
+# (stopped at 120k: it reaches the rake, no further) and its 120k saves from the usual start: 20 episodes, and one traced
+C=runs/grid/sb3_plan_FetchToolUse-v0/ddpg-entities+relational+l2+subgoal_her+gamma98+shared_goals+toward_rake50/kappa0
+for s in 0 1 2; do (cd benchmarks && OMP_NUM_THREADS=1 ../$PY trace_episode.py --trial ../$C/seed$s --checkpoint 120000 --episodes 20 \
+  --summary --env-kwargs start_toward_rake_prob=0 > ../docs/results/stuck/FetchToolUse_toward_rake50_seed${s}_120k_20_episodes.txt); done
+(cd benchmarks && OMP_NUM_THREADS=1 ../$PY trace_episode.py --trial ../$C/seed1 --checkpoint 120000 --episodes 1 --positions 5 \
+  --env-kwargs start_toward_rake_prob=0 > ../docs/results/stuck/FetchToolUse_toward_rake50_seed1_120k_trace.txt)
+# FetchStack1 (the zoo's MLP entry) on its own targets (on the table, 10 cm or more from the block) instead of the zoo's
+# lifted ones, with the goal statistics shared, and beside it without (both stopped at the session's end)
+$G --num-cpus 3 --tasks sb3_plan/FetchStack1-v0 --variants planned --seeds 0 1 2 --steps 300000 --checkpoint-freq 25000 \
+    --env-kwargs air_target_prob=0 target_min_distance=0.1 \
+    --hyperparams "callback=[sb3_plan.goal_normalization.SharedGoalStatistics]" --tag own_targets+shared_goals &
+$G --num-cpus 3 --tasks sb3_plan/FetchStack1-v0 --variants planned --seeds 0 1 2 --steps 300000 --checkpoint-freq 25000 \
+    --env-kwargs air_target_prob=0 target_min_distance=0.1 --tag own_targets
+wait
 # Next: the three-block stage's line above again (to its 300k)
