@@ -631,6 +631,12 @@ A=runs/grid/sb3_plan_FetchToolUse-v0/ddpg-entities+relational+l2+subgoal_her+gam
 for s in 0 1 2; do (cd benchmarks && OMP_NUM_THREADS=1 ../$PY goal_probe.py --trial ../$A/seed$s --checkpoint 60000 --episodes 2 \
   > ../docs/results/goal_statistics/FetchToolUse_own_statistics_seed${s}_60k.txt); done
 (cd benchmarks && OMP_NUM_THREADS=1 ../$PY goal_statistics.py --episodes 10 > ../docs/results/goal_statistics/random_actions.md)
+# the same read from saved statistics: a kept FetchStack1 and two-block agent, the FetchToolUse runs' 60k saves
+(cd benchmarks && OMP_NUM_THREADS=1 ../$PY goal_statistics.py --saved ../docs/results/agents/FetchStack1-v0_relational_settle_placements/seed0/checkpoints/*vecnormalize* \
+  ../docs/results/agents/FetchStackMix2-v0_relational_lift_column_hover_1M/seed0/checkpoints/*vecnormalize* \
+  ../$A/seed0/checkpoints/rl_model_vecnormalize_60000_steps.pkl \
+  ../runs/grid/sb3_plan_FetchToolUse-v0/ddpg-entities+relational+l2+subgoal_her+gamma98+shared_goals/kappa0/seed0/checkpoints/rl_model_vecnormalize_60000_steps.pkl \
+  > ../docs/results/goal_statistics/saved.md)
 # The same with one normaliser for the achieved and the desired goals (sb3_plan.goal_normalization)
 $G --num-cpus 3 --tasks sb3_plan/FetchToolUse-v0 --variants entities --seeds 0 1 2 --steps 500000 --checkpoint-freq 25000 \
     --eval-freq 10000 --eval-episodes 20 \

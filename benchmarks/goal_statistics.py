@@ -9,11 +9,14 @@ value, the share of the achieved values that fall ``clip_obs`` (10) standard dev
 the desired goals' mean, where VecNormalize clips them, with the desired goals' own statistics and
 with the statistics shared by both keys (:mod:`sb3_plan.goal_normalization`). A subgoal slot that
 barely varies (a height at the table) clips nearly every relabelled goal of that value.
+``--saved FILE...`` prints the same for the statistics a training saved (VecNormalize pickles)
+instead: which values a trained agent's normaliser clips.
 """
 
 from __future__ import annotations
 
 import argparse
+import pickle
 
 import gymnasium as gym
 import gymnasium_robotics
@@ -63,12 +66,33 @@ def clipped_share(values: np.ndarray, mean: np.ndarray, var: np.ndarray) -> np.n
     return (np.abs((values - mean) / np.sqrt(var + EPSILON)) >= CLIP).mean(axis=0)
 
 
+def print_saved(paths: list[str]) -> None:
+    """Per saved VecNormalize, the standard deviations of its goal values and the share of
+    achieved values within one standard deviation of their mean that it clips as desired goals."""
+    print("| saved statistics | achieved std | desired std | shared | clipped at achieved mean +- 1 std |")
+    print("| --- | --- | --- | --- | --- |")
+    for path in paths:
+        with open(path, "rb") as file:
+            rms = pickle.load(file).obs_rms
+        achieved, desired = rms["achieved_goal"], rms["desired_goal"]
+        near = np.stack([achieved.mean - np.sqrt(achieved.var), achieved.mean + np.sqrt(achieved.var)])
+        clipped = clipped_share(near, desired.mean, desired.var)
+        print(
+            f"| {path} | {np.round(np.sqrt(achieved.var), 3).tolist()} | {np.round(np.sqrt(desired.var), 3).tolist()} "
+            f"| {'yes' if achieved is desired else 'no'} | {100 * clipped.mean():.0f} % of values |"
+        )
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--tasks", nargs="+", default=TASKS)
     parser.add_argument("--episodes", type=int, default=10)
     parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--saved", nargs="+", metavar="FILE", help="VecNormalize pickles to read instead")
     args = parser.parse_args()
+    if args.saved:
+        print_saved(args.saved)
+        return
     print(f"Random actions, {args.episodes} episodes per task, seed {args.seed}. Share of relabelled goal values")
     print("that VecNormalize clips, with the desired goals' statistics / with statistics shared by both goal keys;")
     print("std of the achieved / desired values (m). Values clipped in neither are left out.\n")
