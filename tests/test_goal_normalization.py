@@ -74,3 +74,18 @@ def test_the_callback_shares_the_training_envs_statistics_and_refuses_an_env_wit
     plain = DDPG("MultiInputPolicy", DummyVecEnv([FixedSubgoalEnv]), replay_buffer_class=HerReplayBuffer, seed=0)
     with pytest.raises(ValueError, match="needs a VecNormalize training env"):
         plain.learn(10, callback=SharedGoalStatistics())
+
+
+def test_goal_statistics_reads_saved_statistics_and_tells_the_clipped_from_the_shared(tmp_path, capsys):
+    import sys
+    from pathlib import Path
+
+    sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "benchmarks"))
+    from goal_statistics import print_saved
+
+    for share in (False, True):
+        _stepped(share).save(str(tmp_path / f"shared_{share}.pkl"))
+    print_saved([str(tmp_path / "shared_False.pkl"), str(tmp_path / "shared_True.pkl")])
+    own, shared = capsys.readouterr().out.strip().splitlines()[2:]
+    assert own.endswith("| no | 100 % of values |")  # the fixed subgoal's statistics clip every relabelled goal
+    assert shared.endswith("| yes | 0 % of values |")
