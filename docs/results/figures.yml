@@ -142,3 +142,8 @@
   variants: [ddpg-planned+reground, ddpg-entities+relational+l2+subgoal_her+gamma98,
              ddpg-entities+relational+l2+subgoal_her+gamma98+shared_goals,
              ddpg-entities+relational+l2+subgoal_her+gamma98+shared_goals+toward_rake50]
+- suffix: own_targets
+  tasks: [sb3_plan/FetchStack1-v0]
+  kappas: [0]
+  variants: [ddpg-planned+pnp_targets, ddpg-planned+reach_requires_atoms=True+clipq, ddpg-planned+own_targets,
+             ddpg-planned+own_targets+shared_goals]
