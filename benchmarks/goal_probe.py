@@ -5,7 +5,7 @@
 
 At the first state of each episode of the trial's evaluation task (as ``trace_episode.py`` builds
 it), prints the actor's action and the critic's value for the planner's subgoal and for that
-state's achieved goal with the gripper slot (the first 3 values) moved 10 cm along each axis: the
+state's achieved goal with its first slot (the gripper on the Fetch tasks) moved 10 cm along each axis: the
 goals HER relabels with. An agent that has learnt to reach tells those goals apart (its action
 heads for each), and values its subgoal above the clamp's floor where the subgoal is reachable.
 """

@@ -1,6 +1,6 @@
 """Which goal values VecNormalize clips once HER relabels them, per task, without and with shared goal statistics.
 
-    python benchmarks/goal_statistics.py --episodes 10 > docs/results/goal_statistics.md
+    python benchmarks/goal_statistics.py --episodes 10 > docs/results/goal_statistics/random_actions.md
 
 Rolls random actions through each task's planned zoo entry (its wrappers, its training env's
 arguments) and takes the mean and standard deviation of every achieved and desired goal value,
@@ -67,8 +67,9 @@ def clipped_share(values: np.ndarray, mean: np.ndarray, var: np.ndarray) -> np.n
 
 
 def print_saved(paths: list[str]) -> None:
-    """Per saved VecNormalize, the standard deviations of its goal values and the share of
-    achieved values within one standard deviation of their mean that it clips as desired goals."""
+    """Per saved VecNormalize, the standard deviations of its goal values and, over all values, the
+    share of the two points one achieved standard deviation either side of the achieved mean that
+    it clips when they come as desired goals."""
     print("| saved statistics | achieved std | desired std | shared | clipped at achieved mean +- 1 std |")
     print("| --- | --- | --- | --- | --- |")
     for path in paths:
