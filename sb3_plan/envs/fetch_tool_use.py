@@ -17,8 +17,8 @@ velocities. Episode length 100.
 
 ``start_toward_rake_prob`` (training only): with this probability an episode starts with the gripper,
 fingers open, at a random point on the straight way from its usual start to 6 cm over the rake's
-grasp point. The first subgoal lies 20-45 cm from the usual start, further than an untrained
-agent's episodes carry the gripper, so HER has no reached goal that far to learn from
+grasp point. The first subgoal lies 20-45 cm from the usual start, at table height on the
+handle, where an untrained agent's gripper seldom goes, so HER has few reached goals like it
 (docs/results.md, session 22); these starts put every distance on that way within reach.
 """
 
