@@ -16,7 +16,7 @@ import argparse
 from pathlib import Path
 
 import numpy as np
-import torch as th
+from critic_probe import q_values
 from trace_episode import load_trial_agent
 
 OFFSETS = {"+x": (0.1, 0, 0), "-x": (-0.1, 0, 0), "+y": (0, 0.1, 0), "-y": (0, -0.1, 0), "-z": (0, 0, -0.1)}
@@ -30,11 +30,8 @@ def probe(model, venv, obs: dict) -> list[tuple[str, np.ndarray, float]]:
     rows = []
     for name, goal in goals.items():
         normalised = venv.normalize_obs({**obs, "desired_goal": goal[None].copy()})
-        tensors = {key: th.as_tensor(value, dtype=th.float32) for key, value in normalised.items()}
-        with th.no_grad():
-            action = model.actor(tensors)
-            value = model.critic(tensors, action)[0]
-        rows.append((name, action.numpy()[0], float(value)))
+        action, _ = model.predict(normalised, deterministic=True)
+        rows.append((name, action[0], float(q_values(model, normalised, action.astype(np.float32))[0])))
     return rows
 
 

@@ -25,7 +25,6 @@ from rl_zoo3.utils import get_wrapper_class
 
 import sb3_plan  # noqa: F401  (registers the sb3_plan/ envs)
 from sb3_plan import zoo
-from sb3_plan.wrappers import PlannerSubgoalWrapper
 
 gym.register_envs(gymnasium_robotics)
 
@@ -44,10 +43,8 @@ def goal_values(task: str, episodes: int, seed: int) -> tuple[np.ndarray, np.nda
     """Achieved and desired goals of every step of ``episodes`` random episodes, and each value's name."""
     entry = zoo.hyperparams("ddpg", planned=True)[task]
     env = get_wrapper_class(entry)(gym.make(task, **entry.get("env_kwargs", {})))
-    planner = env
-    while not isinstance(planner, PlannerSubgoalWrapper):
-        planner = planner.env
-    names = [f"{slot.name}.{axis}" for slot in planner.layout.slots for axis in "xyz"[: slot.dim]]
+    layout = env.get_wrapper_attr("layout")  # the planner wrapper's slots
+    names = [f"{slot.name}.{axis}" for slot in layout.slots for axis in "xyz"[: slot.dim]]
     env.action_space.seed(seed)
     achieved, desired = [], []
     for episode in range(episodes):

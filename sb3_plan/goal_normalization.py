@@ -18,7 +18,7 @@ The sharing is kept in VecNormalize's pickle, and SB3's EvalCallback copies it t
 from __future__ import annotations
 
 from stable_baselines3.common.callbacks import BaseCallback
-from stable_baselines3.common.vec_env import VecEnv, VecNormalize, unwrap_vec_normalize
+from stable_baselines3.common.vec_env import VecNormalize, unwrap_vec_normalize
 
 GOAL_KEYS = ("achieved_goal", "desired_goal")
 
@@ -46,7 +46,7 @@ class SharedGoalStatistics(BaseCallback):
     """Share the training env's goal statistics (:func:`share_goal_statistics`) when training starts."""
 
     def _on_training_start(self) -> None:
-        venv = unwrap_vec_normalize(self.training_env) if isinstance(self.training_env, VecEnv) else None
+        venv = unwrap_vec_normalize(self.training_env)
         if venv is None:
             raise ValueError(
                 "SharedGoalStatistics needs a VecNormalize training env (rl-zoo3: normalize: true, "
