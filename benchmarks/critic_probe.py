@@ -33,8 +33,7 @@ from trace_episode import checkpoint_files, load_carried, load_normalised, trial
 
 import sb3_plan  # noqa: F401  (registers the sb3_plan/ envs)
 from sb3_plan import zoo
-
-from controllers import CONTROLLERS
+from sb3_plan.controllers import CONTROLLERS
 
 
 def action_grid(dim: int, levels: int) -> np.ndarray:

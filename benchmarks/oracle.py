@@ -23,12 +23,11 @@ import numpy as np
 
 import sb3_plan  # noqa: F401  (registers the sb3_plan/ envs)
 import sb3_plan.domains
+from sb3_plan.controllers import CONTROLLERS
 from sb3_plan.wrappers import ObservationNoiseWrapper, PlannerSubgoalWrapper
 
 sys.path.insert(0, str(Path(__file__).parent))
 from run_grid import parse_key_values  # noqa: E402
-
-from controllers import CONTROLLERS  # noqa: E402
 
 
 def run(

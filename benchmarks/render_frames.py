@@ -8,7 +8,6 @@ MUJOCO_GL=egl python benchmarks/render_frames.py --gif sb3_plan/FetchStack3-v0 -
 from __future__ import annotations
 
 import argparse
-import sys
 from pathlib import Path
 
 import gymnasium as gym
@@ -18,11 +17,9 @@ from PIL import Image
 
 import sb3_plan  # noqa: F401  (registers the sb3_plan/ envs)
 import sb3_plan.domains
+from sb3_plan.controllers import CONTROLLERS
 from sb3_plan.envs import PAIRED_DOMAINS
 from sb3_plan.wrappers import PlannerSubgoalWrapper
-
-sys.path.insert(0, str(Path(__file__).parent))
-from controllers import CONTROLLERS  # noqa: E402
 
 ENVS = list(PAIRED_DOMAINS)
 

@@ -1,5 +1,6 @@
 """SB3 callbacks that log what the planner and the subgoals do, beside SB3's own statistics,
-and a checkpoint callback that bounds the disk its replay buffers take.
+a checkpoint callback that bounds the disk its replay buffers take, and one that turns on scripted
+starts in the training env.
 
 The logging ones read the ``info`` that :class:`~sb3_plan.wrappers.PlannerSubgoalWrapper` writes, so
 they work under any VecEnv and with rl-zoo3 (``callback: sb3_plan.callbacks.SubgoalMetricsCallback``).
@@ -152,3 +153,29 @@ class PrunedCheckpointCallback(CheckpointCallback):
             for _, path in sorted(found)[: -self.keep_replay_buffers]:
                 path.unlink()
         return result
+
+
+class ScriptedStartsInTraining(BaseCallback):
+    """Start ``prob`` of the training env's episodes along a scripted run: sets the
+    :class:`~sb3_plan.wrappers.ScriptedStartWrapper` of the training env (not the evaluation env's,
+    which rl-zoo3 builds with the same wrappers) when training starts.
+    rl-zoo3: ``callback: [{sb3_plan.callbacks.ScriptedStartsInTraining: {prob: 0.5}}]``."""
+
+    def __init__(self, prob: float, verbose: int = 0):
+        super().__init__(verbose)
+        if not 0.0 <= prob <= 1.0:
+            raise ValueError(f"prob is a probability in [0, 1], got {prob}")
+        self.prob = float(prob)
+
+    def _on_training_start(self) -> None:
+        try:
+            self.training_env.env_method("set_start_prob", self.prob)
+        except AttributeError as error:
+            raise ValueError(
+                "ScriptedStartsInTraining needs a ScriptedStartWrapper in the training env (rl-zoo3: add "
+                "{sb3_plan.wrappers.ScriptedStartWrapper: {controller: ..., max_steps: ...}} after the planner "
+                "in env_wrapper)"
+            ) from error
+
+    def _on_step(self) -> bool:
+        return True

@@ -195,7 +195,7 @@ def test_a_corridor_two_doorways_long_is_refused():
 
 
 def test_the_domain_plans_on_stock_point_maze_with_a_custom_map():
-    from controllers import point_mass
+    from sb3_plan.controllers import point_mass
 
     maze_map = grid_rooms_map(cols=3, rows=1)
     raw = gym.make("PointMaze_UMaze-v3", maze_map=maze_map, continuing_task=True, max_episode_steps=500)

@@ -450,9 +450,8 @@ def test_grasp_probe_finds_the_steps_at_the_block_and_the_scripted_grasp_closes_
     from grasp_probe import probe
     from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
 
+    from sb3_plan.controllers import fetch_blocks
     from sb3_plan.slots import OBS_KEYS
-
-    from controllers import fetch_blocks
 
     venv = VecNormalize(
         DummyVecEnv([lambda: gym.make("sb3_plan/FetchStackMix2-v0", counts=[2])]), norm_obs_keys=OBS_KEYS
@@ -480,9 +479,8 @@ def test_release_probe_records_the_scripted_controllers_towers_and_they_stand():
     from release_probe import releases
     from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
 
+    from sb3_plan.controllers import fetch_blocks
     from sb3_plan.slots import OBS_KEYS
-
-    from controllers import fetch_blocks
 
     venv = VecNormalize(
         DummyVecEnv([lambda: gym.make("sb3_plan/FetchStackMix2-v0", counts=[2])]), norm_obs_keys=OBS_KEYS
@@ -506,10 +504,9 @@ def test_stall_probe_counts_the_scripted_successes_and_where_a_still_agent_stall
     from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
     from stall_probe import goal_atoms_lost, stalls
 
+    from sb3_plan.controllers import fetch_blocks
     from sb3_plan.slots import OBS_KEYS
     from sb3_plan.wrappers import SubgoalObjectMask
-
-    from controllers import fetch_blocks
 
     make = lambda: SubgoalObjectMask(gym.make("sb3_plan/FetchStackMix2-v0", counts=[2]))  # noqa: E731
     venv = VecNormalize(DummyVecEnv([make]), norm_obs_keys=OBS_KEYS)

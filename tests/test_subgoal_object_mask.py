@@ -91,7 +91,7 @@ def test_bad_arguments_and_envs_are_named():
 
 
 def test_under_the_scripted_controller_each_step_attends_the_block_its_action_names():
-    from controllers import fetch_blocks
+    from sb3_plan.controllers import fetch_blocks
 
     planner = PlannerSubgoalWrapper(
         gym.make("sb3_plan/FetchStack2-v0"), "blocks", {"n_blocks": 2, "gripper_in_goal": True}
@@ -113,7 +113,7 @@ def test_under_the_scripted_controller_each_step_attends_the_block_its_action_na
 
 
 def test_under_a_lift_the_column_keeps_the_block_the_gripper_leaves_in_view():
-    from controllers import fetch_blocks
+    from sb3_plan.controllers import fetch_blocks
 
     domain = {"n_blocks": 2, "gripper_in_goal": True, "lift": 0.1}
     planner = PlannerSubgoalWrapper(gym.make("sb3_plan/FetchStack2-v0"), "blocks", domain, settle_steps=2)

@@ -1,6 +1,8 @@
 """Scripted controllers that read nothing but the wrapper's observation (the subgoal).
 
-They prove a domain, its abstraction and its grounding right before any learning is involved.
+They prove a domain, its abstraction and its grounding right before any learning is involved
+(``benchmarks/oracle.py``), and :class:`~sb3_plan.wrappers.ScriptedStartWrapper` starts training
+episodes part of the way along their runs. :data:`CONTROLLERS` names each task's controller.
 """
 
 from __future__ import annotations
