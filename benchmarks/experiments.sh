@@ -670,3 +670,15 @@ $G --num-cpus 3 --tasks sb3_plan/FetchStack1-v0 --variants planned --seeds 0 1 2
     --env-kwargs air_target_prob=0 target_min_distance=0.1 --tag own_targets
 wait
 # Next: the three-block stage's line above again (to its 300k)
+
+# --- Session 23 (2026-12-17): FetchToolUse started along the scripted controller's run ---
+# The shared-statistics run of session 22 with half the training episodes started after 1-60 steps of the scripted rake
+# controller (sb3_plan.controllers.fetch_rake: grasp point at about step 11, rake behind the block at 36, success at 72),
+# through ScriptedStartWrapper and ScriptedStartsInTraining (evaluated from the usual start)
+$G --num-cpus 3 --tasks sb3_plan/FetchToolUse-v0 --variants entities --seeds 0 1 2 --steps 500000 --checkpoint-freq 25000 \
+    --eval-freq 10000 --eval-episodes 20 \
+    --hyperparams "policy_kwargs=dict(net_arch=[256, 256], target_q_bounds=(-50, 0), action_l2=1.0, $XT)" gamma=0.98 \
+      "replay_buffer_class=__import__('sb3_plan.replay', fromlist=['x']).SubgoalHerReplayBuffer" \
+      "env_wrapper=[{sb3_plan.wrappers.ObservationNoiseWrapper: {kappa: 0.0}}, sb3_plan.wrappers.PlannerSubgoalWrapper, {sb3_plan.wrappers.ScriptedStartWrapper: {controller: fetch_rake, max_steps: 60}}]" \
+      "callback=[sb3_plan.goal_normalization.SharedGoalStatistics, {sb3_plan.callbacks.ScriptedStartsInTraining: {prob: 0.5}}]" \
+    --tag relational+l2+subgoal_her+gamma98+shared_goals+scripted50

@@ -11,14 +11,16 @@ layout: FetchPickAndPlace-v4 and FetchStack1-v0); ``--task ENV_ID``
 runs it on that task as sb3_plan.zoo configures it. ``--carry SPEC`` runs an object-centric agent
 unchanged on a task of another object count (its VecNormalize statistics carried by the entity
 spec, as a curriculum stage starts: a zero-shot test). ``--add-wrapper NAME`` wraps the env in one
-more Gymnasium wrapper (``sb3_plan.wrappers.SubgoalObjectMask``) after the task's own. ``--summary``
-prints only the success rate and the plan progress over the episodes; ``--positions N`` adds the
-slots, the subgoal and the action every N steps (where the agent is stuck); ``--atoms`` prints the
-planner's abstract state S, its action and G_sub at each step where S or the action changed (what
-the planner saw). ``--progress-skipping
-PATTERN`` also counts plan progress over the plans' other actions only, those whose names the
-regular expression does not match (``lift_from_``: the seed paper's plan steps in a blocks domain
-with ``lift``; ``lift_from_|move_o\d+_over_`` with ``hover`` too).
+more Gymnasium wrapper (``sb3_plan.wrappers.SubgoalObjectMask``, or with arguments as a YAML mapping:
+``"{sb3_plan.wrappers.ScriptedStartWrapper: {controller: fetch_rake, max_steps: 60, prob: 1}}"``)
+after the task's own. ``--summary`` prints only the success rate and the plan progress over the
+episodes (and, for episodes that started along a scripted run, the plan progress they started
+at); ``--positions N`` adds the slots, the subgoal and the action every N steps (where the agent is
+stuck); ``--atoms`` prints the planner's abstract state S, its action and G_sub at each step where S
+or the action changed (what the planner saw). ``--progress-skipping PATTERN`` also counts plan
+progress over the plans' other actions only, those whose names the regular expression does not match
+(``lift_from_``: the seed paper's plan steps in a blocks domain with ``lift``;
+``lift_from_|move_o\d+_over_`` with ``hover`` too).
 """
 
 from __future__ import annotations
@@ -127,7 +129,11 @@ def main() -> None:
         "--carry", default="", metavar="SPEC", help="the entity spec to carry the agent by (fetch_blocks)"
     )
     parser.add_argument(
-        "--add-wrapper", action="append", default=[], metavar="NAME", help="one more env wrapper, after the task's"
+        "--add-wrapper",
+        action="append",
+        default=[],
+        metavar="NAME",
+        help="one more env wrapper, after the task's (a name, or a YAML mapping of a name to its arguments)",
     )
     parser.add_argument(
         "--positions", type=int, default=0, metavar="N", help="also print the slots, subgoal and action every N steps"
@@ -152,7 +158,8 @@ def main() -> None:
         override_planner_kwargs(entry, parse_key_values(args.wrapper_kwargs), f"{task}'s config")
     except ValueError as error:
         parser.error(str(error))
-    entry["env_wrapper"] = [*entry.get("env_wrapper", []), *args.add_wrapper]
+    added = [yaml.safe_load(w) if w.lstrip().startswith("{") else w for w in args.add_wrapper]
+    entry["env_wrapper"] = [*entry.get("env_wrapper", []), *added]
     env_kwargs = {} if args.task else trial_env_kwargs(args.task_from or args.trial)
     env_kwargs.update(parse_key_values(args.env_kwargs, "--env-kwargs"))
     wrap = get_wrapper_class(entry)
@@ -167,10 +174,13 @@ def main() -> None:
     else:
         model, venv = load_normalised(args.algo, model_path, stats_path, make)
 
-    successes, progress, progress_without = [], [], []
+    successes, progress, progress_without, started_at = [], [], [], []
     for episode in range(args.episodes):
         venv.seed(episode)
         obs, steps, actions, done = venv.reset(), [], [], [False]
+        reset_info = venv.venv.reset_infos[0]  # the DummyVecEnv's (VecNormalize keeps none)
+        if reset_info.get("scripted_steps"):  # a ScriptedStartWrapper's start: where the script left it
+            started_at.append(reset_info["plan_progress"])
         lengths = []  # plan lengths without the skipped actions, from each state the episode was in
         atoms, seen = [], None
         while not done[0]:
@@ -216,6 +226,11 @@ def main() -> None:
         f"{task}: success {np.mean(successes):.0%} over {args.episodes} episodes (seeds 0-{args.episodes - 1}); "
         f"episodes by plan progress 0, 1, ...: {episodes_by_progress.tolist()}"
     )
+    if started_at:
+        print(
+            f"{len(started_at)} episodes started along a scripted run; by the plan progress they started at "
+            f"0, 1, ...: {np.bincount(np.array(started_at, dtype=int)).tolist()}"
+        )
     if progress_without:
         by_progress = np.bincount(np.array(progress_without, dtype=int)).tolist()
         print(

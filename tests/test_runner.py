@@ -306,6 +306,12 @@ def test_env_kwargs_reach_the_env_and_eval_env_kwargs_the_evaluations(tmp_path):
     summary = subprocess.run([*probe[:2], "--summary", *[str(tmp_path / "probe.json")] * 3], cwd=ROOT / "benchmarks",
                              capture_output=True, text=True, timeout=120)  # fmt: skip
     assert summary.returncode == 0 and summary.stdout.count("controller beats") == 3, summary.stderr[-2000:]
+    scripted = "{sb3_plan.wrappers.ScriptedStartWrapper: {controller: point_mass, max_steps: 5, prob: 1}}"
+    trace = [sys.executable, "trace_episode.py", "--trial", str(trial), "--episodes", "2", "--summary"]
+    traced = subprocess.run([*trace, "--add-wrapper", scripted], cwd=ROOT / "benchmarks", capture_output=True,
+                            text=True, timeout=300)  # fmt: skip
+    assert traced.returncode == 0, traced.stderr[-2000:]
+    assert "2 episodes started along a scripted run; by the plan progress they started at" in traced.stdout
 
 
 def test_spearman_ranks_give_ties_their_mean_rank():
