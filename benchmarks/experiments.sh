@@ -648,7 +648,8 @@ $G --num-cpus 3 --tasks sb3_plan/FetchToolUse-v0 --variants entities --seeds 0 1
 B=runs/grid/sb3_plan_FetchToolUse-v0/ddpg-entities+relational+l2+subgoal_her+gamma98+shared_goals/kappa0
 for s in 0 1 2; do (cd benchmarks && OMP_NUM_THREADS=1 ../$PY goal_probe.py --trial ../$B/seed$s --checkpoint 60000 --episodes 2 \
   > ../docs/results/goal_statistics/FetchToolUse_shared_statistics_seed${s}_60k.txt); done
-# The same with half the training episodes started part of the way to the rake (evaluated from the usual start)
+# The same with half the training episodes started part of the way to the rake (evaluated from the usual start; the
+# env's start_toward_rake_prob was removed in session 23, ScriptedStartWrapper's starts doing its job: run it at 81a3a21)
 $G --num-cpus 3 --tasks sb3_plan/FetchToolUse-v0 --variants entities --seeds 0 1 2 --steps 500000 --checkpoint-freq 25000 \
     --eval-freq 10000 --eval-episodes 20 --env-kwargs start_toward_rake_prob=0.5 --eval-env-kwargs start_toward_rake_prob=0 \
     --hyperparams "policy_kwargs=dict(net_arch=[256, 256], target_q_bounds=(-50, 0), action_l2=1.0, $XT)" gamma=0.98 \

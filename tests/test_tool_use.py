@@ -35,26 +35,6 @@ def test_the_gripper_cannot_reach_the_block_without_the_rake(seed):
     assert closest > 0.04, f"the gripper came within {closest:.3f} m of the block in xy"
 
 
-def test_a_start_toward_the_rake_lies_on_the_way_to_its_grasp_point_and_leaves_rake_and_block_as_they_were():
-    from sb3_plan.envs.fetch_tool_use import GRASP_OFFSET, START_OVER_GRASP
-
-    usual, toward = gym.make(ENV_ID), gym.make(ENV_ID, start_toward_rake_prob=1.0)
-    fractions = []
-    for seed in range(4):
-        plain, _ = usual.reset(seed=seed)
-        moved, _ = toward.reset(seed=seed)
-        assert np.allclose(moved["achieved_goal"][3:], plain["achieved_goal"][3:], atol=1e-3)  # rake, block (settled)
-        start, grip = plain["achieved_goal"][:3], moved["achieved_goal"][:3]
-        way = plain["achieved_goal"][3:6] + GRASP_OFFSET + [0.0, 0.0, START_OVER_GRASP] - start
-        fraction = np.dot(grip - start, way) / np.dot(way, way)
-        assert np.linalg.norm(start + fraction * way - grip) < 0.02  # on the way, within 2 cm
-        assert np.all(moved["observation"][12:14] > 0.04)  # fingers open
-        fractions.append(fraction)
-    assert 0.0 <= min(fractions) and max(fractions) <= 1.0 and np.ptp(fractions) > 0.2
-    with pytest.raises(ValueError, match=r"start_toward_rake_prob is a probability in \[0, 1\], got 1.5"):
-        gym.make(ENV_ID, start_toward_rake_prob=1.5)
-
-
 def test_plan_is_grasp_rake_then_rake_behind_block_then_pull():
     env = PlannerSubgoalWrapper(gym.make(ENV_ID), DOMAIN)
     env.reset(seed=0)

@@ -14,12 +14,6 @@ hit a block under the head's centre), the gripper at the rake's grasp point. Suc
 slot within its threshold (gripper 0.02, rake 0.08, block 0.03, the seed's). Observation: gripper position, rake tip, block position, block relative to
 the gripper, the two finger joints, block rotation, velocities (gripper, rake, block), finger
 velocities. Episode length 100.
-
-``start_toward_rake_prob`` (training only): with this probability an episode starts with the gripper,
-fingers open, at a random point on the straight way from its usual start to 6 cm over the rake's
-grasp point. The first subgoal lies 20-45 cm from the usual start, at table height on the
-handle, where an untrained agent's gripper seldom goes, so HER has few reached goals like it
-(docs/results.md, session 22); these starts put every distance on that way within reach.
 """
 
 from __future__ import annotations
@@ -48,8 +42,6 @@ def behind(block: np.ndarray, rake: np.ndarray) -> np.ndarray:
 
 TABLE_Z = 0.4
 REACH_X = 1.76
-START_OVER_GRASP = 0.06  # a start toward the rake ends this far over the grasp point (m)
-START_MOVE_STEPS = 15  # env steps of simulation that drive the gripper to such a start
 
 RAKE_XML = f"""
     <body name="rake" pos="1.55 0.75 {TABLE_Z + HANDLE_HALF[2] + 0.001}">
@@ -74,10 +66,7 @@ class FetchToolUseEnv(FetchSlotsEnv, EzPickle):
     slot_names = ["gripper", "rake", "block"]
     thresholds = np.array([0.02, 0.08, 0.03])
 
-    def __init__(self, reward_type: str = "sparse", start_toward_rake_prob: float = 0.0, **kwargs):
-        if not 0.0 <= start_toward_rake_prob <= 1.0:
-            raise ValueError(f"start_toward_rake_prob is a probability in [0, 1], got {start_toward_rake_prob}")
-        self.start_toward_rake_prob = float(start_toward_rake_prob)
+    def __init__(self, reward_type: str = "sparse", **kwargs):
         body = (
             RAKE_XML
             + "\n    "
@@ -92,7 +81,7 @@ class FetchToolUseEnv(FetchSlotsEnv, EzPickle):
             reward_type,
             **kwargs,
         )
-        EzPickle.__init__(self, reward_type=reward_type, start_toward_rake_prob=start_toward_rake_prob, **kwargs)
+        EzPickle.__init__(self, reward_type=reward_type, **kwargs)
 
     def _positions(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         get = lambda site: self._utils.get_site_xpos(self.model, self.data, site).copy()  # noqa: E731
@@ -139,21 +128,7 @@ class FetchToolUseEnv(FetchSlotsEnv, EzPickle):
         self._utils.set_joint_qpos(self.model, self.data, "rake:x", rng.uniform(0.0, 0.05))
         self._utils.set_joint_qpos(self.model, self.data, "rake:y", rake_y - 0.75)
         self._mujoco.mj_forward(self.model, self.data)
-        if self.start_toward_rake_prob and rng.uniform() < self.start_toward_rake_prob:
-            self._move_gripper_toward_rake(rng.uniform())
         return True
-
-    def _move_gripper_toward_rake(self, fraction: float) -> None:
-        """Drive the gripper (by its mocap, fingers open) ``fraction`` of the way from where it is to
-        6 cm over the rake's grasp point."""
-        grip, tip, _ = self._positions()
-        over_grasp = tip + GRASP_OFFSET + np.array([0.0, 0.0, START_OVER_GRASP])
-        self._utils.set_mocap_pos(self.model, self.data, "robot0:mocap", grip + fraction * (over_grasp - grip))
-        self.data.ctrl[:] = 0.05  # both fingers open
-        for _ in range(START_MOVE_STEPS):
-            self._mujoco.mj_step(self.model, self.data, nstep=self.n_substeps)
-        self.data.qvel[:] = 0.0
-        self._mujoco.mj_forward(self.model, self.data)
 
     def _sample_goal(self):
         _, rake, block = self._positions()
