@@ -7,7 +7,7 @@ Runs the agent's deterministic episodes through the trial's evaluation task (as 
 builds it) and, every ``--every`` steps where the subgoal is not reached, evaluates the critic on a
 grid of actions (``--levels`` per action dimension) at the visited state. It prints, over the
 probed states: the best Q, the action gap (best minus worst Q over the grid), and where the task's
-scripted controller (``controllers.py``, which solves every task from the wrapper's subgoals)
+scripted controller (``sb3_plan.controllers``, which solves every task from the wrapper's subgoals)
 ranks: the share of grid actions its action beats. A critic that ranks the controller's action low
 while the agent fails has learnt the wrong action ordering; a gap that is small beside the Q values
 is easily outweighed by the critic's error. ``--summary FILE...`` prints earlier results instead,

@@ -180,7 +180,7 @@ def main() -> None:
         obs, steps, actions, done = venv.reset(), [], [], [False]
         reset_info = venv.venv.reset_infos[0]  # the DummyVecEnv's (VecNormalize keeps none)
         if reset_info.get("scripted_steps"):  # a ScriptedStartWrapper's start: where the script left it
-            started_at.append(reset_info["plan_progress"])
+            started_at.append((episode, reset_info["plan_progress"]))
         lengths = []  # plan lengths without the skipped actions, from each state the episode was in
         atoms, seen = [], None
         while not done[0]:
@@ -227,9 +227,11 @@ def main() -> None:
         f"episodes by plan progress 0, 1, ...: {episodes_by_progress.tolist()}"
     )
     if started_at:
+        begun = np.array([start for _, start in started_at], dtype=int)
+        advanced = sum(progress[episode] > start for episode, start in started_at)  # plan progress never falls
         print(
             f"{len(started_at)} episodes started along a scripted run; by the plan progress they started at "
-            f"0, 1, ...: {np.bincount(np.array(started_at, dtype=int)).tolist()}"
+            f"0, 1, ...: {np.bincount(begun).tolist()}; {advanced} of them went further"
         )
     if progress_without:
         by_progress = np.bincount(np.array(progress_without, dtype=int)).tolist()

@@ -2,6 +2,7 @@
 
 import json
 import os
+import re
 import signal
 import subprocess
 import sys
@@ -311,7 +312,8 @@ def test_env_kwargs_reach_the_env_and_eval_env_kwargs_the_evaluations(tmp_path):
     traced = subprocess.run([*trace, "--add-wrapper", scripted], cwd=ROOT / "benchmarks", capture_output=True,
                             text=True, timeout=300)  # fmt: skip
     assert traced.returncode == 0, traced.stderr[-2000:]
-    assert "2 episodes started along a scripted run; by the plan progress they started at" in traced.stdout
+    assert re.search(r"2 episodes started along a scripted run; by the plan progress they started at 0, 1, \.\.\.: "
+                     r"\[.*\]; \d of them went further", traced.stdout), traced.stdout  # fmt: skip
 
 
 def test_spearman_ranks_give_ties_their_mean_rank():

@@ -1,0 +1,81 @@
+"""Does a FetchToolUse agent hold the rake where its plan moves the rake, and does its critic care?
+
+    python benchmarks/rake_probe.py --trial runs/grid/sb3_plan_FetchToolUse-v0/<variant>/kappa0/seed0 \\
+        --checkpoint 140000 --episodes 5 [--scripted-starts 60]
+
+Runs the agent's deterministic episodes on the trial's evaluation task (``--scripted-starts N``: each
+started after 1 to N steps of the scripted rake controller, as ``ScriptedStartWrapper`` does). At
+each step whose subgoal moves the rake (``move_rake_at_obj``, ``move_obj_to_target_by_rake``) it
+asks the first critic for the Q of the actor's action, of the same action with the fingers closing
+(-1) and opening (+1), and of the scripted controller's action (which closes and drags). It prints,
+per plan action: the steps, those Q values, the actor's mean finger command and the mean finger
+opening (m; the handle is 3.2 cm wide, 10 cm is open).
+"""
+
+from __future__ import annotations
+
+import argparse
+from collections import defaultdict
+from pathlib import Path
+
+import numpy as np
+from critic_probe import q_values
+from trace_episode import active_planner, load_trial_agent
+
+from sb3_plan.controllers import fetch_rake
+from sb3_plan.wrappers import ScriptedStartWrapper
+
+RAKE_ACTIONS = ("move_rake_at_obj", "move_obj_to_target_by_rake")
+FINGERS = slice(12, 14)  # FetchToolUse's observation: the two finger joints
+
+
+def probe(model, venv, episodes: int) -> dict[str, np.ndarray]:
+    """Per rake-moving plan action, one row per step: Q of the actor's action, of it closing, of it
+    opening, of the controller's action; the actor's finger command; the finger opening."""
+    rows = defaultdict(list)
+    for episode in range(episodes):
+        venv.seed(episode)
+        obs, done = venv.reset(), [False]
+        while not done[0]:
+            action, _ = model.predict(obs, deterministic=True)
+            step = active_planner(venv).next_action
+            if step in RAKE_ACTIONS:
+                raw = {key: value[0] for key, value in venv.get_original_obs().items()}
+                closing, opening = action.copy(), action.copy()
+                closing[0, 3], opening[0, 3] = -1.0, 1.0
+                candidates = np.concatenate([action, closing, opening, fetch_rake(raw)[None]])
+                q = q_values(model, obs, candidates)
+                rows[step].append([*q, action[0, 3], raw["observation"][FINGERS].sum()])
+            obs, _, done, _ = venv.step(action)
+    return {step: np.array(found) for step, found in rows.items()}
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--trial", type=Path, required=True, help="a run_grid.py trial of FetchToolUse")
+    parser.add_argument("--checkpoint", default="final")
+    parser.add_argument("--episodes", type=int, default=5)
+    parser.add_argument("--algo", default="ddpg")
+    parser.add_argument("--scripted-starts", type=int, default=0, metavar="N", help="start after 1-N scripted steps")
+    args = parser.parse_args()
+    task, _, model, venv = load_trial_agent(args.trial, args.checkpoint, args.algo)
+    if args.scripted_starts:
+        inner = venv.venv.envs
+        inner[0] = ScriptedStartWrapper(inner[0], fetch_rake, max_steps=args.scripted_starts, prob=1.0)
+    found = probe(model, venv, args.episodes)
+    starts = f", started after 1-{args.scripted_starts} scripted steps" if args.scripted_starts else ""
+    print(f"{task}, {args.trial} at {args.checkpoint}: {args.episodes} episodes{starts}")
+    columns = "steps | Q actor | Q closing | Q opening | Q controller | finger command | finger opening (m)"
+    print(f"| plan action | {columns} |")
+    print("| --- | --- | --- | --- | --- | --- | --- | --- |")
+    for step in RAKE_ACTIONS:
+        if step not in found:
+            print(f"| {step} | 0 | - | - | - | - | - | - |")
+            continue
+        rows = found[step]
+        means = rows.mean(axis=0)
+        print(f"| {step} | {len(rows)} | " + " | ".join(f"{x:.2f}" for x in means[:5]) + f" | {means[5]:.3f} |")
+
+
+if __name__ == "__main__":
+    main()
