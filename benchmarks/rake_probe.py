@@ -10,11 +10,15 @@ asks the first critic for the Q of the actor's action, of the same action with t
 (-1) and opening (+1), and of the scripted controller's action (which closes and drags). It prints,
 per plan action: the steps, those Q values, the actor's mean finger command and the mean finger
 opening (m; the handle is 3.2 cm wide, 10 cm is open).
+
+``--buffer PKL`` reads a saved replay buffer instead (``checkpoints/rl_model_replay_buffer_*``): how
+often the rake moved in a transition, and how often it moved with the fingers closed to the handle's width or less.
 """
 
 from __future__ import annotations
 
 import argparse
+import pickle
 from collections import defaultdict
 from pathlib import Path
 
@@ -27,6 +31,8 @@ from sb3_plan.wrappers import ScriptedStartWrapper
 
 RAKE_ACTIONS = ("move_rake_at_obj", "move_obj_to_target_by_rake")
 FINGERS = slice(12, 14)  # FetchToolUse's observation: the two finger joints
+RAKE_XY = slice(3, 5)  # and the rake tip's x, y
+CLOSED = 0.045  # a finger opening below this is closed to the 3.2 cm handle's width or less (m)
 
 
 def probe(model, venv, episodes: int) -> dict[str, np.ndarray]:
@@ -50,14 +56,36 @@ def probe(model, venv, episodes: int) -> dict[str, np.ndarray]:
     return {step: np.array(found) for step, found in rows.items()}
 
 
+def buffer_moves(path: Path) -> str:
+    """How often the rake moved (> 5 mm, > 1 cm) in a saved buffer's transitions, and with the fingers closed."""
+    with open(path, "rb") as f:
+        buffer = pickle.load(f)
+    n = buffer.buffer_size if buffer.full else buffer.pos
+    before, after = buffer.observations["observation"][:n, 0], buffer.next_observations["observation"][:n, 0]
+    moved = np.linalg.norm(after[:, RAKE_XY] - before[:, RAKE_XY], axis=1)
+    closed = before[:, FINGERS].sum(axis=1) < CLOSED
+    return (
+        f"{path}: {n} transitions; the rake moved > 5 mm in {np.mean(moved > 0.005):.1%}, > 1 cm in "
+        f"{np.mean(moved > 0.01):.1%}; the fingers closed (< 4.5 cm) in {np.mean(closed):.1%}; the rake moved > 5 mm "
+        f"with them closed in {np.mean((moved > 0.005) & closed):.1%}"
+    )
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("--trial", type=Path, required=True, help="a run_grid.py trial of FetchToolUse")
+    parser.add_argument("--trial", type=Path, help="a run_grid.py trial of FetchToolUse")
+    parser.add_argument("--buffer", type=Path, nargs="+", metavar="PKL", help="read these saved replay buffers instead")
     parser.add_argument("--checkpoint", default="final")
     parser.add_argument("--episodes", type=int, default=5)
     parser.add_argument("--algo", default="ddpg")
     parser.add_argument("--scripted-starts", type=int, default=0, metavar="N", help="start after 1-N scripted steps")
     args = parser.parse_args()
+    if args.buffer:
+        for path in args.buffer:
+            print(buffer_moves(path))
+        return
+    if args.trial is None:
+        parser.error("give --trial (or --buffer)")
     task, _, model, venv = load_trial_agent(args.trial, args.checkpoint, args.algo)
     if args.scripted_starts:
         inner = venv.venv.envs

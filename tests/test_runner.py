@@ -316,6 +316,26 @@ def test_env_kwargs_reach_the_env_and_eval_env_kwargs_the_evaluations(tmp_path):
                      r"\[.*\]; \d of them went further", traced.stdout), traced.stdout  # fmt: skip
 
 
+def test_rake_probe_counts_the_transitions_that_moved_the_rake_and_those_with_closed_fingers(tmp_path):
+    import pickle
+    from types import SimpleNamespace
+
+    sys.path.insert(0, str(ROOT / "benchmarks"))
+    from rake_probe import buffer_moves
+
+    before = np.zeros((4, 1, 28))
+    before[:, 0, 12:14] = [[0.05, 0.05], [0.05, 0.05], [0.016, 0.016], [0.016, 0.016]]  # open, open, closed, closed
+    after = before.copy()
+    after[[1, 2], 0, 3] += 0.02  # the rake tip moves 2 cm in x: once open, once closed
+    buffer = SimpleNamespace(buffer_size=10, full=False, pos=4, observations={"observation": before},
+                             next_observations={"observation": after})  # fmt: skip
+    path = tmp_path / "buffer.pkl"
+    path.write_bytes(pickle.dumps(buffer))
+    found = buffer_moves(path)
+    assert "4 transitions; the rake moved > 5 mm in 50.0%, > 1 cm in 50.0%" in found
+    assert "the fingers closed (< 4.5 cm) in 50.0%; the rake moved > 5 mm with them closed in 25.0%" in found
+
+
 def test_spearman_ranks_give_ties_their_mean_rank():
     sys.path.insert(0, str(ROOT / "benchmarks"))
     from critic_probe import ranks
