@@ -1,4 +1,4 @@
-"""Print what a trained agent does through the planner, step by step: action pursued, reward, switches.
+r"""Print what a trained agent does through the planner, step by step: action pursued, reward, switches.
 
     python benchmarks/trace_episode.py --trial runs/grid/FetchPickAndPlace-v4/ddpg-planned/kappa0/seed0 \\
         --checkpoint 150000 --episodes 3 [--wrapper-kwargs replan_patience=5]
