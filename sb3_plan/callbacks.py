@@ -158,7 +158,8 @@ class PrunedCheckpointCallback(CheckpointCallback):
 class ScriptedStartsInTraining(BaseCallback):
     """Start ``prob`` of the training env's episodes along a scripted run: sets the
     :class:`~sb3_plan.wrappers.ScriptedStartWrapper` of the training env (not the evaluation env's,
-    which rl-zoo3 builds with the same wrappers) when training starts.
+    which rl-zoo3 builds with the same wrappers) when training starts, so from the second training
+    episode on (SB3 resets the env before).
     rl-zoo3: ``callback: [{sb3_plan.callbacks.ScriptedStartsInTraining: {prob: 0.5}}]``."""
 
     def __init__(self, prob: float, verbose: int = 0):

@@ -19,9 +19,9 @@ class ScriptedStartWrapper(gym.Wrapper):
     A subgoal the agent has never come near teaches it nothing: HER relabels with the goals it
     reached, and the planner's later subgoals (the rake behind the block, the block at its
     target) lie where random actions never go. Starting some episodes where a scripted run left
-    off puts the agent beside each later subgoal in turn, the reverse of a curriculum that grows
-    the distance to the goal. The controller reads the wrapper's observation, so this wrapper
-    sits over :class:`PlannerSubgoalWrapper`::
+    off puts the agent beside each later subgoal in turn, as a reverse curriculum does (Florensa et
+    al., 2017), with one fixed spread of starts. The controller reads the wrapper's observation, so
+    this wrapper sits over :class:`PlannerSubgoalWrapper`::
 
         env = ScriptedStartWrapper(PlannerSubgoalWrapper(gym.make("sb3_plan/FetchToolUse-v0")),
                                    "fetch_rake", max_steps=60, prob=0.5)
