@@ -683,3 +683,26 @@ $G --num-cpus 3 --tasks sb3_plan/FetchToolUse-v0 --variants entities --seeds 0 1
       "env_wrapper=[{sb3_plan.wrappers.ObservationNoiseWrapper: {kappa: 0.0}}, sb3_plan.wrappers.PlannerSubgoalWrapper, {sb3_plan.wrappers.ScriptedStartWrapper: {controller: fetch_rake, max_steps: 60}}]" \
       "callback=[sb3_plan.goal_normalization.SharedGoalStatistics, {sb3_plan.callbacks.ScriptedStartsInTraining: {prob: 0.5}}]" \
     --tag relational+l2+subgoal_her+gamma98+shared_goals+scripted50
+# (stopped at 210k: the grasp point, no further) and its saves from the usual start and from scripted starts (20 episodes
+# each), one traced, and what its critics make of the fingers where the plan moves the rake
+S=runs/grid/sb3_plan_FetchToolUse-v0/ddpg-entities+relational+l2+subgoal_her+gamma98+shared_goals+scripted50/kappa0
+SC="{sb3_plan.wrappers.ScriptedStartWrapper: {controller: fetch_rake, max_steps: 60, prob: 1.0}}"
+O=../docs/results/scripted_starts
+for k in 20 40 60 100 120 140 200; do for s in 0 1 2; do (cd benchmarks && OMP_NUM_THREADS=1 ../$PY trace_episode.py --trial ../$S/seed$s \
+  --checkpoint ${k}000 --episodes 20 --summary > $O/FetchToolUse_seed${s}_${k}k_20_episodes.txt); done; done
+for k in 60 100 140 200; do for s in 0 1 2; do (cd benchmarks && OMP_NUM_THREADS=1 ../$PY trace_episode.py --trial ../$S/seed$s \
+  --checkpoint ${k}000 --episodes 20 --summary --add-wrapper "$SC" > $O/FetchToolUse_seed${s}_${k}k_from_scripted_starts.txt); done; done
+(cd benchmarks && OMP_NUM_THREADS=1 ../$PY trace_episode.py --trial ../$S/seed2 --checkpoint 140000 --episodes 3 --positions 1 --atoms \
+  --add-wrapper "$SC" > $O/FetchToolUse_seed2_140k_trace_from_scripted_starts.txt)
+for s in 0 1 2; do (cd benchmarks && OMP_NUM_THREADS=1 ../$PY rake_probe.py --trial ../$S/seed$s --checkpoint 140000 --episodes 5 \
+  > $O/FetchToolUse_rake_probe_seed${s}_140k.txt; OMP_NUM_THREADS=1 ../$PY rake_probe.py --trial ../$S/seed$s --checkpoint 140000 \
+  --episodes 10 --scripted-starts 60 > $O/FetchToolUse_rake_probe_seed${s}_140k_scripted_starts.txt); done
+(cd benchmarks && OMP_NUM_THREADS=1 ../$PY rake_probe.py --buffer ../$S/seed*/checkpoints/rl_model_replay_buffer_200000_steps.pkl \
+  > $O/FetchToolUse_replay_200k.txt)
+# FetchPickAndPlace (the zoo's entry) with the goal statistics shared, and beside it as it is, six trials at a time
+$G --num-cpus 3 --tasks FetchPickAndPlace-v4 --variants planned --seeds 0 1 2 --steps 200000 --checkpoint-freq 25000 \
+    --eval-freq 5000 --eval-episodes 20 \
+    --hyperparams "callback=[sb3_plan.goal_normalization.SharedGoalStatistics]" --tag shared_goals &
+$G --num-cpus 3 --tasks FetchPickAndPlace-v4 --variants planned --seeds 0 1 2 --steps 200000 --checkpoint-freq 25000 \
+    --eval-freq 5000 --eval-episodes 20 --tag session23
+wait

@@ -141,7 +141,8 @@
   kappas: [0]
   variants: [ddpg-planned+reground, ddpg-entities+relational+l2+subgoal_her+gamma98,
              ddpg-entities+relational+l2+subgoal_her+gamma98+shared_goals,
-             ddpg-entities+relational+l2+subgoal_her+gamma98+shared_goals+toward_rake50]
+             ddpg-entities+relational+l2+subgoal_her+gamma98+shared_goals+toward_rake50,
+             ddpg-entities+relational+l2+subgoal_her+gamma98+shared_goals+scripted50]
 - suffix: own_targets
   tasks: [sb3_plan/FetchStack1-v0]
   kappas: [0]
