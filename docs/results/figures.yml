@@ -148,3 +148,7 @@
   kappas: [0]
   variants: [ddpg-planned+pnp_targets, ddpg-planned+reach_requires_atoms=True+clipq, ddpg-planned+own_targets,
              ddpg-planned+own_targets+shared_goals]
+- suffix: shared_goals
+  tasks: [FetchPickAndPlace-v4]
+  kappas: [0]
+  variants: [ddpg-planned+session23, ddpg-planned+shared_goals]
