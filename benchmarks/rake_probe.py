@@ -27,7 +27,6 @@ from critic_probe import q_values
 from trace_episode import active_planner, load_trial_agent
 
 from sb3_plan.controllers import fetch_rake
-from sb3_plan.wrappers import ScriptedStartWrapper
 
 RAKE_ACTIONS = ("move_rake_at_obj", "move_obj_to_target_by_rake")
 FINGERS = slice(12, 14)  # FetchToolUse's observation: the two finger joints
@@ -86,10 +85,9 @@ def main() -> None:
         return
     if args.trial is None:
         parser.error("give --trial (or --buffer)")
-    task, _, model, venv = load_trial_agent(args.trial, args.checkpoint, args.algo)
-    if args.scripted_starts:
-        inner = venv.venv.envs
-        inner[0] = ScriptedStartWrapper(inner[0], fetch_rake, max_steps=args.scripted_starts, prob=1.0)
+    scripted = {"controller": "fetch_rake", "max_steps": args.scripted_starts, "prob": 1.0}
+    added = [{"sb3_plan.wrappers.ScriptedStartWrapper": scripted}] if args.scripted_starts else []
+    task, _, model, venv = load_trial_agent(args.trial, args.checkpoint, args.algo, add_wrappers=added)
     found = probe(model, venv, args.episodes)
     starts = f", started after 1-{args.scripted_starts} scripted steps" if args.scripted_starts else ""
     print(f"{task}, {args.trial} at {args.checkpoint}: {args.episodes} episodes{starts}")

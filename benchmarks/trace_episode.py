@@ -86,11 +86,16 @@ def active_planner(venv) -> PlannerSubgoalWrapper:
     return env
 
 
-def load_trial_agent(trial: Path, checkpoint: str, algo: str, env_kwargs: dict | None = None) -> tuple:
+def load_trial_agent(
+    trial: Path, checkpoint: str, algo: str, env_kwargs: dict | None = None, add_wrappers: list | None = None
+) -> tuple:
     """(task, env arguments, agent, VecNormalize env) of a run_grid.py trial's save on the env it is
-    evaluated on, its wrappers included, ``env_kwargs`` over the trial's; frozen for acting."""
+    evaluated on, its wrappers included (and ``add_wrappers``, rl-zoo3 ``env_wrapper`` entries, after
+    them), ``env_kwargs`` over the trial's; frozen for acting."""
     task, entry = next(iter(yaml.safe_load((trial / "config.yml").read_text()).items()))
     env_kwargs = {**trial_env_kwargs(trial), **(env_kwargs or {})}
+    if add_wrappers:
+        entry["env_wrapper"] = [*entry.get("env_wrapper", []), *add_wrappers]
     wrap = get_wrapper_class(entry)
     model_path, stats_path = checkpoint_files(trial, checkpoint)
     model, venv = load_normalised(algo, model_path, stats_path, lambda: wrap(gym.make(task, **env_kwargs)))
@@ -158,7 +163,7 @@ def main() -> None:
         override_planner_kwargs(entry, parse_key_values(args.wrapper_kwargs), f"{task}'s config")
     except ValueError as error:
         parser.error(str(error))
-    added = [yaml.safe_load(w) if w.lstrip().startswith("{") else w for w in args.add_wrapper]
+    added = [yaml.safe_load(wrapper) for wrapper in args.add_wrapper]  # a name, or a mapping of it to its arguments
     entry["env_wrapper"] = [*entry.get("env_wrapper", []), *added]
     env_kwargs = {} if args.task else trial_env_kwargs(args.task_from or args.trial)
     env_kwargs.update(parse_key_values(args.env_kwargs, "--env-kwargs"))
