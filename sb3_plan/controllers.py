@@ -15,11 +15,14 @@ CLOSED_WIDTH = 0.055
 """Finger opening (m) below which the fingers hold a 5 cm block."""
 
 
-def goal_parts(obs: dict[str, np.ndarray], n_slots: int, dim: int = 3) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def goal_parts(
+    obs: dict[str, np.ndarray], n_slots: int, dim: int = 3, size: int | None = None
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Achieved values, desired values and the slot mask of a wrapper observation, held slots
-    (no mask: every slot tested) or free ones (the mask after the values)."""
+    (no mask: every slot tested) or free ones (the mask after the values); ``size``: the number of
+    values where the slots' widths differ (``n_slots * dim`` by default)."""
     achieved, desired = obs["achieved_goal"], obs["desired_goal"]
-    size = n_slots * dim
+    size = n_slots * dim if size is None else size
     mask = desired[size:] > 0.5 if len(desired) > size else np.ones(n_slots, dtype=bool)
     return achieved[:size], desired[:size], mask
 
@@ -81,15 +84,20 @@ RAKE_CONTACT = np.array([0.046, 0.075, 0.0])
 """Rake tip relative to a block it drags: behind it, the block under one half of the head."""
 
 
+GRASP_DOMAIN_SIZES = (11, 15)
+"""The goal sizes of the tool-use domain with its fingers slot (``grasp=True``), without and with the mask."""
+
+
 def fetch_rake(obs: dict[str, np.ndarray]) -> np.ndarray:
-    """Fetch + rake: goal vector = gripper, rake tip, block.
+    """Fetch + rake: goal vector = gripper, rake tip, block (and the fingers, which it does not read).
 
     Not holding the rake: go to the subgoal's gripper slot (the grasp point) from above and close.
     Holding it: bring the head into contact behind the block (beside the block's row while
     passing it, then sideways), and once the subgoal moves the block, follow the subgoal's
     gripper slot, pulling.
     """
-    achieved, desired, mask = goal_parts(obs, 3)
+    fingers_slot = len(obs["achieved_goal"]) in GRASP_DOMAIN_SIZES
+    achieved, desired, mask = goal_parts(obs, 4, size=11) if fingers_slot else goal_parts(obs, 3)
     grip, tip, block = achieved[:3], achieved[3:6], achieved[6:9]
     grip_goal, block_goal = desired[:3], desired[6:9]
     width = float(obs["observation"][12] + obs["observation"][13])

@@ -7,16 +7,18 @@ lie, once for any number of objects:
 - ``observation``: the observation as consecutive groups ``(width, owner)``. ``owner`` is an
   entity's name (``"robot"``, ``"rake"``) or ``"*"``: the group repeats once per object, object
   after object (FetchPickAndPlace's block positions, then the relative positions, ...).
-- ``goal``: the owner of each 3-d slot of the goal vectors, ``"*"`` for one slot per object.
-  Goal vectors that carry a slot mask after their values (``PlannerSubgoalWrapper(subgoal_slots="free")``)
-  give each slot's owner its mask value too.
+- ``goal``: the owner of each slot of the goal vectors, in order, ``"*"`` for one slot per object.
+  A slot is xyz; an ``(owner, width)`` pair declares a slot of another width (FetchToolUse's
+  fingers, 2 values). Goal vectors that carry a slot mask after their values
+  (``PlannerSubgoalWrapper(subgoal_slots="free")``) give each slot's owner its mask value too.
 
 An observation that pads absent objects (:class:`sb3_plan.wrappers.ObjectCountMixture`) says which
 objects are real in its ``object_mask`` key (:data:`OBJECT_MASK`): one value per object, 1 real, 0 padding.
 
 The number of objects follows from the observation's size. A Fetch block task (FetchStack1-3,
 FetchPickAndPlace) is ``"fetch_blocks"``: the same spec serves 1, 2 or 3 blocks; FetchToolUse
-(robot, rake and block) is ``"fetch_tool_use"``.
+(robot, rake and block) is ``"fetch_tool_use"``, and ``"fetch_tool_use_grasp"`` with the tool-use domain's
+finger slot (``tool_use.domain(grasp=True)``).
 """
 
 from __future__ import annotations
@@ -28,7 +30,7 @@ from gymnasium import spaces
 
 REPEATED = "*"
 OBJECT_MASK = "object_mask"  # the observation key of a padded layout: 1 for each real object, 0 for padding
-SLOT = 3  # the goal vectors are xyz slots
+SLOT = 3  # a goal slot's width unless the spec gives another
 
 
 @dataclass(frozen=True)
@@ -40,7 +42,7 @@ class EntityLayout:
     kinds: tuple[str, ...]  # the entity's name, or "*" for every repeated object (they share a kind)
     observation: tuple[np.ndarray, ...]
     goal: tuple[np.ndarray, ...]
-    slot_width: int = SLOT  # goal values per slot: SLOT, or SLOT + 1 where the goals carry the slot mask
+    masked: bool = False  # whether the goals carry the slot mask after their values
 
     @property
     def n_objects(self) -> int:
@@ -52,15 +54,24 @@ class EntitySpec:
     """Where each entity's values lie in the observation and goal vectors (module docstring)."""
 
     observation: tuple[tuple[int, str], ...]
-    goal: tuple[str, ...]
+    goal: tuple[str | tuple[str, int], ...]
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "observation", tuple((int(w), str(o)) for w, o in self.observation))
-        object.__setattr__(self, "goal", tuple(str(o) for o in self.goal))
+        object.__setattr__(
+            self, "goal", tuple(str(o) if isinstance(o, str) else (str(o[0]), int(o[1])) for o in self.goal)
+        )
         if any(width <= 0 for width, _ in self.observation):
             raise ValueError(f"EntitySpec: every observation group needs a width > 0, got {self.observation}")
+        if any(width <= 0 for _, width in self.goal_slots):
+            raise ValueError(f"EntitySpec: every goal slot needs a width > 0, got {self.goal}")
         if not any(owner == REPEATED for _, owner in self.observation):
             raise ValueError("EntitySpec: no observation group is per object ('*'); an object-centric spec needs one")
+
+    @property
+    def goal_slots(self) -> tuple[tuple[str, int], ...]:
+        """The goal's slots as ``(owner, width)`` pairs, ``"*"`` once for the objects' slot."""
+        return tuple((o, SLOT) if isinstance(o, str) else o for o in self.goal)
 
     @classmethod
     def from_kwargs(cls, spec: EntitySpec | dict | str) -> EntitySpec:
@@ -71,7 +82,8 @@ class EntitySpec:
             if spec not in SPECS:
                 raise ValueError(f"unknown entity spec {spec!r}; known: {sorted(SPECS)}, or give the fields")
             return SPECS[spec]
-        return cls(observation=tuple(tuple(group) for group in spec["observation"]), goal=tuple(spec["goal"]))
+        goal = tuple(o if isinstance(o, str) else tuple(o) for o in spec["goal"])
+        return cls(observation=tuple(tuple(group) for group in spec["observation"]), goal=goal)
 
     def n_objects(self, observation_size: int) -> int:
         fixed = sum(width for width, owner in self.observation if owner != REPEATED)
@@ -98,32 +110,34 @@ class EntitySpec:
             for name in owners:
                 obs[name] += range(at, at + width)
                 at += width
-        slots = [owner for owner in self.goal if owner != REPEATED]
-        slot_owners = [s for owner in self.goal for s in ([owner] if owner != REPEATED else names[len(named) :])]
-        n_slots = len(slot_owners)
-        masked = sizes["achieved_goal"] == (SLOT + 1) * n_slots
-        if sizes["achieved_goal"] not in (SLOT * n_slots, (SLOT + 1) * n_slots) or (
+        objects = names[len(named) :]
+        slots = [(name, w) for o, w in self.goal_slots for name in ([o] if o != REPEATED else objects)]
+        n_values, n_slots = sum(w for _, w in slots), len(slots)
+        masked = sizes["achieved_goal"] == n_values + n_slots
+        if sizes["achieved_goal"] not in (n_values, n_values + n_slots) or (
             sizes["achieved_goal"] != sizes["desired_goal"]
         ):
             raise ValueError(
                 f"goals of {sizes['achieved_goal']} / {sizes['desired_goal']} values do not fit this entity spec: "
-                f"with {n} objects its goal slots {list(self.goal)} take {SLOT * n_slots} "
-                f"({(SLOT + 1) * n_slots} with their mask)"
+                f"with {n} objects its goal slots {list(self.goal)} take {n_values} "
+                f"({n_values + n_slots} with their mask)"
             )
-        unknown = sorted(set(slots) - set(named))
+        unknown = sorted({o for o, _ in self.goal_slots if o != REPEATED} - set(named))
         if unknown:
             raise ValueError(f"goal slots owned by {unknown}, which own no observation group; owners are {named}")
         goal: dict[str, list[int]] = {name: [] for name in names}
-        for index, owner in enumerate(slot_owners):
-            goal[owner] += range(SLOT * index, SLOT * index + SLOT)
-            if masked:
-                goal[owner].append(SLOT * n_slots + index)
+        starts = np.cumsum([0] + [w for _, w in slots])
+        for (owner, width), start in zip(slots, starts):
+            goal[owner] += range(start, start + width)
+        if masked:
+            for index, (owner, _) in enumerate(slots):
+                goal[owner].append(n_values + index)
         return EntityLayout(
             names=tuple(names),
             kinds=tuple(kinds),
             observation=tuple(np.array(obs[name], dtype=np.int64) for name in names),
             goal=tuple(np.array(goal[name], dtype=np.int64) for name in names),
-            slot_width=SLOT + masked,
+            masked=masked,
         )
 
 
@@ -163,6 +177,10 @@ SPECS: dict[str, EntitySpec] = {
         goal=("robot", "rake", REPEATED),
     ),
 }
+# The same with the tool-use domain's finger slot (tool_use.domain(grasp=True)): the two finger joints, after the block.
+SPECS["fetch_tool_use_grasp"] = EntitySpec(
+    observation=SPECS["fetch_tool_use"].observation, goal=("robot", "rake", REPEATED, ("robot", 2))
+)
 FETCH_BLOCKS = SPECS["fetch_blocks"]
 
 

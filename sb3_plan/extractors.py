@@ -107,7 +107,7 @@ class EntityExtractor(BaseFeaturesExtractor):
         kinds = list(dict.fromkeys(layout.kinds))  # the named entities, then the objects' "*"
         # Token widths come from the spec's kinds, not from the number of objects.
         obs_width = max(sum(w for w, o in spec.observation if o == kind) for kind in kinds)
-        goal_width = layout.slot_width * max(sum(1 for o in spec.goal if o == kind) for kind in kinds)
+        goal_width = max(len(ix) for ix in layout.goal)  # the same for every object
         n_obs = int(np.prod(observation_space["observation"].shape))
         n_goal = int(np.prod(observation_space["achieved_goal"].shape))
         self.register_buffer("obs_index", _padded_index(layout.observation, obs_width, n_obs), persistent=False)

@@ -92,6 +92,28 @@ def test_heterogeneous_entities_each_get_their_kind():
     assert extractor(batch(space)).shape == (5, extractor.features_dim)
 
 
+def test_a_goal_slot_of_another_width_goes_to_its_owner_and_its_mask_after_all_values():
+    spec = EntitySpec(observation=((3, "robot"), (3, "*")), goal=("robot", "*", ("robot", 2)))
+    values = spaces.Dict({"observation": spaces.Box(-1, 1, (9,)), "achieved_goal": spaces.Box(-1, 1, (11,)),
+                          "desired_goal": spaces.Box(-1, 1, (11,))})  # fmt: skip
+    layout = spec.resolve(values)  # two objects: robot xyz, o0, o1, the robot's 2-d slot
+    assert [ix.tolist() for ix in layout.goal] == [[0, 1, 2, 9, 10], [3, 4, 5], [6, 7, 8]] and not layout.masked
+    masked = spaces.Dict({**values.spaces, "achieved_goal": spaces.Box(-1, 1, (15,)),
+                          "desired_goal": spaces.Box(-1, 1, (15,))})  # fmt: skip
+    layout = spec.resolve(masked)
+    assert [ix.tolist() for ix in layout.goal] == [[0, 1, 2, 9, 10, 11, 14], [3, 4, 5, 12], [6, 7, 8, 13]]
+    extractor = EntityExtractor(masked, entities=spec)
+    assert extractor(batch(masked)).shape == (5, extractor.features_dim)
+    assert (
+        EntitySpec.from_kwargs({"observation": [[3, "robot"], [3, "*"]], "goal": ["robot", "*", ["robot", 2]]}) == spec
+    )
+    with pytest.raises(ValueError, match="goal slot needs a width > 0"):
+        EntitySpec(observation=((3, "robot"), (3, "*")), goal=("robot", ("robot", 0)))
+    with pytest.raises(ValueError, match="take 11 .15 with their mask"):
+        spec.resolve(spaces.Dict({**values.spaces, "achieved_goal": spaces.Box(-1, 1, (9,)),
+                                  "desired_goal": spaces.Box(-1, 1, (9,))}))  # fmt: skip
+
+
 RELATIONAL = {"token_layers": (32,), "robot_context": True}
 
 
@@ -216,6 +238,23 @@ def test_the_tool_use_spec_fits_the_tool_use_env():
     rake, block = layout.names.index("rake"), layout.names.index("object0")
     assert np.allclose(obs["observation"][layout.observation[rake][:3]], obs["achieved_goal"][3:6])  # the tip
     assert np.allclose(obs["observation"][layout.observation[block][:3]], obs["achieved_goal"][layout.goal[block]])
+    env.close()
+
+
+def test_the_grasp_spec_gives_the_robot_the_finger_slot_of_the_grasp_domain():
+    import gymnasium as gym
+
+    import sb3_plan  # noqa: F401  (registers the env)
+    from sb3_plan.wrappers import PlannerSubgoalWrapper
+
+    env = PlannerSubgoalWrapper(gym.make("sb3_plan/FetchToolUse-v0"), domain_kwargs={"grasp": True})
+    layout = EntitySpec.from_kwargs("fetch_tool_use_grasp").resolve(env.observation_space)
+    obs, _ = env.reset(seed=0)
+    robot = obs["achieved_goal"][layout.goal[0]]
+    assert np.allclose(robot, np.r_[obs["observation"][:3], obs["observation"][12:14]])  # gripper, finger joints
+    assert np.allclose(obs["achieved_goal"][layout.goal[2]], obs["observation"][6:9])  # the block
+    with pytest.raises(ValueError, match="goal slots"):
+        EntitySpec.from_kwargs("fetch_tool_use").resolve(env.observation_space)  # the spec without the slot
     env.close()
 
 

@@ -117,7 +117,7 @@ def test_her_relabels_masked_goals_with_the_wrappers_reward(tmp_path):
 def test_entity_tokens_carry_each_slot_mask_and_weights_serve_both_counts():
     one, three = stack(1), stack(3)
     layout = check_spec(FETCH_BLOCKS, three.observation_space)
-    assert layout.slot_width == 4
+    assert layout.masked
     assert list(layout.goal[0]) == [0, 1, 2, 12] and list(layout.goal[2]) == [6, 7, 8, 14]
     small, large = EntityExtractor(one.observation_space), EntityExtractor(three.observation_space)
     large.load_state_dict(small.state_dict())

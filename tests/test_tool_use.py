@@ -4,7 +4,9 @@ import pytest
 from stable_baselines3.common.env_checker import check_env
 
 import sb3_plan  # noqa: F401
+from sb3_plan.controllers import fetch_rake
 from sb3_plan.domains import tool_use
+from sb3_plan.envs.fetch_tool_use import FINGERS_HOLD, FINGERS_OPEN, GRASP_OFFSET
 from sb3_plan.grounding import ground_subgoal
 from sb3_plan.wrappers import PlannerSubgoalWrapper
 
@@ -61,3 +63,45 @@ def test_grounding_invariant_on_random_env_states(seed):
     for state in plan.states[1:]:
         subgoal = ground_subgoal(DOMAIN.layout, DOMAIN.by_atom, state, achieved, final)
         assert state <= DOMAIN.abstraction.state(subgoal, final)
+
+
+GRASP = tool_use.domain(grasp=True)
+
+
+def test_the_grasp_domain_opens_the_fingers_at_the_rake_then_closes_them_on_the_handle():
+    env = PlannerSubgoalWrapper(gym.make(ENV_ID), GRASP)
+    obs, info = env.reset(seed=0)
+    assert obs["achieved_goal"].shape == (11,) and np.allclose(obs["achieved_goal"][9:], obs["observation"][12:14])
+    plan = env.planner.plan(env.abstract_state, env.goal_atoms)
+    assert plan.actions == ("move_gripper_to_rake", "grasp_rake", "move_rake_at_obj", "move_obj_to_target_by_rake")
+    achieved, final = obs["achieved_goal"], env.final_goal
+    reach, grasp, rake = (ground_subgoal(GRASP.layout, GRASP.by_atom, s, achieved, final) for s in plan.states[1:4])
+    assert np.allclose(reach[9:], FINGERS_OPEN) and np.allclose(reach[:3], achieved[3:6] + GRASP_OFFSET)
+    assert np.allclose(grasp[9:], FINGERS_HOLD) and np.allclose(grasp[:9], reach[:9])
+    assert np.allclose(rake[9:], FINGERS_HOLD) and not np.allclose(rake[3:6], achieved[3:6])  # the rake moves, held
+
+
+def test_holding_needs_the_gripper_at_the_grasp_point_as_well_as_the_fingers_at_the_handles_width():
+    env = PlannerSubgoalWrapper(gym.make(ENV_ID), GRASP)
+    obs, _ = env.reset(seed=0)
+    at_grasp = obs["achieved_goal"].copy()
+    at_grasp[:3], at_grasp[9:] = at_grasp[3:6] + GRASP_OFFSET, FINGERS_HOLD
+    assert {"(gripper_at rake)", "(holding rake)"} <= GRASP.abstraction.state(at_grasp, env.final_goal)
+    away = at_grasp.copy()
+    away[2] += 0.05  # the fingers as they are, 5 cm above the handle
+    assert "(holding rake)" not in GRASP.abstraction.state(away, env.final_goal)
+
+
+@pytest.mark.parametrize("subgoal_slots", ["held", "free"])
+def test_the_scripted_controller_solves_the_grasp_domain_through_every_step(subgoal_slots):
+    env = PlannerSubgoalWrapper(gym.make(ENV_ID), GRASP, subgoal_slots=subgoal_slots)
+    obs, _ = env.reset(seed=0)
+    actions = [env.next_action]
+    for _ in range(100):
+        obs, _, terminated, truncated, info = env.step(fetch_rake(obs))
+        if env.next_action not in (None, actions[-1]):
+            actions.append(env.next_action)
+        if info["is_success"] or terminated or truncated:
+            break
+    assert info["is_success"] and info["plan_progress"] == 4
+    assert actions == ["move_gripper_to_rake", "grasp_rake", "move_rake_at_obj", "move_obj_to_target_by_rake"]

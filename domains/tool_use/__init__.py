@@ -8,6 +8,13 @@ rake), ``move_obj_to_target_by_rake`` (holding the rake, its head behind the blo
 out: the block is out of reach, and with it the shortest plan would grasp it directly.
 ``(gripper_at_target)`` is bound only when ``gripper_target=True``: in FetchToolUse the gripper's
 goal is the rake's grasp point, so the atom would say the same as ``(gripper_at rake)``.
+
+With ``grasp=True`` the goal vector gets a ``fingers`` slot (the two finger joints, free in the
+env's goal) and the plan a grasp step: ``move_gripper_to_rake`` also opens the fingers
+(``(fingers_open)``), ``grasp_rake`` closes them on the handle (``(holding rake)``: the fingers
+at the handle's width while the gripper is at the grasp point), and both rake actions need the
+hold, so their subgoals say what the fingers do. Without the slot, a goal that moves the rake is
+the same whether the fingers held it or pushed it.
 """
 
 from __future__ import annotations
@@ -15,37 +22,51 @@ from __future__ import annotations
 import numpy as np
 
 from sb3_plan.domain import PlanningDomain
-from sb3_plan.envs.fetch_tool_use import GRASP_OFFSET, behind
+from sb3_plan.envs.fetch_tool_use import FINGERS_HOLD, FINGERS_OBSERVED, FINGERS_OPEN, GRASP_OFFSET, behind
 from sb3_plan.planning import StripsAction, StripsDomain
 from sb3_plan.predicates import Predicate
 from sb3_plan.slots import Slot
 
 THRESHOLDS = {"gripper": 0.02, "rake": 0.08, "block": 0.03}
+FINGERS_THRESHOLD = 0.005
+"""The fingers slot's tolerance (m, over the two joints): open is above 0.045 a joint, holding 0.010-0.020."""
+FAR = 1.0
+"""A finger joint position out of reach: the hold's target where the gripper is not at the grasp point."""
 
 
-def strips_domain() -> StripsDomain:
+def strips_domain(grasp: bool = False) -> StripsDomain:
+    """The actions; with ``grasp``, the grasp step and the hold the rake actions need."""
+    hold = ("(holding rake)",) if grasp else ()
+    opened = ("(fingers_open)",) if grasp else ()
+    grasping = [StripsAction("grasp_rake", pre=("(gripper_at rake)", *opened), add=hold, delete=opened)]
     return StripsDomain(
-        "tool_use",
+        "tool_use_grasp" if grasp else "tool_use",
         [
-            StripsAction("move_gripper_to_rake", add=("(gripper_at rake)",), delete=("(gripper_at_target)",)),
-            StripsAction("move_rake_at_obj", pre=("(gripper_at rake)",), add=("(at rake obj)",)),
+            StripsAction("move_gripper_to_rake", add=("(gripper_at rake)", *opened), delete=("(gripper_at_target)",)),
+            *(grasping if grasp else []),
+            StripsAction("move_rake_at_obj", pre=("(gripper_at rake)", *hold), add=("(at rake obj)",)),
             StripsAction(
                 "move_obj_to_target_by_rake",
-                pre=("(at rake obj)", "(gripper_at rake)"),
+                pre=("(at rake obj)", "(gripper_at rake)", *hold),
                 add=("(at_target obj)", "(at rake obj)"),
             ),
-            StripsAction("move_gripper_to_target", add=("(gripper_at_target)",), delete=("(gripper_at rake)",)),
+            StripsAction("move_gripper_to_target", add=("(gripper_at_target)",), delete=("(gripper_at rake)", *hold)),
         ],
     )
 
 
 def domain(
-    gripper_target: bool = False, thresholds: dict[str, float] | None = None, grasp_offset: np.ndarray = GRASP_OFFSET
+    gripper_target: bool = False,
+    thresholds: dict[str, float] | None = None,
+    grasp_offset: np.ndarray = GRASP_OFFSET,
+    grasp: bool = False,
 ) -> PlanningDomain:
     """The tool-use domain bound to FetchToolUse's goal vector (gripper, rake tip, block).
 
     Args:
         gripper_target: bind ``(gripper_at_target)`` (see the module docstring).
+        grasp: add the ``fingers`` slot (read from the observation's finger joints, after the
+            block's slot) and the grasp step (see the module docstring).
         thresholds: per slot (``gripper``, ``rake``, ``block``), in place of the seed's :data:`THRESHOLDS`.
         grasp_offset: the rake's grasp point relative to its tip (xyz, m; FetchToolUse's by default).
     """
@@ -66,4 +87,15 @@ def domain(
     ]
     if gripper_target:
         predicates.append(Predicate("(gripper_at_target)", "gripper", lambda s, g: g["gripper"]))
-    return PlanningDomain.from_strips(strips_domain(), slots, predicates, reach_requires_atoms=True)
+    if grasp:
+        slots.append(Slot("fingers", ("observation", FINGERS_OBSERVED), None, FINGERS_THRESHOLD, dim=2))
+
+        def hold(s, g):
+            at_grasp = np.linalg.norm(s["gripper"] - (s["rake"] + grasp_offset), axis=-1) < thresholds["gripper"]
+            return np.repeat(np.where(at_grasp, FINGERS_HOLD, FAR)[..., None], 2, axis=-1)
+
+        predicates += [
+            Predicate("(fingers_open)", "fingers", lambda s, g: np.full_like(s["fingers"], FINGERS_OPEN)),
+            Predicate("(holding rake)", "fingers", hold),
+        ]
+    return PlanningDomain.from_strips(strips_domain(grasp), slots, predicates, reach_requires_atoms=True)

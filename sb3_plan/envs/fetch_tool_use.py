@@ -29,6 +29,13 @@ HANDLE_HALF = np.array([0.25, 0.016, 0.018])
 HEAD_HALF = np.array([0.016, 0.1125, 0.018])
 GRASP_OFFSET = np.array([-0.45, 0.0, 0.0])
 """Grasp point on the handle relative to the rake tip."""
+FINGERS_OBSERVED = 12
+"""Where the two finger joints lie in the observation (each joint: half the fingers' opening, m)."""
+FINGERS_OPEN = 0.05
+"""Each finger joint's position with the fingers wide open."""
+FINGERS_HOLD = 0.0153
+"""Each finger joint's position with the fingers closed on the handle: its half width, 0.016, less
+the contact's give (measured under the scripted rake controller)."""
 BEHIND = np.array([HEAD_HALF[0] + 0.025 + 0.005, 0.075, 0.0])
 """Rake tip relative to the block when the head touches the block's far side, on the +y side:
 the block sits under one half of the head, clear of the handle (the rake drags with an edge)."""
