@@ -84,7 +84,7 @@ RAKE_CONTACT = np.array([0.046, 0.075, 0.0])
 """Rake tip relative to a block it drags: behind it, the block under one half of the head."""
 
 
-GRASP_DOMAIN_SIZES = (11, 15)
+GRASP_DOMAIN_SIZES = (10, 14)
 """The goal sizes of the tool-use domain with its fingers slot (``grasp=True``), without and with the mask."""
 
 
@@ -97,7 +97,7 @@ def fetch_rake(obs: dict[str, np.ndarray]) -> np.ndarray:
     gripper slot, pulling.
     """
     fingers_slot = len(obs["achieved_goal"]) in GRASP_DOMAIN_SIZES
-    achieved, desired, mask = goal_parts(obs, 4, size=11) if fingers_slot else goal_parts(obs, 3)
+    achieved, desired, mask = goal_parts(obs, 4, size=10) if fingers_slot else goal_parts(obs, 3)
     grip, tip, block = achieved[:3], achieved[3:6], achieved[6:9]
     grip_goal, block_goal = desired[:3], desired[6:9]
     width = float(obs["observation"][12] + obs["observation"][13])

@@ -9,7 +9,7 @@ lie, once for any number of objects:
   after object (FetchPickAndPlace's block positions, then the relative positions, ...).
 - ``goal``: the owner of each slot of the goal vectors, in order, ``"*"`` for one slot per object.
   A slot is xyz; an ``(owner, width)`` pair declares a slot of another width (FetchToolUse's
-  fingers, 2 values). Goal vectors that carry a slot mask after their values
+  fingers' opening, 1 value). Goal vectors that carry a slot mask after their values
   (``PlannerSubgoalWrapper(subgoal_slots="free")``) give each slot's owner its mask value too.
 
 An observation that pads absent objects (:class:`sb3_plan.wrappers.ObjectCountMixture`) says which
@@ -160,7 +160,8 @@ SPECS: dict[str, EntitySpec] = {
         goal=("robot", REPEATED),
     ),
     # sb3_plan's FetchToolUse: gripper, rake tip, block, block relative to the gripper, fingers, block
-    # rotation, velocities of gripper, rake tip and block, finger velocities; goals: gripper, rake tip, block.
+    # rotation, velocities of gripper, rake tip and block, finger velocities, the fingers' opening; goals:
+    # gripper, rake tip, block.
     "fetch_tool_use": EntitySpec(
         observation=(
             (3, "robot"),
@@ -173,13 +174,14 @@ SPECS: dict[str, EntitySpec] = {
             (3, "rake"),
             (3, REPEATED),
             (2, "robot"),
+            (1, "robot"),
         ),  # fmt: skip
         goal=("robot", "rake", REPEATED),
     ),
 }
-# The same with the tool-use domain's finger slot (tool_use.domain(grasp=True)): the two finger joints, after the block.
+# The same with the tool-use domain's fingers slot (tool_use.domain(grasp=True)): the opening, after the block.
 SPECS["fetch_tool_use_grasp"] = EntitySpec(
-    observation=SPECS["fetch_tool_use"].observation, goal=("robot", "rake", REPEATED, ("robot", 2))
+    observation=SPECS["fetch_tool_use"].observation, goal=("robot", "rake", REPEATED, ("robot", 1))
 )
 FETCH_BLOCKS = SPECS["fetch_blocks"]
 

@@ -63,7 +63,7 @@ TASKS = {
     "sb3_plan/FetchStack4-v0": Task(200, 70, 4e5),
     "sb3_plan/PointFourRooms-v0": Task(700, 4, 4e5, discount_horizon=50),
     "sb3_plan/PointRooms2x3-v0": Task(700, 4, 4e5, discount_horizon=50),
-    "sb3_plan/FetchToolUse-v0": Task(100, 28, 2e5),
+    "sb3_plan/FetchToolUse-v0": Task(100, 29, 2e5),
     "sb3_plan/AntFourRooms-v0": Task(700, 27, 4e5),
 }
 MIXTURES = {

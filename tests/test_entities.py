@@ -251,7 +251,7 @@ def test_the_grasp_spec_gives_the_robot_the_finger_slot_of_the_grasp_domain():
     layout = EntitySpec.from_kwargs("fetch_tool_use_grasp").resolve(env.observation_space)
     obs, _ = env.reset(seed=0)
     robot = obs["achieved_goal"][layout.goal[0]]
-    assert np.allclose(robot, np.r_[obs["observation"][:3], obs["observation"][12:14]])  # gripper, finger joints
+    assert np.allclose(robot, np.r_[obs["observation"][:3], obs["observation"][12:14].sum()])  # gripper, opening
     assert np.allclose(obs["achieved_goal"][layout.goal[2]], obs["observation"][6:9])  # the block
     with pytest.raises(ValueError, match="goal slots"):
         EntitySpec.from_kwargs("fetch_tool_use").resolve(env.observation_space)  # the spec without the slot

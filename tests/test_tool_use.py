@@ -6,7 +6,7 @@ from stable_baselines3.common.env_checker import check_env
 import sb3_plan  # noqa: F401
 from sb3_plan.controllers import fetch_rake
 from sb3_plan.domains import tool_use
-from sb3_plan.envs.fetch_tool_use import FINGERS_HOLD, FINGERS_OPEN, GRASP_OFFSET
+from sb3_plan.envs.fetch_tool_use import GRASP_OFFSET, OPENING_HOLD, OPENING_WIDE
 from sb3_plan.grounding import ground_subgoal
 from sb3_plan.wrappers import PlannerSubgoalWrapper
 
@@ -71,21 +71,21 @@ GRASP = tool_use.domain(grasp=True)
 def test_the_grasp_domain_opens_the_fingers_at_the_rake_then_closes_them_on_the_handle():
     env = PlannerSubgoalWrapper(gym.make(ENV_ID), GRASP)
     obs, info = env.reset(seed=0)
-    assert obs["achieved_goal"].shape == (11,) and np.allclose(obs["achieved_goal"][9:], obs["observation"][12:14])
+    assert obs["achieved_goal"].shape == (10,) and np.isclose(obs["achieved_goal"][9], obs["observation"][12:14].sum())
     plan = env.planner.plan(env.abstract_state, env.goal_atoms)
     assert plan.actions == ("move_gripper_to_rake", "grasp_rake", "move_rake_at_obj", "move_obj_to_target_by_rake")
     achieved, final = obs["achieved_goal"], env.final_goal
     reach, grasp, rake = (ground_subgoal(GRASP.layout, GRASP.by_atom, s, achieved, final) for s in plan.states[1:4])
-    assert np.allclose(reach[9:], FINGERS_OPEN) and np.allclose(reach[:3], achieved[3:6] + GRASP_OFFSET)
-    assert np.allclose(grasp[9:], FINGERS_HOLD) and np.allclose(grasp[:9], reach[:9])
-    assert np.allclose(rake[9:], FINGERS_HOLD) and not np.allclose(rake[3:6], achieved[3:6])  # the rake moves, held
+    assert np.allclose(reach[9:], OPENING_WIDE) and np.allclose(reach[:3], achieved[3:6] + GRASP_OFFSET)
+    assert np.allclose(grasp[9:], OPENING_HOLD) and np.allclose(grasp[:9], reach[:9])
+    assert np.allclose(rake[9:], OPENING_HOLD) and not np.allclose(rake[3:6], achieved[3:6])  # the rake moves, held
 
 
 def test_holding_needs_the_gripper_at_the_grasp_point_as_well_as_the_fingers_at_the_handles_width():
     env = PlannerSubgoalWrapper(gym.make(ENV_ID), GRASP)
     obs, _ = env.reset(seed=0)
     at_grasp = obs["achieved_goal"].copy()
-    at_grasp[:3], at_grasp[9:] = at_grasp[3:6] + GRASP_OFFSET, FINGERS_HOLD
+    at_grasp[:3], at_grasp[9:] = at_grasp[3:6] + GRASP_OFFSET, OPENING_HOLD
     assert {"(gripper_at rake)", "(holding rake)"} <= GRASP.abstraction.state(at_grasp, env.final_goal)
     away = at_grasp.copy()
     away[2] += 0.05  # the fingers as they are, 5 cm above the handle

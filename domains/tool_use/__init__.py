@@ -9,8 +9,8 @@ out: the block is out of reach, and with it the shortest plan would grasp it dir
 ``(gripper_at_target)`` is bound only when ``gripper_target=True``: in FetchToolUse the gripper's
 goal is the rake's grasp point, so the atom would say the same as ``(gripper_at rake)``.
 
-With ``grasp=True`` the goal vector gets a ``fingers`` slot (the two finger joints, free in the
-env's goal) and the plan a grasp step: ``move_gripper_to_rake`` also opens the fingers
+With ``grasp=True`` the goal vector gets a ``fingers`` slot (the fingers' opening, one value,
+free in the env's goal) and the plan a grasp step: ``move_gripper_to_rake`` also opens the fingers
 (``(fingers_open)``), ``grasp_rake`` closes them on the handle (``(holding rake)``: the fingers
 at the handle's width while the gripper is at the grasp point), and both rake actions need the
 hold, so their subgoals say what the fingers do. Without the slot, a goal that moves the rake is
@@ -22,16 +22,16 @@ from __future__ import annotations
 import numpy as np
 
 from sb3_plan.domain import PlanningDomain
-from sb3_plan.envs.fetch_tool_use import FINGERS_HOLD, FINGERS_OBSERVED, FINGERS_OPEN, GRASP_OFFSET, behind
+from sb3_plan.envs.fetch_tool_use import GRASP_OFFSET, OPENING_HOLD, OPENING_OBSERVED, OPENING_WIDE, behind
 from sb3_plan.planning import StripsAction, StripsDomain
 from sb3_plan.predicates import Predicate
 from sb3_plan.slots import Slot
 
 THRESHOLDS = {"gripper": 0.02, "rake": 0.08, "block": 0.03}
 FINGERS_THRESHOLD = 0.005
-"""The fingers slot's tolerance (m, over the two joints): open is above 0.045 a joint, holding 0.010-0.020."""
+"""The fingers slot's tolerance (m): open is an opening above 0.095, holding 0.026-0.036."""
 FAR = 1.0
-"""A finger joint position out of reach: the hold's target where the gripper is not at the grasp point."""
+"""An opening out of reach: the hold's target where the gripper is not at the grasp point."""
 
 
 def strips_domain(grasp: bool = False) -> StripsDomain:
@@ -65,8 +65,8 @@ def domain(
 
     Args:
         gripper_target: bind ``(gripper_at_target)`` (see the module docstring).
-        grasp: add the ``fingers`` slot (read from the observation's finger joints, after the
-            block's slot) and the grasp step (see the module docstring).
+        grasp: add the ``fingers`` slot (the observation's finger opening, after the block's
+            slot) and the grasp step (see the module docstring).
         thresholds: per slot (``gripper``, ``rake``, ``block``), in place of the seed's :data:`THRESHOLDS`.
         grasp_offset: the rake's grasp point relative to its tip (xyz, m; FetchToolUse's by default).
     """
@@ -88,14 +88,14 @@ def domain(
     if gripper_target:
         predicates.append(Predicate("(gripper_at_target)", "gripper", lambda s, g: g["gripper"]))
     if grasp:
-        slots.append(Slot("fingers", ("observation", FINGERS_OBSERVED), None, FINGERS_THRESHOLD, dim=2))
+        slots.append(Slot("fingers", ("observation", OPENING_OBSERVED), None, FINGERS_THRESHOLD, dim=1))
 
         def hold(s, g):
             at_grasp = np.linalg.norm(s["gripper"] - (s["rake"] + grasp_offset), axis=-1) < thresholds["gripper"]
-            return np.repeat(np.where(at_grasp, FINGERS_HOLD, FAR)[..., None], 2, axis=-1)
+            return np.where(at_grasp, OPENING_HOLD, FAR)[..., None]
 
         predicates += [
-            Predicate("(fingers_open)", "fingers", lambda s, g: np.full_like(s["fingers"], FINGERS_OPEN)),
+            Predicate("(fingers_open)", "fingers", lambda s, g: np.full_like(s["fingers"], OPENING_WIDE)),
             Predicate("(holding rake)", "fingers", hold),
         ]
     return PlanningDomain.from_strips(strips_domain(grasp), slots, predicates, reach_requires_atoms=True)

@@ -13,7 +13,8 @@ half of the head on the side the rake starts on (a T-rake drags with an edge: it
 hit a block under the head's centre), the gripper at the rake's grasp point. Success: every
 slot within its threshold (gripper 0.02, rake 0.08, block 0.03, the seed's). Observation: gripper position, rake tip, block position, block relative to
 the gripper, the two finger joints, block rotation, velocities (gripper, rake, block), finger
-velocities. Episode length 100.
+velocities, the fingers' opening (the joints' sum: it stays put when the gripper slides across the
+handle and the joints shift). Episode length 100.
 """
 
 from __future__ import annotations
@@ -29,13 +30,14 @@ HANDLE_HALF = np.array([0.25, 0.016, 0.018])
 HEAD_HALF = np.array([0.016, 0.1125, 0.018])
 GRASP_OFFSET = np.array([-0.45, 0.0, 0.0])
 """Grasp point on the handle relative to the rake tip."""
-FINGERS_OBSERVED = 12
-"""Where the two finger joints lie in the observation (each joint: half the fingers' opening, m)."""
-FINGERS_OPEN = 0.05
-"""Each finger joint's position with the fingers wide open."""
-FINGERS_HOLD = 0.0153
-"""Each finger joint's position with the fingers closed on the handle: its half width, 0.016, less
-the contact's give (measured under the scripted rake controller)."""
+OPENING_OBSERVED = 28
+"""Where the fingers' opening (m, the two finger joints' sum) lies in the observation."""
+OPENING_WIDE = 0.1
+"""The opening with the fingers wide open."""
+OPENING_HOLD = 0.0306
+"""The opening with the fingers closed on the handle: its width, 0.032, less the contact's give
+(measured under the scripted rake controller; the two joints then read 0.012-0.019 each as the
+gripper slides across the handle, their sum 0.030-0.031)."""
 BEHIND = np.array([HEAD_HALF[0] + 0.025 + 0.005, 0.075, 0.0])
 """Rake tip relative to the block when the head touches the block's far side, on the +y side:
 the block sits under one half of the head, clear of the handle (the rake drags with an edge)."""
@@ -112,6 +114,7 @@ class FetchToolUseEnv(FetchSlotsEnv, EzPickle):
                 velp("rake:tip"),
                 velp("object0"),
                 robot_qvel[-2:] * dt,
+                [robot_qpos[-2:].sum()],
             ]
         )
         return {
