@@ -11,6 +11,9 @@ asks the first critic for the Q of the actor's action, of the same action with t
 per plan action: the steps, those Q values, the actor's mean finger command and the mean finger
 opening (m; the handle is 3.2 cm wide, 10 cm is open).
 
+``--steps`` prints every step from the first grasp on instead: the plan action, the two finger joints
+and their sum, the gripper's offset from the rake's grasp point, the rake tip's xy and the action.
+
 ``--buffer PKL`` reads a saved replay buffer instead (``checkpoints/rl_model_replay_buffer_*``): how
 often the rake moved in a transition, and how often it moved with the fingers closed to the handle's width or less.
 """
@@ -27,8 +30,10 @@ from critic_probe import q_values
 from trace_episode import active_planner, load_trial_agent
 
 from sb3_plan.controllers import fetch_rake
+from sb3_plan.envs.fetch_tool_use import GRASP_OFFSET
 
 RAKE_ACTIONS = ("move_rake_at_obj", "move_obj_to_target_by_rake")
+HOLD_ACTIONS = ("grasp_rake", *RAKE_ACTIONS)  # the grasp domain's step, then the rake's
 FINGERS = slice(12, 14)  # FetchToolUse's observation: the two finger joints
 RAKE_XY = slice(3, 5)  # and the rake tip's x, y
 CLOSED = 0.045  # a finger opening below this is closed to the 3.2 cm handle's width or less (m)
@@ -55,6 +60,30 @@ def probe(model, venv, episodes: int) -> dict[str, np.ndarray]:
     return {step: np.array(found) for step, found in rows.items()}
 
 
+def step_trace(model, venv, episodes: int) -> list[str]:
+    """One line per step once the plan first grasps or moves the rake (:data:`HOLD_ACTIONS`)."""
+    lines = []
+    for episode in range(episodes):
+        venv.seed(episode)
+        obs, done, t, holding = venv.reset(), [False], 0, False
+        while not done[0]:
+            action, _ = model.predict(obs, deterministic=True)
+            step = active_planner(venv).next_action
+            holding = holding or step in HOLD_ACTIONS
+            if holding:
+                raw = {key: value[0] for key, value in venv.get_original_obs().items()}
+                fingers, achieved = raw["observation"][FINGERS], raw["achieved_goal"]
+                offset = achieved[:3] - (achieved[3:6] + GRASP_OFFSET)
+                lines.append(
+                    f"{episode} {t:3d} {step or 'final goal':26s} joints {fingers[0]:.4f} {fingers[1]:.4f} "
+                    f"sum {fingers.sum():.4f} | grip - grasp {np.round(offset, 3)} ({np.linalg.norm(offset):.3f}) "
+                    f"| rake xy {np.round(achieved[3:5], 3)} | action {np.round(action[0], 2)}"
+                )
+            obs, _, done, _ = venv.step(action)
+            t += 1
+    return lines
+
+
 def buffer_moves(path: Path) -> str:
     """How often the rake moved (> 5 mm, > 1 cm) in a saved buffer's transitions, and with the fingers closed."""
     with open(path, "rb") as f:
@@ -78,6 +107,7 @@ def main() -> None:
     parser.add_argument("--episodes", type=int, default=5)
     parser.add_argument("--algo", default="ddpg")
     parser.add_argument("--scripted-starts", type=int, default=0, metavar="N", help="start after 1-N scripted steps")
+    parser.add_argument("--steps", action="store_true", help="print every step from the first grasp on")
     args = parser.parse_args()
     if args.buffer:
         for path in args.buffer:
@@ -88,9 +118,12 @@ def main() -> None:
     scripted = {"controller": "fetch_rake", "max_steps": args.scripted_starts, "prob": 1.0}
     added = [{"sb3_plan.wrappers.ScriptedStartWrapper": scripted}] if args.scripted_starts else []
     task, _, model, venv = load_trial_agent(args.trial, args.checkpoint, args.algo, add_wrappers=added)
-    found = probe(model, venv, args.episodes)
     starts = f", started after 1-{args.scripted_starts} scripted steps" if args.scripted_starts else ""
     print(f"{task}, {args.trial} at {args.checkpoint}: {args.episodes} episodes{starts}")
+    if args.steps:
+        print("\n".join(step_trace(model, venv, args.episodes)))
+        return
+    found = probe(model, venv, args.episodes)
     columns = "steps | Q actor | Q closing | Q opening | Q controller | finger command | finger opening (m)"
     print(f"| plan action | {columns} |")
     print("| --- | --- | --- | --- | --- | --- | --- | --- |")

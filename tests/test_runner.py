@@ -594,3 +594,27 @@ def test_carry_probe_tells_a_carry_that_meets_the_base_from_the_side_from_one_ov
     record = carry_record(high, placed=True)
     assert record["clearance"] == pytest.approx(0.015) and not record["pushed"] and record["placed"]
     assert carry_record([(base + [0.2, 0, 0], base)], placed=False)["clearance"] is None  # never over the base
+
+
+def test_rake_probe_steps_start_at_the_first_grasp_and_show_the_opening_of_the_hold():
+    import gymnasium as gym
+    from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
+
+    from sb3_plan.controllers import fetch_rake
+    from sb3_plan.wrappers import PlannerSubgoalWrapper
+
+    sys.path.insert(0, str(ROOT / "benchmarks"))
+    from rake_probe import step_trace
+
+    venv = VecNormalize(DummyVecEnv([lambda: PlannerSubgoalWrapper(gym.make("sb3_plan/FetchToolUse-v0"),
+                                                                   domain_kwargs={"grasp": True})]))  # fmt: skip
+
+    class Scripted:  # the scripted controller in an agent's place
+        def predict(self, obs, deterministic=True):
+            raw = {key: value[0] for key, value in venv.get_original_obs().items()}
+            return fetch_rake(raw)[None], None
+
+    lines = step_trace(Scripted(), venv, episodes=1)
+    assert lines[0].split()[2] == "grasp_rake" and 10 < int(lines[0].split()[1]) < 20  # the grasp at about step 11
+    dragging = [line for line in lines if line.split()[2] == "move_obj_to_target_by_rake"]
+    assert dragging and all(abs(float(line.split("sum ")[1].split()[0]) - 0.0306) < 0.003 for line in dragging)
