@@ -728,6 +728,8 @@ for k in 40 100; do for s in 0 1 2; do (cd benchmarks && OMP_NUM_THREADS=1 ../$P
   > ../docs/results/grasp/FetchToolUse_joints_seed0_80k_steps.txt)
 (cd benchmarks && OMP_NUM_THREADS=1 ../$PY rake_probe.py --trial ../$R/seed0 --checkpoint 100000 --episodes 2 --steps \
   > ../docs/results/grasp/FetchToolUse_joints_seed0_100k_steps.txt)
+(cd benchmarks && OMP_NUM_THREADS=1 ../$PY rake_probe.py --buffer ../$R/seed*/checkpoints/rl_model_replay_buffer_100000_steps.pkl \
+  > ../docs/results/grasp/FetchToolUse_joints_replay_100k.txt)
 # The same with the fingers slot the fingers' opening (the joints' sum, FetchToolUse's last observation value)
 $G --num-cpus 3 --tasks sb3_plan/FetchToolUse-v0 --variants entities --seeds 0 1 2 --steps 300000 --checkpoint-freq 25000 \
     --eval-freq 10000 --eval-episodes 20 \
