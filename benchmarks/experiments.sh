@@ -738,3 +738,17 @@ $G --num-cpus 3 --tasks sb3_plan/FetchToolUse-v0 --variants entities --seeds 0 1
       "env_wrapper=[{sb3_plan.wrappers.ObservationNoiseWrapper: {kappa: 0.0}}, {sb3_plan.wrappers.PlannerSubgoalWrapper: {domain_kwargs: {grasp: true}}}, {sb3_plan.wrappers.ScriptedStartWrapper: {controller: fetch_rake, max_steps: 60}}]" \
       "callback=[sb3_plan.goal_normalization.SharedGoalStatistics, {sb3_plan.callbacks.ScriptedStartsInTraining: {prob: 0.5}}]" \
     --tag relational+l2+subgoal_her+gamma98+shared_goals+scripted50+opening
+# (stopped at 200k) and its saves from the usual start and from scripted starts (20 episodes each), the steps from the
+# first grasp on, and its 200k buffers
+P=runs/grid/sb3_plan_FetchToolUse-v0/ddpg-entities+relational+l2+subgoal_her+gamma98+shared_goals+scripted50+opening/kappa0
+O=../docs/results/grasp
+for k in 40 100 200; do for s in 0 1 2; do (cd benchmarks && OMP_NUM_THREADS=1 ../$PY trace_episode.py --trial ../$P/seed$s \
+  --checkpoint ${k}000 --episodes 20 --summary > $O/FetchToolUse_opening_seed${s}_${k}k_20_episodes.txt); done; done
+for s in 0 1 2; do (cd benchmarks && OMP_NUM_THREADS=1 ../$PY trace_episode.py --trial ../$P/seed$s --checkpoint 200000 \
+  --episodes 20 --summary --add-wrapper "$SC" > $O/FetchToolUse_opening_seed${s}_200k_from_scripted_starts.txt; \
+  OMP_NUM_THREADS=1 ../$PY rake_probe.py --trial ../$P/seed$s --checkpoint 200000 --episodes 2 --steps \
+  > $O/FetchToolUse_opening_seed${s}_200k_steps.txt); done
+(cd benchmarks && OMP_NUM_THREADS=1 ../$PY rake_probe.py --trial ../$P/seed1 --checkpoint 80000 --episodes 1 --steps \
+  > $O/FetchToolUse_opening_seed1_80k_steps.txt)
+(cd benchmarks && OMP_NUM_THREADS=1 ../$PY rake_probe.py --buffer ../$P/seed*/checkpoints/rl_model_replay_buffer_200000_steps.pkl \
+  > $O/FetchToolUse_opening_replay_200k.txt)

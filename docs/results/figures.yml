@@ -152,3 +152,9 @@
   tasks: [FetchPickAndPlace-v4]
   kappas: [0]
   variants: [ddpg-planned+session23, ddpg-planned+shared_goals]
+- suffix: grasp
+  tasks: [sb3_plan/FetchToolUse-v0]
+  kappas: [0]
+  variants: [ddpg-entities+relational+l2+subgoal_her+gamma98+shared_goals+scripted50,
+             ddpg-entities+relational+l2+subgoal_her+gamma98+shared_goals+scripted50+grasp,
+             ddpg-entities+relational+l2+subgoal_her+gamma98+shared_goals+scripted50+opening]
