@@ -711,13 +711,16 @@ wait
 # Session 23's scripted-start run with the tool-use domain's grasp step (tool_use.domain(grasp=True): a fingers slot,
 # (fingers_open), (holding rake), grasp_rake) and the entity spec that gives the robot's token the fingers slot
 XG="features_extractor_class=__import__('sb3_plan.extractors', fromlist=['x']).EntityExtractor, features_extractor_kwargs=dict(entities='fetch_tool_use_grasp', token_layers=(256,), embed_dim=128, robot_context=True)"
-$G --num-cpus 3 --tasks sb3_plan/FetchToolUse-v0 --variants entities --seeds 0 1 2 --steps 300000 --checkpoint-freq 25000 \
+grasp_run() {  # the run with its tag's last part ($1)
+  $G --num-cpus 3 --tasks sb3_plan/FetchToolUse-v0 --variants entities --seeds 0 1 2 --steps 300000 --checkpoint-freq 25000 \
     --eval-freq 10000 --eval-episodes 20 \
     --hyperparams "policy_kwargs=dict(net_arch=[256, 256], target_q_bounds=(-50, 0), action_l2=1.0, $XG)" gamma=0.98 \
       "replay_buffer_class=__import__('sb3_plan.replay', fromlist=['x']).SubgoalHerReplayBuffer" \
       "env_wrapper=[{sb3_plan.wrappers.ObservationNoiseWrapper: {kappa: 0.0}}, {sb3_plan.wrappers.PlannerSubgoalWrapper: {domain_kwargs: {grasp: true}}}, {sb3_plan.wrappers.ScriptedStartWrapper: {controller: fetch_rake, max_steps: 60}}]" \
       "callback=[sb3_plan.goal_normalization.SharedGoalStatistics, {sb3_plan.callbacks.ScriptedStartsInTraining: {prob: 0.5}}]" \
-    --tag relational+l2+subgoal_her+gamma98+shared_goals+scripted50+grasp
+    --tag "relational+l2+subgoal_her+gamma98+shared_goals+scripted50+$1"
+}
+grasp_run grasp
 # (stopped at 100k: its fingers slot was the two finger joints, which shift apart as the gripper slides across the
 # handle; run it at 9be8f73) and its saves from the usual start, 20 episodes, and steps from the first grasp on (run at
 # 9be8f73 too, rake_probe.py --steps from this commit)
@@ -731,13 +734,7 @@ for k in 40 100; do for s in 0 1 2; do (cd benchmarks && OMP_NUM_THREADS=1 ../$P
 (cd benchmarks && OMP_NUM_THREADS=1 ../$PY rake_probe.py --buffer ../$R/seed*/checkpoints/rl_model_replay_buffer_100000_steps.pkl \
   > ../docs/results/grasp/FetchToolUse_joints_replay_100k.txt)
 # The same with the fingers slot the fingers' opening (the joints' sum, FetchToolUse's last observation value)
-$G --num-cpus 3 --tasks sb3_plan/FetchToolUse-v0 --variants entities --seeds 0 1 2 --steps 300000 --checkpoint-freq 25000 \
-    --eval-freq 10000 --eval-episodes 20 \
-    --hyperparams "policy_kwargs=dict(net_arch=[256, 256], target_q_bounds=(-50, 0), action_l2=1.0, $XG)" gamma=0.98 \
-      "replay_buffer_class=__import__('sb3_plan.replay', fromlist=['x']).SubgoalHerReplayBuffer" \
-      "env_wrapper=[{sb3_plan.wrappers.ObservationNoiseWrapper: {kappa: 0.0}}, {sb3_plan.wrappers.PlannerSubgoalWrapper: {domain_kwargs: {grasp: true}}}, {sb3_plan.wrappers.ScriptedStartWrapper: {controller: fetch_rake, max_steps: 60}}]" \
-      "callback=[sb3_plan.goal_normalization.SharedGoalStatistics, {sb3_plan.callbacks.ScriptedStartsInTraining: {prob: 0.5}}]" \
-    --tag relational+l2+subgoal_her+gamma98+shared_goals+scripted50+opening
+grasp_run opening
 # (stopped at 200k) and its saves from the usual start and from scripted starts (20 episodes each), the steps from the
 # first grasp on, and its 200k buffers
 P=runs/grid/sb3_plan_FetchToolUse-v0/ddpg-entities+relational+l2+subgoal_her+gamma98+shared_goals+scripted50+opening/kappa0
