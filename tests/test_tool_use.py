@@ -1,4 +1,5 @@
 import gymnasium as gym
+import mujoco
 import numpy as np
 import pytest
 from stable_baselines3.common.env_checker import check_env
@@ -21,6 +22,22 @@ def test_check_env_raw_and_wrapped_and_goal_layout():
     check_env(PlannerSubgoalWrapper(gym.make(ENV_ID), "tool_use"), warn=False)
     obs, _ = env.reset(seed=0)
     assert obs["achieved_goal"].shape == obs["desired_goal"].shape == (9,)
+
+
+@pytest.mark.parametrize("joints", [(0.02, 0.02), (0.0, 0.032), (0.032, 0.0)])
+def test_the_grippers_achieved_position_is_midway_between_the_fingers(joints):
+    env = gym.make(ENV_ID).unwrapped
+    env.reset(seed=0)
+    for name, value in zip(("robot0:l_gripper_finger_joint", "robot0:r_gripper_finger_joint"), joints):
+        env._utils.set_joint_qpos(env.model, env.data, name, value)
+    mujoco.mj_forward(env.model, env.data)
+    obs = env._get_obs()
+    fingers = [env.data.body(f"robot0:{side}_gripper_finger_link").xpos for side in "lr"]
+    # within 0.1 mm: the finger links sit 2 cm above the grip site, and the gripper tilts by 0.001 rad
+    np.testing.assert_allclose(obs["achieved_goal"][:2], np.mean(fingers, axis=0)[:2], atol=1e-4)
+    np.testing.assert_allclose(obs["achieved_goal"][2], obs["observation"][2], atol=1e-6)  # the grip site's height
+    if joints[0] != joints[1]:  # pushed off centre, the point between the fingers leaves the grip site
+        assert abs(obs["achieved_goal"][1] - obs["observation"][1]) == pytest.approx(0.016, abs=1e-6)
 
 
 @pytest.mark.parametrize("seed", range(3))

@@ -7,7 +7,11 @@ The block (5 cm, 2 kg) starts beyond the gripper's reach (x >= 1.8 m; the grippe
 about 1.76 m, and less at table height); the target lies within reach, nearer the robot, on the block's row
 (within 2 cm in y: the head pulls, it cannot push sideways).
 
-Goal vector (9 values): gripper, rake tip, block. The goal of the gripper and of the rake is
+Goal vector (9 values): gripper, rake tip, block. The gripper's achieved position is the point
+midway between the fingers, the grip site moved along the fingers' axis by half the two joints'
+difference: the two agree until a finger is pushed, and when the gripper slides across the
+handle it holds (one joint at 0, the other at the handle's width), the grip site leaves the
+handle by half its width while the point between the fingers stays on it. The goal of the gripper and of the rake is
 where they end a pull: the rake's head just behind the block at its target, the block under the
 half of the head on the side the rake starts on (a T-rake drags with an edge: its handle would
 hit a block under the head's centre), the gripper at the rake's grasp point. Success: every
@@ -96,6 +100,12 @@ class FetchToolUseEnv(FetchSlotsEnv, EzPickle):
         get = lambda site: self._utils.get_site_xpos(self.model, self.data, site).copy()  # noqa: E731
         return get("robot0:grip"), get("rake:tip"), get("object0")
 
+    def _between_fingers(self, grip: np.ndarray) -> np.ndarray:
+        """The point midway between the fingers (see the module docstring)."""
+        joint = lambda name: self._utils.get_joint_qpos(self.model, self.data, name)[0]  # noqa: E731
+        shift = (joint("robot0:r_gripper_finger_joint") - joint("robot0:l_gripper_finger_joint")) / 2
+        return grip + shift * self._utils.get_site_xmat(self.model, self.data, "robot0:grip")[:, 1]
+
     def _get_obs(self):
         grip, tip, block = self._positions()
         dt = self.n_substeps * self.model.opt.timestep
@@ -119,7 +129,7 @@ class FetchToolUseEnv(FetchSlotsEnv, EzPickle):
         )
         return {
             "observation": observation,
-            "achieved_goal": np.concatenate([grip, tip, block]),
+            "achieved_goal": np.concatenate([self._between_fingers(grip), tip, block]),
             "desired_goal": self.goal.copy(),
         }
 
