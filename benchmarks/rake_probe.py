@@ -14,6 +14,11 @@ opening (m; the handle is 3.2 cm wide, 10 cm is open).
 ``--steps`` prints every step from the first grasp on instead: the plan action, the two finger joints
 and their sum, the gripper's offset from the rake's grasp point, the rake tip's xy and the action.
 
+``--losses`` counts, over the episodes, every time the plan falls back from a rake step to the reach
+or the grasp, by the atom that went: the fingers left the handle's width (``(holding rake)`` alone)
+or the gripper left the grasp point (``(gripper_at rake)``, by the axis it left along most).
+``--noise STD`` adds DDPG's Gaussian exploration noise to the actor's actions (0.2 in training).
+
 ``--buffer PKL`` reads a saved replay buffer instead (``checkpoints/rl_model_replay_buffer_*``): how
 often the rake moved in a transition, and how often it moved with the fingers closed to the handle's width or less.
 """
@@ -22,15 +27,16 @@ from __future__ import annotations
 
 import argparse
 import pickle
-from collections import defaultdict
+from collections import Counter, defaultdict
 from pathlib import Path
 
 import numpy as np
+import yaml
 from critic_probe import q_values
 from trace_episode import active_planner, load_trial_agent
 
 from sb3_plan.controllers import fetch_rake
-from sb3_plan.envs.fetch_tool_use import GRASP_OFFSET
+from sb3_plan.envs.fetch_tool_use import GRASP_OFFSET, OPENING_HOLD, OPENING_OBSERVED
 
 RAKE_ACTIONS = ("move_rake_at_obj", "move_obj_to_target_by_rake")
 HOLD_ACTIONS = ("grasp_rake", *RAKE_ACTIONS)  # the grasp domain's step, then the rake's
@@ -84,6 +90,32 @@ def step_trace(model, venv, episodes: int) -> list[str]:
     return lines
 
 
+def hold_losses(model, venv, episodes: int, noise: float = 0.0) -> tuple[Counter, int]:
+    """Why the plan fell back from a rake step (:data:`RAKE_ACTIONS`), counted; and the steps spent in them.
+    ``noise``: the std of Gaussian noise added to the actor's actions, as DDPG explores in training."""
+    losses, rake_steps, rng = Counter(), 0, np.random.default_rng(0)
+    for episode in range(episodes):
+        venv.seed(episode)
+        obs, done, before = venv.reset(), [False], None
+        while not done[0]:
+            planner = active_planner(venv)
+            if before in RAKE_ACTIONS and planner.next_action in ("move_gripper_to_rake", "grasp_rake"):
+                if "(gripper_at rake)" in planner.state:
+                    opening = venv.get_original_obs()["observation"][0, OPENING_OBSERVED]
+                    losses[f"the fingers {'opened past' if opening > OPENING_HOLD else 'closed below'} the handle's width"] += 1
+                else:
+                    achieved = venv.get_original_obs()["achieved_goal"][0]
+                    offset = achieved[:3] - (achieved[3:6] + GRASP_OFFSET)
+                    losses[f"the gripper left the grasp point, most along {'xyz'[np.argmax(np.abs(offset))]}"] += 1
+            before = planner.next_action
+            rake_steps += before in RAKE_ACTIONS
+            action, _ = model.predict(obs, deterministic=True)
+            if noise:
+                action = np.clip(action + rng.normal(0.0, noise, action.shape), -1.0, 1.0)
+            obs, _, done, _ = venv.step(action)
+    return losses, rake_steps
+
+
 def buffer_moves(path: Path) -> str:
     """How often the rake moved (> 5 mm, > 1 cm) in a saved buffer's transitions, and with the fingers closed."""
     with open(path, "rb") as f:
@@ -108,6 +140,12 @@ def main() -> None:
     parser.add_argument("--algo", default="ddpg")
     parser.add_argument("--scripted-starts", type=int, default=0, metavar="N", help="start after 1-N scripted steps")
     parser.add_argument("--steps", action="store_true", help="print every step from the first grasp on")
+    parser.add_argument("--losses", action="store_true", help="count why the plan fell back from a rake step")
+    parser.add_argument("--noise", type=float, default=0.0, help="with --losses: Gaussian action noise (std)")
+    parser.add_argument(
+        "--add-wrapper", action="append", default=[], metavar="NAME",
+        help="one more env wrapper, after the task's (a name, or a YAML mapping of a name to its arguments)",
+    )  # fmt: skip
     args = parser.parse_args()
     if args.buffer:
         for path in args.buffer:
@@ -117,11 +155,18 @@ def main() -> None:
         parser.error("give --trial (or --buffer)")
     scripted = {"controller": "fetch_rake", "max_steps": args.scripted_starts, "prob": 1.0}
     added = [{"sb3_plan.wrappers.ScriptedStartWrapper": scripted}] if args.scripted_starts else []
+    added += [yaml.safe_load(wrapper) for wrapper in args.add_wrapper]
     task, _, model, venv = load_trial_agent(args.trial, args.checkpoint, args.algo, add_wrappers=added)
     starts = f", started after 1-{args.scripted_starts} scripted steps" if args.scripted_starts else ""
     print(f"{task}, {args.trial} at {args.checkpoint}: {args.episodes} episodes{starts}")
     if args.steps:
         print("\n".join(step_trace(model, venv, args.episodes)))
+        return
+    if args.losses:
+        losses, rake_steps = hold_losses(model, venv, args.episodes, args.noise)
+        print(f"{rake_steps} steps under a rake step; {sum(losses.values())} fallbacks from one:")
+        for reason, count in losses.most_common():
+            print(f"  {count:4d}  {reason}")
         return
     found = probe(model, venv, args.episodes)
     columns = "steps | Q actor | Q closing | Q opening | Q controller | finger command | finger opening (m)"

@@ -618,3 +618,38 @@ def test_rake_probe_steps_start_at_the_first_grasp_and_show_the_opening_of_the_h
     assert lines[0].split()[2] == "grasp_rake" and 10 < int(lines[0].split()[1]) < 20  # the grasp at about step 11
     dragging = [line for line in lines if line.split()[2] == "move_obj_to_target_by_rake"]
     assert dragging and all(abs(float(line.split("sum ")[1].split()[0]) - 0.0306) < 0.003 for line in dragging)
+
+
+def test_rake_probe_losses_count_the_fallbacks_from_a_rake_step_by_the_atom_that_went():
+    import gymnasium as gym
+    from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
+
+    from sb3_plan.controllers import fetch_rake
+    from sb3_plan.wrappers import PlannerSubgoalWrapper
+
+    sys.path.insert(0, str(ROOT / "benchmarks"))
+    from rake_probe import hold_losses
+    from trace_episode import active_planner
+
+    venv = VecNormalize(DummyVecEnv([lambda: PlannerSubgoalWrapper(gym.make("sb3_plan/FetchToolUse-v0"),
+                                                                   domain_kwargs={"grasp": True})]))  # fmt: skip
+
+    class Scripted:  # the scripted controller in an agent's place
+        def predict(self, obs, deterministic=True):
+            raw = {key: value[0] for key, value in venv.get_original_obs().items()}
+            return fetch_rake(raw)[None], None
+
+    class LetsGo(Scripted):  # and one that opens its fingers at the 5th step of the pull
+        pulled = 0
+
+        def predict(self, obs, deterministic=True):
+            action, _ = super().predict(obs)
+            if active_planner(venv).next_action == "move_obj_to_target_by_rake":
+                self.pulled += 1
+                action[0, 3] = 1.0 if self.pulled == 5 else action[0, 3]
+            return action, None
+
+    losses, rake_steps = hold_losses(Scripted(), venv, episodes=1)
+    assert rake_steps > 20 and not losses  # the scripted pull keeps its hold
+    losses, _ = hold_losses(LetsGo(), venv, episodes=1)
+    assert losses == {"the fingers opened past the handle's width": 1}
