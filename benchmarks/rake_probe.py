@@ -102,7 +102,8 @@ def hold_losses(model, venv, episodes: int, noise: float = 0.0) -> tuple[Counter
             if before in RAKE_ACTIONS and planner.next_action in ("move_gripper_to_rake", "grasp_rake"):
                 if "(gripper_at rake)" in planner.state:
                     opening = venv.get_original_obs()["observation"][0, OPENING_OBSERVED]
-                    losses[f"the fingers {'opened past' if opening > OPENING_HOLD else 'closed below'} the handle's width"] += 1
+                    went = "opened past" if opening > OPENING_HOLD else "closed below"
+                    losses[f"the fingers {went} the handle's width"] += 1
                 else:
                     achieved = venv.get_original_obs()["achieved_goal"][0]
                     offset = achieved[:3] - (achieved[3:6] + GRASP_OFFSET)
