@@ -125,11 +125,19 @@ def buffer_moves(path: Path) -> str:
     before, after = buffer.observations["observation"][:n, 0], buffer.next_observations["observation"][:n, 0]
     moved = np.linalg.norm(after[:, RAKE_XY] - before[:, RAKE_XY], axis=1)
     closed = before[:, FINGERS].sum(axis=1) < CLOSED
+    runs = closed_runs(closed)
     return (
         f"{path}: {n} transitions; the rake moved > 5 mm in {np.mean(moved > 0.005):.1%}, > 1 cm in "
         f"{np.mean(moved > 0.01):.1%}; the fingers closed (< 4.5 cm) in {np.mean(closed):.1%}; the rake moved > 5 mm "
-        f"with them closed in {np.mean((moved > 0.005) & closed):.1%}"
+        f"with them closed in {np.mean((moved > 0.005) & closed):.1%}; closed {runs.mean():.1f} steps in a row on "
+        f"average, and {runs[runs >= 20].sum() / max(runs.sum(), 1):.1%} of the closed steps in runs of 20 or more"
     )
+
+
+def closed_runs(closed: np.ndarray) -> np.ndarray:
+    """The lengths of the runs of consecutive True in ``closed`` (the buffer's order: one env's steps)."""
+    edges = np.diff(np.concatenate([[0], closed.astype(int), [0]]))
+    return np.flatnonzero(edges == -1) - np.flatnonzero(edges == 1)
 
 
 def main() -> None:
@@ -165,7 +173,8 @@ def main() -> None:
         return
     if args.losses:
         losses, rake_steps = hold_losses(model, venv, args.episodes, args.noise)
-        print(f"{rake_steps} steps under a rake step; {sum(losses.values())} fallbacks from one:")
+        fallbacks = sum(losses.values())
+        print(f"{rake_steps} steps under a rake step (action noise {args.noise}); {fallbacks} fallbacks from one:")
         for reason, count in losses.most_common():
             print(f"  {count:4d}  {reason}")
         return

@@ -334,6 +334,15 @@ def test_rake_probe_counts_the_transitions_that_moved_the_rake_and_those_with_cl
     found = buffer_moves(path)
     assert "4 transitions; the rake moved > 5 mm in 50.0%, > 1 cm in 50.0%" in found
     assert "the fingers closed (< 4.5 cm) in 50.0%; the rake moved > 5 mm with them closed in 25.0%" in found
+    assert "closed 2.0 steps in a row on average, and 0.0% of the closed steps in runs of 20 or more" in found
+
+
+def test_closed_runs_are_the_lengths_of_consecutive_closed_steps():
+    sys.path.insert(0, str(ROOT / "benchmarks"))
+    from rake_probe import closed_runs
+
+    np.testing.assert_array_equal(closed_runs(np.array([1, 1, 0, 1, 0, 0, 1, 1, 1], bool)), [2, 1, 3])
+    assert closed_runs(np.zeros(3, bool)).size == 0
 
 
 def test_spearman_ranks_give_ties_their_mean_rank():
