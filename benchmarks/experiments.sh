@@ -711,12 +711,12 @@ wait
 # Session 23's scripted-start run with the tool-use domain's grasp step (tool_use.domain(grasp=True): a fingers slot,
 # (fingers_open), (holding rake), grasp_rake) and the entity spec that gives the robot's token the fingers slot
 XG="features_extractor_class=__import__('sb3_plan.extractors', fromlist=['x']).EntityExtractor, features_extractor_kwargs=dict(entities='fetch_tool_use_grasp', token_layers=(256,), embed_dim=128, robot_context=True)"
-grasp_run() {  # the run with its tag's last part ($1)
+grasp_run() {  # the run with its tag's last part ($1) and wrappers before the task's ($2, with a trailing ", ")
   $G --num-cpus 3 --tasks sb3_plan/FetchToolUse-v0 --variants entities --seeds 0 1 2 --steps 300000 --checkpoint-freq 25000 \
     --eval-freq 10000 --eval-episodes 20 \
     --hyperparams "policy_kwargs=dict(net_arch=[256, 256], target_q_bounds=(-50, 0), action_l2=1.0, $XG)" gamma=0.98 \
       "replay_buffer_class=__import__('sb3_plan.replay', fromlist=['x']).SubgoalHerReplayBuffer" \
-      "env_wrapper=[{sb3_plan.wrappers.ObservationNoiseWrapper: {kappa: 0.0}}, {sb3_plan.wrappers.PlannerSubgoalWrapper: {domain_kwargs: {grasp: true}}}, {sb3_plan.wrappers.ScriptedStartWrapper: {controller: fetch_rake, max_steps: 60}}]" \
+      "env_wrapper=[$2{sb3_plan.wrappers.ObservationNoiseWrapper: {kappa: 0.0}}, {sb3_plan.wrappers.PlannerSubgoalWrapper: {domain_kwargs: {grasp: true}}}, {sb3_plan.wrappers.ScriptedStartWrapper: {controller: fetch_rake, max_steps: 60}}]" \
       "callback=[sb3_plan.goal_normalization.SharedGoalStatistics, {sb3_plan.callbacks.ScriptedStartsInTraining: {prob: 0.5}}]" \
     --tag "relational+l2+subgoal_her+gamma98+shared_goals+scripted50+$1"
 }
@@ -749,3 +749,25 @@ for s in 0 1 2; do (cd benchmarks && OMP_NUM_THREADS=1 ../$PY trace_episode.py -
   > $O/FetchToolUse_opening_seed1_80k_steps.txt)
 (cd benchmarks && OMP_NUM_THREADS=1 ../$PY rake_probe.py --buffer ../$P/seed*/checkpoints/rl_model_replay_buffer_200000_steps.pkl \
   > $O/FetchToolUse_opening_replay_200k.txt)
+
+# --- Session 25: FetchToolUse, the gripper's position between the fingers; a finger switch ---
+# The grasp-step run of session 24 with FetchToolUse's achieved gripper position the point between the fingers
+# (sb3_plan/envs/fetch_tool_use.py from 5d7b159 on; stopped at 120k)
+grasp_run between_fingers
+# its saves from the usual start (20 episodes), why its plans fell back from a rake step (20 episodes, without and with
+# DDPG's exploration noise), and its 120k buffers; the same fallback counts for session 24's opening run
+B=runs/grid/sb3_plan_FetchToolUse-v0/ddpg-entities+relational+l2+subgoal_her+gamma98+shared_goals+scripted50+between_fingers/kappa0
+for k in 40 100 120; do for s in 0 1 2; do (cd benchmarks && OMP_NUM_THREADS=1 ../$PY trace_episode.py --trial ../$B/seed$s \
+  --checkpoint ${k}000 --episodes 20 --summary > $O/FetchToolUse_between_seed${s}_${k}k_20_episodes.txt); done; done
+losses() {  # trial folder, checkpoint, output file
+  (cd benchmarks && for n in 0 0.2; do OMP_NUM_THREADS=1 ../$PY rake_probe.py --trial ../$1 --checkpoint $2 --episodes 20 \
+    --losses --noise $n; done > $3)
+}
+for s in 0 1 2; do losses $B/seed$s 120000 $O/FetchToolUse_between_seed${s}_120k_losses.txt; done
+for k in 100 200; do for s in 0 1 2; do losses $P/seed$s ${k}000 $O/FetchToolUse_opening_seed${s}_${k}k_losses.txt; done; done
+(cd benchmarks && OMP_NUM_THREADS=1 ../$PY rake_probe.py --buffer ../$B/seed*/checkpoints/rl_model_replay_buffer_120000_steps.pkl \
+  > $O/FetchToolUse_between_replay_120k.txt)
+(cd benchmarks && OMP_NUM_THREADS=1 ../$PY rake_probe.py --buffer ../$P/seed*/checkpoints/rl_model_replay_buffer_200000_steps.pkl \
+  > $O/FetchToolUse_opening_replay_200k.txt)
+# The same with GripperLatchWrapper first: the fingers' command a switch (closed below -0.5, open above +0.5)
+grasp_run between_fingers+latch "sb3_plan.wrappers.GripperLatchWrapper, "
