@@ -19,6 +19,9 @@ or the grasp, by the atom that went: the fingers left the handle's width (``(hol
 or the gripper left the grasp point (``(gripper_at rake)``, by the axis it left along most).
 ``--noise STD`` adds DDPG's Gaussian exploration noise to the actor's actions (0.2 in training).
 
+``--commands`` needs no agent: after the scripted controller's grasp, it holds each of a few finger
+commands for 8 steps (the arm's part the controller's) and prints the opening after each step.
+
 ``--buffer PKL`` reads a saved replay buffer instead (``checkpoints/rl_model_replay_buffer_*``): how
 often the rake moved in a transition, and how often it moved with the fingers closed to the handle's width or less.
 """
@@ -30,13 +33,16 @@ import pickle
 from collections import Counter, defaultdict
 from pathlib import Path
 
+import gymnasium as gym
 import numpy as np
 import yaml
 from critic_probe import q_values
 from trace_episode import active_planner, load_trial_agent
 
+import sb3_plan  # noqa: F401  (registers the sb3_plan/ envs)
 from sb3_plan.controllers import fetch_rake
 from sb3_plan.envs.fetch_tool_use import GRASP_OFFSET, OPENING_HOLD, OPENING_OBSERVED
+from sb3_plan.wrappers import PlannerSubgoalWrapper
 
 RAKE_ACTIONS = ("move_rake_at_obj", "move_obj_to_target_by_rake")
 HOLD_ACTIONS = ("grasp_rake", *RAKE_ACTIONS)  # the grasp domain's step, then the rake's
@@ -117,6 +123,27 @@ def hold_losses(model, venv, episodes: int, noise: float = 0.0) -> tuple[Counter
     return losses, rake_steps
 
 
+COMMANDS = (-1.0, -0.5, -0.1, -0.03, 0.0, 0.03, 0.1, 0.26)
+
+
+def finger_commands(steps: int = 8) -> list[str]:
+    """The fingers' opening (m) after each of ``steps`` steps of one command, from the scripted grasp."""
+    lines = []
+    for command in COMMANDS:
+        env = PlannerSubgoalWrapper(gym.make("sb3_plan/FetchToolUse-v0"), domain_kwargs={"grasp": True})
+        obs, _ = env.reset(seed=0)
+        while env.next_action in ("move_gripper_to_rake", "grasp_rake"):
+            obs, *_ = env.step(fetch_rake(obs))
+        openings = []
+        for _ in range(steps):
+            action = fetch_rake(obs)
+            action[3] = command
+            obs, *_ = env.step(action)
+            openings.append(obs["observation"][OPENING_OBSERVED])
+        lines.append(f"command {command:+.2f}: opening " + " ".join(f"{o:.4f}" for o in openings))
+    return lines
+
+
 def buffer_moves(path: Path) -> str:
     """How often the rake moved (> 5 mm, > 1 cm) in a saved buffer's transitions, and with the fingers closed."""
     with open(path, "rb") as f:
@@ -150,12 +177,16 @@ def main() -> None:
     parser.add_argument("--scripted-starts", type=int, default=0, metavar="N", help="start after 1-N scripted steps")
     parser.add_argument("--steps", action="store_true", help="print every step from the first grasp on")
     parser.add_argument("--losses", action="store_true", help="count why the plan fell back from a rake step")
+    parser.add_argument("--commands", action="store_true", help="the opening under each finger command (no agent)")
     parser.add_argument("--noise", type=float, default=0.0, help="with --losses: Gaussian action noise (std)")
     parser.add_argument(
         "--add-wrapper", action="append", default=[], metavar="NAME",
         help="one more env wrapper, after the task's (a name, or a YAML mapping of a name to its arguments)",
     )  # fmt: skip
     args = parser.parse_args()
+    if args.commands:
+        print("\n".join(finger_commands()))
+        return
     if args.buffer:
         for path in args.buffer:
             print(buffer_moves(path))

@@ -662,3 +662,12 @@ def test_rake_probe_losses_count_the_fallbacks_from_a_rake_step_by_the_atom_that
     assert rake_steps > 20 and not losses  # the scripted pull keeps its hold
     losses, _ = hold_losses(LetsGo(), venv, episodes=1)
     assert losses == {"the fingers opened past the handle's width": 1}
+
+
+def test_rake_probe_commands_show_any_positive_finger_command_opening_a_hold():
+    sys.path.insert(0, str(ROOT / "benchmarks"))
+    from rake_probe import COMMANDS, finger_commands
+
+    last = {c: float(line.split()[-1]) for c, line in zip(COMMANDS, finger_commands(steps=3))}
+    assert all(abs(last[c] - 0.0306) < 0.002 for c in COMMANDS if c < 0)  # every negative command holds
+    assert all(last[c] > 0.09 for c in COMMANDS if c > 0)  # every positive one, +0.03 too, opens in 3 steps
