@@ -158,3 +158,9 @@
   variants: [ddpg-entities+relational+l2+subgoal_her+gamma98+shared_goals+scripted50,
              ddpg-entities+relational+l2+subgoal_her+gamma98+shared_goals+scripted50+grasp,
              ddpg-entities+relational+l2+subgoal_her+gamma98+shared_goals+scripted50+opening]
+- suffix: latch
+  tasks: [sb3_plan/FetchToolUse-v0]
+  kappas: [0]
+  variants: [ddpg-entities+relational+l2+subgoal_her+gamma98+shared_goals+scripted50+opening,
+             ddpg-entities+relational+l2+subgoal_her+gamma98+shared_goals+scripted50+between_fingers,
+             ddpg-entities+relational+l2+subgoal_her+gamma98+shared_goals+scripted50+between_fingers+latch]
