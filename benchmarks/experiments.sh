@@ -711,12 +711,13 @@ wait
 # Session 23's scripted-start run with the tool-use domain's grasp step (tool_use.domain(grasp=True): a fingers slot,
 # (fingers_open), (holding rake), grasp_rake) and the entity spec that gives the robot's token the fingers slot
 XG="features_extractor_class=__import__('sb3_plan.extractors', fromlist=['x']).EntityExtractor, features_extractor_kwargs=dict(entities='fetch_tool_use_grasp', token_layers=(256,), embed_dim=128, robot_context=True)"
-grasp_run() {  # the run with its tag's last part ($1) and wrappers before the task's ($2, with a trailing ", ")
+grasp_run() {  # the run with its tag's last part ($1), wrappers before the task's ($2, with a trailing ", ") and more
+  # of the domain's arguments ($3, with a leading ", ")
   $G --num-cpus 3 --tasks sb3_plan/FetchToolUse-v0 --variants entities --seeds 0 1 2 --steps 300000 --checkpoint-freq 25000 \
     --eval-freq 10000 --eval-episodes 20 \
     --hyperparams "policy_kwargs=dict(net_arch=[256, 256], target_q_bounds=(-50, 0), action_l2=1.0, $XG)" gamma=0.98 \
       "replay_buffer_class=__import__('sb3_plan.replay', fromlist=['x']).SubgoalHerReplayBuffer" \
-      "env_wrapper=[$2{sb3_plan.wrappers.ObservationNoiseWrapper: {kappa: 0.0}}, {sb3_plan.wrappers.PlannerSubgoalWrapper: {domain_kwargs: {grasp: true}}}, {sb3_plan.wrappers.ScriptedStartWrapper: {controller: fetch_rake, max_steps: 60}}]" \
+      "env_wrapper=[$2{sb3_plan.wrappers.ObservationNoiseWrapper: {kappa: 0.0}}, {sb3_plan.wrappers.PlannerSubgoalWrapper: {domain_kwargs: {grasp: true$3}}}, {sb3_plan.wrappers.ScriptedStartWrapper: {controller: fetch_rake, max_steps: 60}}]" \
       "callback=[sb3_plan.goal_normalization.SharedGoalStatistics, {sb3_plan.callbacks.ScriptedStartsInTraining: {prob: 0.5}}]" \
     --tag "relational+l2+subgoal_her+gamma98+shared_goals+scripted50+$1"
 }
@@ -771,3 +772,22 @@ for k in 100 200; do for s in 0 1 2; do losses $P/seed$s ${k}000 $O/FetchToolUse
   > $O/FetchToolUse_opening_replay_200k.txt)
 # The same with GripperLatchWrapper first: the fingers' command a switch (closed below -0.5, open above +0.5)
 grasp_run between_fingers+latch "sb3_plan.wrappers.GripperLatchWrapper, "
+# (stopped at 180k) and its saves from the usual start and from scripted starts, its fallbacks, steps and 180k buffers
+L=runs/grid/sb3_plan_FetchToolUse-v0/ddpg-entities+relational+l2+subgoal_her+gamma98+shared_goals+scripted50+between_fingers+latch/kappa0
+for k in 40 100 180; do for s in 0 1 2; do (cd benchmarks && OMP_NUM_THREADS=1 ../$PY trace_episode.py --trial ../$L/seed$s \
+  --checkpoint ${k}000 --episodes 20 --summary > $O/FetchToolUse_latch_seed${s}_${k}k_20_episodes.txt); done; done
+for s in 0 1 2; do (cd benchmarks && OMP_NUM_THREADS=1 ../$PY trace_episode.py --trial ../$L/seed$s --checkpoint 180000 \
+  --episodes 20 --summary --add-wrapper "$SC" > $O/FetchToolUse_latch_seed${s}_180k_from_scripted_starts.txt; \
+  OMP_NUM_THREADS=1 ../$PY rake_probe.py --trial ../$L/seed$s --checkpoint 180000 --episodes 2 --steps \
+  > $O/FetchToolUse_latch_seed${s}_180k_steps.txt); losses $L/seed$s 180000 $O/FetchToolUse_latch_seed${s}_180k_losses.txt; done
+(cd benchmarks && OMP_NUM_THREADS=1 ../$PY rake_probe.py --buffer ../$L/seed*/checkpoints/rl_model_replay_buffer_180000_steps.pkl \
+  > $O/FetchToolUse_latch_replay_180k.txt)
+# The opening under each finger command after the scripted grasp (no agent)
+(cd benchmarks && OMP_NUM_THREADS=1 ../$PY rake_probe.py --commands > $O/FetchToolUse_finger_commands.txt)
+
+# --- Session 26: FetchToolUse, a hold band that admits the grip's squeeze ---
+# The scripted controller with the fingers slot's tolerance 0.01 (0.021-0.041 holds) beside the default 0.005
+for t in 0.005 0.01; do (cd benchmarks && $PY oracle.py --env sb3_plan/FetchToolUse-v0 --episodes 25 --domain-kwargs grasp=True \
+  "thresholds={\"fingers\": $t}" > $O/oracle_FetchToolUse_fingers_threshold_$t.json); done
+# The finger-switch run with that tolerance
+grasp_run between_fingers+latch+hold10 "sb3_plan.wrappers.GripperLatchWrapper, " ", thresholds: {fingers: 0.01}"

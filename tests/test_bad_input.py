@@ -140,3 +140,7 @@ def test_tool_use_thresholds_are_parameters():
     assert tool_use.domain(thresholds={"rake": 0.05}).layout.thresholds.tolist() == [0.02, 0.05, 0.03]
     with pytest.raises(ValueError, match="unknown slots"):
         tool_use.domain(thresholds={"hammer": 0.1})
+    wide_hold = tool_use.domain(grasp=True, thresholds={"fingers": 0.01})
+    assert wide_hold.layout.thresholds.tolist() == [0.02, 0.08, 0.03, 0.01]
+    with pytest.raises(ValueError, match=r"unknown slots \['fingers'\] \(the fingers slot exists only with grasp=True"):
+        tool_use.domain(thresholds={"fingers": 0.01})

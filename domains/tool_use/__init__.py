@@ -29,7 +29,7 @@ from sb3_plan.slots import Slot
 
 THRESHOLDS = {"gripper": 0.02, "rake": 0.08, "block": 0.03}
 FINGERS_THRESHOLD = 0.005
-"""The fingers slot's tolerance (m): open is an opening above 0.095, holding 0.026-0.036."""
+"""The fingers slot's tolerance (m) by default: open is an opening above 0.095, holding 0.026-0.036."""
 FAR = 1.0
 """An opening out of reach: the hold's target where the gripper is not at the grasp point."""
 
@@ -67,12 +67,16 @@ def domain(
         gripper_target: bind ``(gripper_at_target)`` (see the module docstring).
         grasp: add the ``fingers`` slot (the observation's finger opening, after the block's
             slot) and the grasp step (see the module docstring).
-        thresholds: per slot (``gripper``, ``rake``, ``block``), in place of the seed's :data:`THRESHOLDS`.
+        thresholds: per slot (``gripper``, ``rake``, ``block``, and with ``grasp`` ``fingers``), in
+            place of the seed's :data:`THRESHOLDS` and :data:`FINGERS_THRESHOLD`.
         grasp_offset: the rake's grasp point relative to its tip (xyz, m; FetchToolUse's by default).
     """
-    thresholds = {**THRESHOLDS, **(thresholds or {})}
-    if set(thresholds) != set(THRESHOLDS):
-        raise ValueError(f"thresholds names unknown slots {sorted(set(thresholds) - set(THRESHOLDS))}")
+    defaults = {**THRESHOLDS, "fingers": FINGERS_THRESHOLD} if grasp else THRESHOLDS
+    thresholds = {**defaults, **(thresholds or {})}
+    if set(thresholds) != set(defaults):
+        unknown = sorted(set(thresholds) - set(defaults))
+        fix = " (the fingers slot exists only with grasp=True)" if "fingers" in unknown else ""
+        raise ValueError(f"thresholds names unknown slots {unknown}{fix}")
     grasp_offset = np.asarray(grasp_offset, dtype=np.float64)
     if grasp_offset.shape != (3,):
         raise ValueError(f"grasp_offset must be an xyz vector, got shape {grasp_offset.shape}")
@@ -88,7 +92,7 @@ def domain(
     if gripper_target:
         predicates.append(Predicate("(gripper_at_target)", "gripper", lambda s, g: g["gripper"]))
     if grasp:
-        slots.append(Slot("fingers", ("observation", OPENING_OBSERVED), None, FINGERS_THRESHOLD, dim=1))
+        slots.append(Slot("fingers", ("observation", OPENING_OBSERVED), None, thresholds["fingers"], dim=1))
 
         def hold(s, g):
             at_grasp = np.linalg.norm(s["gripper"] - (s["rake"] + grasp_offset), axis=-1) < thresholds["gripper"]
