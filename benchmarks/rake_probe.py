@@ -16,7 +16,9 @@ and their sum, the gripper's offset from the rake's grasp point, the rake tip's 
 
 ``--losses`` counts, over the episodes, every time the plan falls back from a rake step to the reach
 or the grasp, by the atom that went: the fingers left the handle's width (``(holding rake)`` alone)
-or the gripper left the grasp point (``(gripper_at rake)``, by the axis it left along most).
+or the gripper left the grasp point (``(gripper_at rake)``, by the axis it left along most). Fingers
+that opened are told apart by the last finger command: opened by it, or pushed open by the handle
+while it closed them (behind a ``GripperLatchWrapper``, the switch's state).
 ``--noise STD`` adds DDPG's Gaussian exploration noise to the actor's actions (0.2 in training).
 
 ``--commands`` needs no agent: after the scripted controller's grasp, it holds each of a few finger
@@ -42,7 +44,7 @@ from trace_episode import active_planner, load_trial_agent
 import sb3_plan  # noqa: F401  (registers the sb3_plan/ envs)
 from sb3_plan.controllers import fetch_rake
 from sb3_plan.envs.fetch_tool_use import GRASP_OFFSET, OPENING_HOLD, OPENING_OBSERVED
-from sb3_plan.wrappers import PlannerSubgoalWrapper
+from sb3_plan.wrappers import GripperLatchWrapper, PlannerSubgoalWrapper
 
 RAKE_ACTIONS = ("move_rake_at_obj", "move_obj_to_target_by_rake")
 HOLD_ACTIONS = ("grasp_rake", *RAKE_ACTIONS)  # the grasp domain's step, then the rake's
@@ -102,14 +104,17 @@ def hold_losses(model, venv, episodes: int, noise: float = 0.0) -> tuple[Counter
     losses, rake_steps, rng = Counter(), 0, np.random.default_rng(0)
     for episode in range(episodes):
         venv.seed(episode)
-        obs, done, before = venv.reset(), [False], None
+        obs, done, before, closed = venv.reset(), [False], None, False
         while not done[0]:
             planner = active_planner(venv)
             if before in RAKE_ACTIONS and planner.next_action in ("move_gripper_to_rake", "grasp_rake"):
                 if "(gripper_at rake)" in planner.state:
                     opening = venv.get_original_obs()["observation"][0, OPENING_OBSERVED]
-                    went = "opened past" if opening > OPENING_HOLD else "closed below"
-                    losses[f"the fingers {went} the handle's width"] += 1
+                    if opening < OPENING_HOLD:
+                        losses["the fingers closed below the handle's width"] += 1
+                    else:
+                        how = "pushed open while commanded closed" if closed else "opened, commanded open"
+                        losses[f"the fingers {how}, past the handle's width"] += 1
                 else:
                     achieved = venv.get_original_obs()["achieved_goal"][0]
                     offset = achieved[:3] - (achieved[3:6] + GRASP_OFFSET)
@@ -120,7 +125,19 @@ def hold_losses(model, venv, episodes: int, noise: float = 0.0) -> tuple[Counter
             if noise:
                 action = np.clip(action + rng.normal(0.0, noise, action.shape), -1.0, 1.0)
             obs, _, done, _ = venv.step(action)
+            closed = fingers_commanded_closed(venv, action[0])
     return losses, rake_steps
+
+
+def fingers_commanded_closed(venv, action: np.ndarray) -> bool:
+    """Whether the last step's finger command closed the fingers: the switch's state behind a
+    :class:`GripperLatchWrapper`, else the sign of the action's finger entry."""
+    env = venv.venv.envs[0]
+    while isinstance(env, gym.Wrapper):
+        if isinstance(env, GripperLatchWrapper):
+            return env.closed
+        env = env.env
+    return bool(action[-1] < 0)
 
 
 COMMANDS = (-1.0, -0.5, -0.1, -0.03, 0.0, 0.03, 0.1, 0.26)

@@ -661,7 +661,31 @@ def test_rake_probe_losses_count_the_fallbacks_from_a_rake_step_by_the_atom_that
     losses, rake_steps = hold_losses(Scripted(), venv, episodes=1)
     assert rake_steps > 20 and not losses  # the scripted pull keeps its hold
     losses, _ = hold_losses(LetsGo(), venv, episodes=1)
-    assert losses == {"the fingers opened past the handle's width": 1}
+    assert losses == {"the fingers opened, commanded open, past the handle's width": 1}
+
+
+def test_rake_probe_reads_the_finger_command_behind_the_switch_and_from_the_action_without_it():
+    import gymnasium as gym
+    from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
+
+    from sb3_plan.wrappers import GripperLatchWrapper, PlannerSubgoalWrapper
+
+    sys.path.insert(0, str(ROOT / "benchmarks"))
+    from rake_probe import fingers_commanded_closed
+
+    def make(latch):
+        env = gym.make("sb3_plan/FetchToolUse-v0")
+        env = GripperLatchWrapper(env) if latch else env
+        return VecNormalize(DummyVecEnv([lambda: PlannerSubgoalWrapper(env, domain_kwargs={"grasp": True})]))
+
+    plain, latched = make(False), make(True)
+    assert fingers_commanded_closed(plain, np.array([0, 0, 0, -0.1]))  # without the switch: the action's sign
+    assert not fingers_commanded_closed(plain, np.ones(4))
+    latched.reset()
+    latched.step(np.array([[0, 0, 0, -1.0]]))  # switched closed
+    assert fingers_commanded_closed(latched, np.array([0, 0, 0, 0.3]))  # +0.3 keeps the switch
+    latched.step(np.array([[0, 0, 0, 1.0]]))
+    assert not fingers_commanded_closed(latched, np.array([0, 0, 0, -0.3]))
 
 
 def test_rake_probe_commands_show_any_positive_finger_command_opening_a_hold():
