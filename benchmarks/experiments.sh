@@ -791,3 +791,12 @@ for t in 0.005 0.01; do (cd benchmarks && $PY oracle.py --env sb3_plan/FetchTool
   "thresholds={\"fingers\": $t}" > $O/oracle_FetchToolUse_fingers_threshold_$t.json); done
 # The finger-switch run with that tolerance
 grasp_run between_fingers+latch+hold10 "sb3_plan.wrappers.GripperLatchWrapper, " ", thresholds: {fingers: 0.01}"
+# its saves from the usual start (20 episodes) and its fallbacks at 40k, 100k and 200k, with its steps at 40k
+H=runs/grid/sb3_plan_FetchToolUse-v0/ddpg-entities+relational+l2+subgoal_her+gamma98+shared_goals+scripted50+between_fingers+latch+hold10/kappa0
+for k in 40 100 200; do for s in 0 1 2; do (cd benchmarks && OMP_NUM_THREADS=1 ../$PY trace_episode.py --trial ../$H/seed$s \
+  --checkpoint ${k}000 --episodes 20 --summary > $O/FetchToolUse_hold10_seed${s}_${k}k_20_episodes.txt); \
+  losses $H/seed$s ${k}000 $O/FetchToolUse_hold10_seed${s}_${k}k_losses.txt; done; done
+(cd benchmarks && OMP_NUM_THREADS=1 ../$PY rake_probe.py --trial ../$H/seed0 --checkpoint 40000 --episodes 1 --steps \
+  > $O/FetchToolUse_hold10_seed0_40k_steps.txt)
+# Drags held after the scripted grasp, with and without the arm pressing down (no agent)
+(cd benchmarks && OMP_NUM_THREADS=1 ../$PY rake_probe.py --press > $O/FetchToolUse_pressed_drags.txt)

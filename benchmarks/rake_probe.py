@@ -23,6 +23,9 @@ while it closed them (behind a ``GripperLatchWrapper``, the switch's state).
 
 ``--commands`` needs no agent: after the scripted controller's grasp, it holds each of a few finger
 commands for 8 steps (the arm's part the controller's) and prints the opening after each step.
+``--press`` needs none either: after the grasp, with the fingers switched closed, it holds a drag
+sideways and forward, each with and without the arm pressing down, and prints how far the rake
+moved and the finger joints.
 
 ``--buffer PKL`` reads a saved replay buffer instead (``checkpoints/rl_model_replay_buffer_*``): how
 often the rake moved in a transition, and how often it moved with the fingers closed to the handle's width or less.
@@ -143,14 +146,22 @@ def fingers_commanded_closed(venv, action: np.ndarray) -> bool:
 COMMANDS = (-1.0, -0.5, -0.1, -0.03, 0.0, 0.03, 0.1, 0.26)
 
 
+def scripted_grasp(latch: bool = False) -> tuple[PlannerSubgoalWrapper, dict]:
+    """FetchToolUse (grasp domain; ``latch``: behind a ``GripperLatchWrapper``) with the rake just
+    grasped by the scripted controller, and its observation."""
+    env = gym.make("sb3_plan/FetchToolUse-v0")
+    env = PlannerSubgoalWrapper(GripperLatchWrapper(env) if latch else env, domain_kwargs={"grasp": True})
+    obs, _ = env.reset(seed=0)
+    while env.next_action in ("move_gripper_to_rake", "grasp_rake"):
+        obs, *_ = env.step(fetch_rake(obs))
+    return env, obs
+
+
 def finger_commands(steps: int = 8) -> list[str]:
     """The fingers' opening (m) after each of ``steps`` steps of one command, from the scripted grasp."""
     lines = []
     for command in COMMANDS:
-        env = PlannerSubgoalWrapper(gym.make("sb3_plan/FetchToolUse-v0"), domain_kwargs={"grasp": True})
-        obs, _ = env.reset(seed=0)
-        while env.next_action in ("move_gripper_to_rake", "grasp_rake"):
-            obs, *_ = env.step(fetch_rake(obs))
+        env, obs = scripted_grasp()
         openings = []
         for _ in range(steps):
             action = fetch_rake(obs)
@@ -158,6 +169,26 @@ def finger_commands(steps: int = 8) -> list[str]:
             obs, *_ = env.step(action)
             openings.append(obs["observation"][OPENING_OBSERVED])
         lines.append(f"command {command:+.2f}: opening " + " ".join(f"{o:.4f}" for o in openings))
+    return lines
+
+
+DRAGS = {"sideways": (0.05, 0.2, 0.0), "sideways, pressing down": (0.05, 0.2, -0.55), "forward": (0.2, 0.0, 0.0),
+         "forward, pressing down": (0.2, 0.0, -0.55)}  # fmt: skip
+"""Arm commands held by ``--press`` (xyz; -0.55 down is what the session-26 agents did at 40k)."""
+
+
+def pressed_drags(steps: int = 10) -> list[str]:
+    """After the scripted grasp, each of :data:`DRAGS` held for ``steps`` steps with the fingers
+    switched closed: how far the rake moved, and the finger joints after each step."""
+    lines = []
+    for name, arm in DRAGS.items():
+        env, obs = scripted_grasp(latch=True)
+        start, joints = obs["achieved_goal"][3:5].copy(), []
+        for _ in range(steps):
+            obs, *_ = env.step(np.array([*arm, 0.0]))  # 0 keeps the switch closed
+            joints.append("{:.3f}/{:.3f}".format(*obs["observation"][FINGERS]))
+        moved = np.linalg.norm(obs["achieved_goal"][3:5] - start)
+        lines.append(f"{name:24s} arm {arm}: rake moved {moved:.3f} m; joints " + " ".join(joints))
     return lines
 
 
@@ -195,14 +226,15 @@ def main() -> None:
     parser.add_argument("--steps", action="store_true", help="print every step from the first grasp on")
     parser.add_argument("--losses", action="store_true", help="count why the plan fell back from a rake step")
     parser.add_argument("--commands", action="store_true", help="the opening under each finger command (no agent)")
+    parser.add_argument("--press", action="store_true", help="drags held with and without pressing down (no agent)")
     parser.add_argument("--noise", type=float, default=0.0, help="with --losses: Gaussian action noise (std)")
     parser.add_argument(
         "--add-wrapper", action="append", default=[], metavar="NAME",
         help="one more env wrapper, after the task's (a name, or a YAML mapping of a name to its arguments)",
     )  # fmt: skip
     args = parser.parse_args()
-    if args.commands:
-        print("\n".join(finger_commands()))
+    if args.commands or args.press:
+        print("\n".join(finger_commands() if args.commands else pressed_drags()))
         return
     if args.buffer:
         for path in args.buffer:

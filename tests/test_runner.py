@@ -695,3 +695,15 @@ def test_rake_probe_commands_show_any_positive_finger_command_opening_a_hold():
     last = {c: float(line.split()[-1]) for c, line in zip(COMMANDS, finger_commands(steps=3))}
     assert all(abs(last[c] - 0.0306) < 0.002 for c in COMMANDS if c < 0)  # every negative command holds
     assert all(last[c] > 0.09 for c in COMMANDS if c > 0)  # every positive one, +0.03 too, opens in 3 steps
+
+
+def test_rake_probe_press_shows_a_drag_pressed_down_moving_the_rake_less_and_pushing_a_finger_open():
+    sys.path.insert(0, str(ROOT / "benchmarks"))
+    from rake_probe import DRAGS, pressed_drags
+
+    lines = dict(zip(DRAGS, pressed_drags()))
+    moved = {name: float(line.split("rake moved ")[1].split()[0]) for name, line in lines.items()}
+    assert moved["sideways, pressing down"] < moved["sideways"] / 2
+    last = [float(j) for j in lines["sideways, pressing down"].split()[-1].split("/")]
+    assert min(last) < 0.002 and sum(last) > 0.04  # one finger shut, the other pushed open past the hold
+    assert abs(sum(float(j) for j in lines["sideways"].split()[-1].split("/")) - 0.0306) < 0.002
