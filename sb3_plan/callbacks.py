@@ -160,23 +160,49 @@ class ScriptedStartsInTraining(BaseCallback):
     :class:`~sb3_plan.wrappers.ScriptedStartWrapper` of the training env (not the evaluation env's,
     which rl-zoo3 builds with the same wrappers) when training starts, so from the second training
     episode on (SB3 resets the env before).
+
+    With ``replay``, the scripted steps go into the replay buffer too, at the head of the episode
+    they start, so an off-policy learner (DDPG, TD3, SAC) learns from them as from its own steps and
+    HER relabels them with the goals that episode reaches. They land where SB3 would have stored
+    them: after the last episode's final transition, which SB3 stores after this callback's step,
+    so each start's steps are added at the step after its reset. One training env only.
     rl-zoo3: ``callback: [{sb3_plan.callbacks.ScriptedStartsInTraining: {prob: 0.5}}]``."""
 
-    def __init__(self, prob: float, verbose: int = 0):
+    def __init__(self, prob: float, replay: bool = False, verbose: int = 0):
         super().__init__(verbose)
         if not 0.0 <= prob <= 1.0:
             raise ValueError(f"prob is a probability in [0, 1], got {prob}")
-        self.prob = float(prob)
+        self.prob, self.replay = float(prob), bool(replay)
+        self._pending: list[tuple] = []
+        self.replayed = 0
+        """How many scripted steps went into the replay buffer."""
 
     def _on_training_start(self) -> None:
         try:
             self.training_env.env_method("set_start_prob", self.prob)
+            self.training_env.env_method("set_keep_steps", self.replay)
         except AttributeError as error:
             raise ValueError(
                 "ScriptedStartsInTraining needs a ScriptedStartWrapper in the training env (rl-zoo3: add "
                 "{sb3_plan.wrappers.ScriptedStartWrapper: {controller: ..., max_steps: ...}} after the planner "
                 "in env_wrapper)"
             ) from error
+        if self.replay and (self.training_env.num_envs != 1 or getattr(self.model, "replay_buffer", None) is None):
+            raise ValueError(
+                "ScriptedStartsInTraining(replay=True) needs an off-policy learner with a replay buffer and one "
+                f"training env; got {type(self.model).__name__} with {self.training_env.num_envs} envs"
+            )
 
     def _on_step(self) -> bool:
+        if self.replay:
+            for obs, action, reward, next_obs in self._pending:
+                batch = lambda o: {key: value[None] for key, value in o.items()}  # noqa: E731
+                space = self.training_env.action_space
+                buffer_action = self.model.policy.scale_action(np.clip(action, space.low, space.high))[None]
+                infos = [{"scripted": True}]
+                self.model.replay_buffer.add(
+                    batch(obs), batch(next_obs), buffer_action, np.array([reward]), np.array([False]), infos
+                )
+            self.replayed += len(self._pending)
+            self._pending = self.training_env.env_method("pop_scripted_steps")[0]
         return True

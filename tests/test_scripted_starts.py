@@ -79,3 +79,52 @@ def test_the_callback_starts_the_training_envs_episodes_along_the_scripted_run_o
     plain = DDPG("MultiInputPolicy", DummyVecEnv([PointGoalEnv]), replay_buffer_class=HerReplayBuffer, seed=0)
     with pytest.raises(ValueError, match="needs a ScriptedStartWrapper in the training env"):
         plain.learn(10, callback=ScriptedStartsInTraining(prob=0.5))
+
+
+def test_kept_scripted_steps_are_the_transitions_that_led_to_the_start():
+    wrapped = ScriptedStartWrapper(PointGoalEnv(), toward_goal, max_steps=5, prob=1.0, keep_steps=True)
+    obs, info = wrapped.reset(seed=1)
+    steps = wrapped.pop_scripted_steps()
+    assert len(steps) == info["scripted_steps"] >= 1 and wrapped.pop_scripted_steps() == []
+    for (_, _, _, next_obs), (following, *_) in zip(steps, steps[1:]):
+        np.testing.assert_array_equal(next_obs["observation"], following["observation"])
+    np.testing.assert_array_equal(steps[-1][3]["observation"], obs["observation"])  # the last one ends at the start
+    first, action, reward, _ = steps[0]
+    np.testing.assert_allclose(action, toward_goal(first))
+    assert isinstance(reward, float)
+    unkept = ScriptedStartWrapper(PointGoalEnv(), toward_goal, max_steps=5, prob=1.0)
+    unkept.reset(seed=1)
+    assert unkept.pop_scripted_steps() == []
+
+
+def test_replayed_scripted_steps_go_into_the_buffer_at_the_head_of_their_episode():
+    def make():
+        return gym.wrappers.TimeLimit(ScriptedStartWrapper(PointGoalEnv(), toward_goal, max_steps=5), 20)
+
+    train = DummyVecEnv([make])
+    model = DDPG("MultiInputPolicy", train, replay_buffer_class=HerReplayBuffer, learning_starts=1000, seed=0)
+    callback = ScriptedStartsInTraining(prob=1.0, replay=True)
+    model.learn(200, callback=callback)
+    buffer = model.replay_buffer
+    assert callback.replayed > 0 and buffer.pos == 200 + callback.replayed
+    obs, next_obs = buffer.observations["observation"][: buffer.pos, 0], buffer.next_observations["observation"]
+    starts = sorted(set(buffer.ep_start[: buffer.pos, 0]))
+    for start, end in zip(starts, starts[1:]):  # every finished episode is one unbroken run of steps
+        np.testing.assert_allclose(next_obs[start : end - 1, 0], obs[start + 1 : end])
+    assert len(starts) >= 200 // 20
+
+
+def test_replay_needs_an_off_policy_learner_and_one_env():
+    from stable_baselines3 import PPO
+
+    def make():
+        return ScriptedStartWrapper(PointGoalEnv(), toward_goal, max_steps=5)
+
+    with pytest.raises(ValueError, match=r"replay=True\) needs an off-policy learner.*PPO"):
+        ppo = PPO("MultiInputPolicy", DummyVecEnv([make]), n_steps=16, batch_size=16)
+        ppo.learn(16, callback=ScriptedStartsInTraining(1.0, replay=True))
+    two = DummyVecEnv([make, make])
+    with pytest.raises(ValueError, match="one training env; got DDPG with 2 envs"):
+        DDPG("MultiInputPolicy", two, replay_buffer_class=HerReplayBuffer).learn(
+            10, callback=ScriptedStartsInTraining(1.0, replay=True)
+        )

@@ -26,13 +26,13 @@ class ScriptedStartWrapper(gym.Wrapper):
         env = ScriptedStartWrapper(PlannerSubgoalWrapper(gym.make("sb3_plan/FetchToolUse-v0")),
                                    "fetch_rake", max_steps=60, prob=0.5)
 
-    The scripted steps happen inside ``reset``: the agent, its replay buffer and VecNormalize see
-    none of them, but the env's time limit counts them (an episode started after k steps has
-    k fewer left), and so do a Monitor below and the plan's progress in ``info``. An episode
-    that ends during them starts over from the usual start. ``info["scripted_steps"]`` says how
-    many steps a reset took. Evaluate from the usual start: ``prob=0`` (the default) makes the
-    wrapper a pass-through, and rl-zoo3 gives the evaluation env the same wrappers, so set
-    ``prob`` in the training env only with
+    The scripted steps happen inside ``reset``: the agent and VecNormalize see none of them (its
+    replay buffer neither, unless they are kept: ``keep_steps``), but the env's time limit counts
+    them (an episode started after k steps has k fewer left), and so do a Monitor below and the
+    plan's progress in ``info``. An episode that ends during them starts over from the usual start.
+    ``info["scripted_steps"]`` says how many steps a reset took. Evaluate from the usual start:
+    ``prob=0`` (the default) makes the wrapper a pass-through, and rl-zoo3 gives the evaluation env
+    the same wrappers, so set ``prob`` in the training env only with
     :class:`~sb3_plan.callbacks.ScriptedStartsInTraining`.
 
     Args:
@@ -42,10 +42,18 @@ class ScriptedStartWrapper(gym.Wrapper):
         max_steps: the most scripted steps; the number is drawn uniformly from 1..max_steps.
         prob: the share of resets that start along the scripted run.
         seed: seeds the draws; ``reset(seed=...)`` seeds them again.
+        keep_steps: keep the last reset's scripted transitions for :meth:`pop_scripted_steps`
+            (``ScriptedStartsInTraining(replay=True)`` puts them in the replay buffer).
     """
 
     def __init__(
-        self, env: gym.Env, controller: Controller | str, max_steps: int, prob: float = 0.0, seed: int | None = None
+        self,
+        env: gym.Env,
+        controller: Controller | str,
+        max_steps: int,
+        prob: float = 0.0,
+        seed: int | None = None,
+        keep_steps: bool = False,
     ):
         super().__init__(env)
         if isinstance(controller, str):
@@ -61,6 +69,19 @@ class ScriptedStartWrapper(gym.Wrapper):
         self.max_steps = int(max_steps)
         self.set_start_prob(prob)
         self._rng = np.random.default_rng(seed)
+        self.keep_steps = bool(keep_steps)
+        self._kept: list[tuple] = []
+
+    def set_keep_steps(self, keep: bool) -> None:
+        """Keep (or stop keeping) the scripted transitions of each reset."""
+        self.keep_steps = bool(keep)
+        self._kept = []
+
+    def pop_scripted_steps(self) -> list[tuple]:
+        """The scripted transitions kept since the last call, in order, as ``(obs, action, reward,
+        next_obs)``: the steps of the last scripted start and of any before it not yet popped."""
+        kept, self._kept = self._kept, []
+        return kept
 
     def set_start_prob(self, prob: float) -> None:
         """Set the share of resets that start along the scripted run."""
@@ -72,14 +93,18 @@ class ScriptedStartWrapper(gym.Wrapper):
         if seed is not None:
             self._rng = np.random.default_rng(seed)
         obs, info = self.env.reset(seed=seed, options=options)
-        steps = 0
+        steps, kept = 0, []
         if self.prob and self._rng.uniform() < self.prob:
             for _ in range(int(self._rng.integers(1, self.max_steps + 1))):
-                obs, _, terminated, truncated, step_info = self.env.step(self.controller(obs))
+                action = self.controller(obs)
+                next_obs, reward, terminated, truncated, step_info = self.env.step(action)
                 steps += 1
                 if terminated or truncated:
                     obs, info = self.env.reset(options=options)
-                    steps = 0
+                    steps, kept = 0, []
                     break
-                info = step_info
+                if self.keep_steps:
+                    kept.append((obs, np.asarray(action, dtype=np.float32), float(reward), next_obs))
+                obs, info = next_obs, step_info
+        self._kept += kept
         return obs, {**info, "scripted_steps": steps}
