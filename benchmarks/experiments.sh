@@ -711,14 +711,14 @@ wait
 # Session 23's scripted-start run with the tool-use domain's grasp step (tool_use.domain(grasp=True): a fingers slot,
 # (fingers_open), (holding rake), grasp_rake) and the entity spec that gives the robot's token the fingers slot
 XG="features_extractor_class=__import__('sb3_plan.extractors', fromlist=['x']).EntityExtractor, features_extractor_kwargs=dict(entities='fetch_tool_use_grasp', token_layers=(256,), embed_dim=128, robot_context=True)"
-grasp_run() {  # the run with its tag's last part ($1), wrappers before the task's ($2, with a trailing ", ") and more
-  # of the domain's arguments ($3, with a leading ", ")
+grasp_run() {  # the run with its tag's last part ($1), wrappers before the task's ($2, with a trailing ", "), more
+  # of the domain's arguments ($3, with a leading ", ") and more of ScriptedStartsInTraining's ($4, the same)
   $G --num-cpus 3 --tasks sb3_plan/FetchToolUse-v0 --variants entities --seeds 0 1 2 --steps 300000 --checkpoint-freq 25000 \
     --eval-freq 10000 --eval-episodes 20 \
     --hyperparams "policy_kwargs=dict(net_arch=[256, 256], target_q_bounds=(-50, 0), action_l2=1.0, $XG)" gamma=0.98 \
       "replay_buffer_class=__import__('sb3_plan.replay', fromlist=['x']).SubgoalHerReplayBuffer" \
       "env_wrapper=[$2{sb3_plan.wrappers.ObservationNoiseWrapper: {kappa: 0.0}}, {sb3_plan.wrappers.PlannerSubgoalWrapper: {domain_kwargs: {grasp: true$3}}}, {sb3_plan.wrappers.ScriptedStartWrapper: {controller: fetch_rake, max_steps: 60}}]" \
-      "callback=[sb3_plan.goal_normalization.SharedGoalStatistics, {sb3_plan.callbacks.ScriptedStartsInTraining: {prob: 0.5}}]" \
+      "callback=[sb3_plan.goal_normalization.SharedGoalStatistics, {sb3_plan.callbacks.ScriptedStartsInTraining: {prob: 0.5$4}}]" \
     --tag "relational+l2+subgoal_her+gamma98+shared_goals+scripted50+$1"
 }
 grasp_run grasp
@@ -791,12 +791,22 @@ for t in 0.005 0.01; do (cd benchmarks && $PY oracle.py --env sb3_plan/FetchTool
   "thresholds={\"fingers\": $t}" > $O/oracle_FetchToolUse_fingers_threshold_$t.json); done
 # The finger-switch run with that tolerance
 grasp_run between_fingers+latch+hold10 "sb3_plan.wrappers.GripperLatchWrapper, " ", thresholds: {fingers: 0.01}"
-# its saves from the usual start (20 episodes) and its fallbacks at 40k, 100k and 200k, with its steps at 40k
+# (stopped at 120k) its saves from the usual start (20 episodes) and its fallbacks at 40k, 100k and 120k, its steps at
+# 40k and 120k, its 120k saves from scripted starts and its 120k buffers
 H=runs/grid/sb3_plan_FetchToolUse-v0/ddpg-entities+relational+l2+subgoal_her+gamma98+shared_goals+scripted50+between_fingers+latch+hold10/kappa0
-for k in 40 100 200; do for s in 0 1 2; do (cd benchmarks && OMP_NUM_THREADS=1 ../$PY trace_episode.py --trial ../$H/seed$s \
+for k in 40 100 120; do for s in 0 1 2; do (cd benchmarks && OMP_NUM_THREADS=1 ../$PY trace_episode.py --trial ../$H/seed$s \
   --checkpoint ${k}000 --episodes 20 --summary > $O/FetchToolUse_hold10_seed${s}_${k}k_20_episodes.txt); \
   losses $H/seed$s ${k}000 $O/FetchToolUse_hold10_seed${s}_${k}k_losses.txt; done; done
 (cd benchmarks && OMP_NUM_THREADS=1 ../$PY rake_probe.py --trial ../$H/seed0 --checkpoint 40000 --episodes 1 --steps \
   > $O/FetchToolUse_hold10_seed0_40k_steps.txt)
+for s in 0 1 2; do (cd benchmarks && OMP_NUM_THREADS=1 ../$PY trace_episode.py --trial ../$H/seed$s --checkpoint 120000 \
+  --episodes 20 --summary --add-wrapper "$SC" > $O/FetchToolUse_hold10_seed${s}_120k_from_scripted_starts.txt; \
+  OMP_NUM_THREADS=1 ../$PY rake_probe.py --trial ../$H/seed$s --checkpoint 120000 --episodes 2 --steps \
+  > $O/FetchToolUse_hold10_seed${s}_120k_steps.txt); done
+(cd benchmarks && OMP_NUM_THREADS=1 ../$PY rake_probe.py --buffer ../$H/seed*/checkpoints/rl_model_replay_buffer_120000_steps.pkl \
+  > $O/FetchToolUse_hold10_replay_120k.txt)
 # Drags held after the scripted grasp, with and without the arm pressing down (no agent)
 (cd benchmarks && OMP_NUM_THREADS=1 ../$PY rake_probe.py --press > $O/FetchToolUse_pressed_drags.txt)
+# (stopped at 120k) The same with the scripted steps of each start in the replay buffer as well
+grasp_run between_fingers+latch+hold10+replay "sb3_plan.wrappers.GripperLatchWrapper, " ", thresholds: {fingers: 0.01}" \
+  ", replay: true"

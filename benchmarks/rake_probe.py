@@ -12,7 +12,8 @@ per plan action: the steps, those Q values, the actor's mean finger command and 
 opening (m; the handle is 3.2 cm wide, 10 cm is open).
 
 ``--steps`` prints every step from the first grasp on instead: the plan action, the two finger joints
-and their sum, the gripper's offset from the rake's grasp point, the rake tip's xy and the action.
+and their sum, the gripper's offset from the rake's grasp point, the rake tip's xy and its subgoal's,
+and the action.
 
 ``--losses`` counts, over the episodes, every time the plan falls back from a rake step to the reach
 or the grasp, by the atom that went: the fingers left the handle's width (``(holding rake)`` alone)
@@ -28,7 +29,8 @@ sideways and forward, each with and without the arm pressing down, and prints ho
 moved and the finger joints.
 
 ``--buffer PKL`` reads a saved replay buffer instead (``checkpoints/rl_model_replay_buffer_*``): how
-often the rake moved in a transition, and how often it moved with the fingers closed to the handle's width or less.
+often the rake moved in a transition, and how often it moved with the fingers closed to the handle's width or less,
+how long they stayed closed, and how many of those held moves went toward the subgoal's rake tip.
 """
 
 from __future__ import annotations
@@ -94,7 +96,8 @@ def step_trace(model, venv, episodes: int) -> list[str]:
                 lines.append(
                     f"{episode} {t:3d} {step or 'final goal':26s} joints {fingers[0]:.4f} {fingers[1]:.4f} "
                     f"sum {fingers.sum():.4f} | grip - grasp {np.round(offset, 3)} ({np.linalg.norm(offset):.3f}) "
-                    f"| rake xy {np.round(achieved[3:5], 3)} | action {np.round(action[0], 2)}"
+                    f"| rake xy {np.round(achieved[3:5], 3)} (subgoal {np.round(raw['desired_goal'][3:5], 3)}) "
+                    f"| action {np.round(action[0], 2)}"
                 )
             obs, _, done, _ = venv.step(action)
             t += 1
@@ -206,6 +209,23 @@ def buffer_moves(path: Path) -> str:
         f"{np.mean(moved > 0.01):.1%}; the fingers closed (< 4.5 cm) in {np.mean(closed):.1%}; the rake moved > 5 mm "
         f"with them closed in {np.mean((moved > 0.005) & closed):.1%}; closed {runs.mean():.1f} steps in a row on "
         f"average, and {runs[runs >= 20].sum() / max(runs.sum(), 1):.1%} of the closed steps in runs of 20 or more"
+        + held_moves_toward_subgoal(buffer, n, (moved > 0.005) & closed)
+    )
+
+
+def held_moves_toward_subgoal(buffer, n: int, held_moves: np.ndarray) -> str:
+    """Of the moves with the fingers closed whose subgoal's rake tip (the stored desired goal, before
+    relabelling) lay beyond the rake's 8 cm tolerance: how many went toward it (cosine > 0.5)."""
+    if "desired_goal" not in buffer.observations:
+        return ""
+    rake, target = buffer.observations["achieved_goal"][:n, 0, 3:5], buffer.observations["desired_goal"][:n, 0, 3:5]
+    step = buffer.next_observations["achieved_goal"][:n, 0, 3:5] - rake
+    wanted = target - rake
+    far = held_moves & (np.linalg.norm(wanted, axis=1) > 0.08)
+    cosine = (step * wanted).sum(axis=1) / (np.linalg.norm(step, axis=1) * np.linalg.norm(wanted, axis=1) + 1e-9)
+    return (
+        f"; of the {far.sum()} of those moves whose subgoal's rake lay more than 8 cm away, "
+        f"{np.mean(cosine[far] > 0.5):.1%} went toward it, {np.mean(cosine[far] < -0.5):.1%} away from it"
     )
 
 

@@ -335,6 +335,18 @@ def test_rake_probe_counts_the_transitions_that_moved_the_rake_and_those_with_cl
     assert "4 transitions; the rake moved > 5 mm in 50.0%, > 1 cm in 50.0%" in found
     assert "the fingers closed (< 4.5 cm) in 50.0%; the rake moved > 5 mm with them closed in 25.0%" in found
     assert "closed 2.0 steps in a row on average, and 0.0% of the closed steps in runs of 20 or more" in found
+    achieved = np.zeros((4, 1, 9))
+    achieved[:, 0, 3:6] = before[:, 0, 3:6]
+    moved_to = achieved.copy()
+    moved_to[:, 0, 3:6] = after[:, 0, 3:6]
+    desired = np.zeros((4, 1, 9))
+    desired[2, 0, 3] = -0.2  # the closed move's subgoal lies 20 cm back: it went away from it
+    buffer.observations.update(achieved_goal=achieved, desired_goal=desired)
+    buffer.next_observations["achieved_goal"] = moved_to
+    path.write_bytes(pickle.dumps(buffer))
+    assert "of the 1 of those moves whose subgoal's rake lay more than 8 cm away, 0.0% went toward it, 100.0% away" in (
+        buffer_moves(path)
+    )
 
 
 def test_closed_runs_are_the_lengths_of_consecutive_closed_steps():
