@@ -22,6 +22,11 @@ that opened are told apart by the last finger command: opened by it, or pushed o
 while it closed them (behind a ``GripperLatchWrapper``, the switch's state).
 ``--noise STD`` adds DDPG's Gaussian exploration noise to the actor's actions (0.2 in training).
 
+``--goal-sensitivity`` asks how the actor's arm command follows its subgoal: under the reach and the
+rake steps, how much the action's x (y) changes when the subgoal's gripper, rake, or both move 20 cm
+along x (y). A proportional controller of gain k toward the slots changes it by 0.2 k (the scripted
+one's gain is 8, so up to the action's bound); one that ignores them, by 0.
+
 ``--commands`` needs no agent: after the scripted controller's grasp, it holds each of a few finger
 commands for 8 steps (the arm's part the controller's) and prints the opening after each step.
 ``--press`` needs none either: after the grasp, with the fingers switched closed, it holds a drag
@@ -146,6 +151,40 @@ def fingers_commanded_closed(venv, action: np.ndarray) -> bool:
     return bool(action[-1] < 0)
 
 
+GOAL_SLOTS = {"gripper": (0, 1), "rake": (3, 4), "gripper and rake": (0, 1, 3, 4)}
+"""The subgoal's x, y entries that ``--goal-sensitivity`` moves (the grasp domain's goal vector)."""
+SENSITIVITY_STEPS = ("move_gripper_to_rake", *RAKE_ACTIONS)
+
+
+def goal_sensitivity(model, venv, episodes: int, shift: float = 0.1) -> dict:
+    """How the actor's arm command follows its subgoal: at each step under one of
+    :data:`SENSITIVITY_STEPS`, the change of the action's x (y) when the subgoal's slots of
+    :data:`GOAL_SLOTS` move ``shift`` along x (y) less when they move ``-shift``; mean per
+    (plan action, slots, axis). A controller that steers toward the slots answers with a positive
+    change (``2 * shift`` times its gain, short of the action's bound), one that ignores them with 0."""
+    found = defaultdict(list)
+    for episode in range(episodes):
+        venv.seed(episode)
+        obs, done = venv.reset(), [False]
+        while not done[0]:
+            action, _ = model.predict(obs, deterministic=True)
+            step = active_planner(venv).next_action
+            if step in SENSITIVITY_STEPS:
+                raw = venv.get_original_obs()
+                for slots, entries in GOAL_SLOTS.items():
+                    for axis in (0, 1):
+                        moved = []
+                        for sign in (1.0, -1.0):
+                            shifted = {key: value.copy() for key, value in raw.items()}
+                            for entry in entries:
+                                if entry % 3 == axis:
+                                    shifted["desired_goal"][0, entry] += sign * shift
+                            moved.append(model.predict(venv.normalize_obs(shifted), deterministic=True)[0][0, axis])
+                        found[(step, slots, "xy"[axis])].append(moved[0] - moved[1])
+            obs, _, done, _ = venv.step(action)
+    return {key: float(np.mean(values)) for key, values in found.items()}
+
+
 COMMANDS = (-1.0, -0.5, -0.1, -0.03, 0.0, 0.03, 0.1, 0.26)
 
 
@@ -247,6 +286,9 @@ def main() -> None:
     parser.add_argument("--losses", action="store_true", help="count why the plan fell back from a rake step")
     parser.add_argument("--commands", action="store_true", help="the opening under each finger command (no agent)")
     parser.add_argument("--press", action="store_true", help="drags held with and without pressing down (no agent)")
+    parser.add_argument(
+        "--goal-sensitivity", action="store_true", help="how the actor's arm command follows its subgoal's slots"
+    )
     parser.add_argument("--noise", type=float, default=0.0, help="with --losses: Gaussian action noise (std)")
     parser.add_argument(
         "--add-wrapper", action="append", default=[], metavar="NAME",
@@ -277,6 +319,16 @@ def main() -> None:
         print(f"{rake_steps} steps under a rake step (action noise {args.noise}); {fallbacks} fallbacks from one:")
         for reason, count in losses.most_common():
             print(f"  {count:4d}  {reason}")
+        return
+    if args.goal_sensitivity:
+        found = goal_sensitivity(model, venv, args.episodes)
+        print("| plan action | subgoal slots moved 20 cm | action x change (along x) | action y change (along y) |")
+        print("| --- | --- | --- | --- |")
+        for step in SENSITIVITY_STEPS:
+            for slots in GOAL_SLOTS:
+                x, y = found.get((step, slots, "x")), found.get((step, slots, "y"))
+                cells = " | ".join("-" if v is None else f"{v:+.3f}" for v in (x, y))
+                print(f"| {step} | {slots} | {cells} |")
         return
     found = probe(model, venv, args.episodes)
     columns = "steps | Q actor | Q closing | Q opening | Q controller | finger command | finger opening (m)"

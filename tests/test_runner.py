@@ -719,3 +719,36 @@ def test_rake_probe_press_shows_a_drag_pressed_down_moving_the_rake_less_and_pus
     last = [float(j) for j in lines["sideways, pressing down"].split()[-1].split("/")]
     assert min(last) < 0.002 and sum(last) > 0.04  # one finger shut, the other pushed open past the hold
     assert abs(sum(float(j) for j in lines["sideways"].split()[-1].split("/")) - 0.0306) < 0.002
+
+
+def test_rake_probe_goal_sensitivity_is_large_for_a_controller_that_steers_and_zero_for_one_that_does_not():
+    import gymnasium as gym
+    from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
+
+    from sb3_plan.controllers import fetch_rake
+    from sb3_plan.wrappers import PlannerSubgoalWrapper
+
+    sys.path.insert(0, str(ROOT / "benchmarks"))
+    from rake_probe import goal_sensitivity
+
+    venv = VecNormalize(DummyVecEnv([lambda: PlannerSubgoalWrapper(gym.make("sb3_plan/FetchToolUse-v0"),
+                                                                   domain_kwargs={"grasp": True})]))  # fmt: skip
+
+    venv.training = False  # its statistics stay put, so normalising and back is exact
+
+    class Steering:  # the scripted run, its arm steered toward the subgoal's gripper slot it is given
+        def predict(self, obs, deterministic=True):
+            raw = {key: value[0] for key, value in venv.unnormalize_obs(obs).items()}
+            action = fetch_rake({key: value[0] for key, value in venv.get_original_obs().items()})
+            action[:3] = np.clip(2 * (raw["desired_goal"][:3] - raw["achieved_goal"][:3]), -1, 1)
+            return action[None], None
+
+    class Still:  # one that does not move
+        def predict(self, obs, deterministic=True):
+            return np.zeros((1, 4)), None
+
+    steering = goal_sensitivity(Steering(), venv, episodes=1)
+    assert steering[("move_gripper_to_rake", "gripper", "x")] == pytest.approx(0.4, abs=0.02)  # gain 2 x 20 cm
+    assert steering[("move_gripper_to_rake", "gripper", "y")] == pytest.approx(0.4, abs=0.02)
+    assert steering[("move_gripper_to_rake", "rake", "x")] == pytest.approx(0.0, abs=0.02)
+    assert set(goal_sensitivity(Still(), venv, episodes=1).values()) == {0.0}
