@@ -807,11 +807,11 @@ for s in 0 1 2; do (cd benchmarks && OMP_NUM_THREADS=1 ../$PY trace_episode.py -
   > $O/FetchToolUse_hold10_replay_120k.txt)
 # Drags held after the scripted grasp, with and without the arm pressing down (no agent)
 (cd benchmarks && OMP_NUM_THREADS=1 ../$PY rake_probe.py --press > $O/FetchToolUse_pressed_drags.txt)
-# (stopped at 120k) The same with the scripted steps of each start in the replay buffer as well
-grasp_run between_fingers+latch+hold10+replay "sb3_plan.wrappers.GripperLatchWrapper, " ", thresholds: {fingers: 0.01}" \
-  ", replay: true"
 # How its actors' arm commands follow their subgoal's slots at 120k (5 episodes from the usual start, 10 from scripted ones)
 for s in 0 1 2; do (cd benchmarks && OMP_NUM_THREADS=1 ../$PY rake_probe.py --trial ../$H/seed$s --checkpoint 120000 --episodes 5 \
   --goal-sensitivity > $O/FetchToolUse_hold10_seed${s}_120k_goal_sensitivity.txt; \
   OMP_NUM_THREADS=1 ../$PY rake_probe.py --trial ../$H/seed$s --checkpoint 120000 --episodes 10 --scripted-starts 60 \
   --goal-sensitivity > $O/FetchToolUse_hold10_seed${s}_120k_goal_sensitivity_scripted_starts.txt); done
+# The hold-band run with the scripted steps of each start in the replay buffer as well (ScriptedStartsInTraining's replay)
+grasp_run between_fingers+latch+hold10+replay "sb3_plan.wrappers.GripperLatchWrapper, " ", thresholds: {fingers: 0.01}" \
+  ", replay: true"
