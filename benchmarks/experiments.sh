@@ -815,3 +815,21 @@ for s in 0 1 2; do (cd benchmarks && OMP_NUM_THREADS=1 ../$PY rake_probe.py --tr
 # The hold-band run with the scripted steps of each start in the replay buffer as well (ScriptedStartsInTraining's replay)
 grasp_run between_fingers+latch+hold10+replay "sb3_plan.wrappers.GripperLatchWrapper, " ", thresholds: {fingers: 0.01}" \
   ", replay: true"
+# (stopped at 170k) its saves from the usual start (20 episodes) and its fallbacks at 40k, 80k, 100k and 160k, its 160k
+# saves from scripted starts, steps and buffers, and how its actors follow their subgoal at 120k and 160k
+R=runs/grid/sb3_plan_FetchToolUse-v0/ddpg-entities+relational+l2+subgoal_her+gamma98+shared_goals+scripted50+between_fingers+latch+hold10+replay/kappa0
+for k in 40 80 100 160; do for s in 0 1 2; do (cd benchmarks && OMP_NUM_THREADS=1 ../$PY trace_episode.py --trial ../$R/seed$s \
+  --checkpoint ${k}000 --episodes 20 --summary > $O/FetchToolUse_replay_seed${s}_${k}k_20_episodes.txt); \
+  losses $R/seed$s ${k}000 $O/FetchToolUse_replay_seed${s}_${k}k_losses.txt; done; done
+for s in 0 1 2; do (cd benchmarks && OMP_NUM_THREADS=1 ../$PY trace_episode.py --trial ../$R/seed$s --checkpoint 160000 \
+  --episodes 20 --summary --add-wrapper "$SC" > $O/FetchToolUse_replay_seed${s}_160k_from_scripted_starts.txt; \
+  OMP_NUM_THREADS=1 ../$PY rake_probe.py --trial ../$R/seed$s --checkpoint 160000 --episodes 2 --steps \
+  > $O/FetchToolUse_replay_seed${s}_160k_steps.txt); \
+  for k in 120 160; do (cd benchmarks && OMP_NUM_THREADS=1 ../$PY rake_probe.py --trial ../$R/seed$s --checkpoint ${k}000 \
+  --episodes 10 --scripted-starts 60 --goal-sensitivity > $O/FetchToolUse_replay_seed${s}_${k}k_goal_sensitivity_scripted_starts.txt); \
+  done; done
+(cd benchmarks && OMP_NUM_THREADS=1 ../$PY rake_probe.py --buffer ../$R/seed*/checkpoints/rl_model_replay_buffer_160000_steps.pkl \
+  > $O/FetchToolUse_replay_buffer_160k.txt)
+(cd benchmarks && OMP_NUM_THREADS=1 ../$PY rake_probe.py --trial ../$R/seed1 --checkpoint 40000 --episodes 1 --steps \
+  > $O/FetchToolUse_replay_seed1_40k_steps.txt; OMP_NUM_THREADS=1 ../$PY rake_probe.py --trial ../$R/seed0 --checkpoint 80000 \
+  --episodes 1 --steps > $O/FetchToolUse_replay_seed0_80k_steps.txt)

@@ -67,45 +67,46 @@ def probe(model, venv, episodes: int) -> dict[str, np.ndarray]:
     """Per rake-moving plan action, one row per step: Q of the actor's action, of it closing, of it
     opening, of the controller's action; the actor's finger command; the finger opening."""
     rows = defaultdict(list)
+    for _, _, obs, action, step in agent_steps(model, venv, episodes):
+        if step in RAKE_ACTIONS:
+            raw = {key: value[0] for key, value in venv.get_original_obs().items()}
+            closing, opening = action.copy(), action.copy()
+            closing[0, 3], opening[0, 3] = -1.0, 1.0
+            candidates = np.concatenate([action, closing, opening, fetch_rake(raw)[None]])
+            q = q_values(model, obs, candidates)
+            rows[step].append([*q, action[0, 3], raw["observation"][FINGERS].sum()])
+    return {step: np.array(found) for step, found in rows.items()}
+
+
+def agent_steps(model, venv, episodes: int):
+    """The agent's deterministic episodes (seeds 0..episodes-1), one step at a time: yields
+    ``(episode, t, obs, action, plan action)`` before the action is taken."""
     for episode in range(episodes):
         venv.seed(episode)
-        obs, done = venv.reset(), [False]
+        obs, done, t = venv.reset(), [False], 0
         while not done[0]:
             action, _ = model.predict(obs, deterministic=True)
-            step = active_planner(venv).next_action
-            if step in RAKE_ACTIONS:
-                raw = {key: value[0] for key, value in venv.get_original_obs().items()}
-                closing, opening = action.copy(), action.copy()
-                closing[0, 3], opening[0, 3] = -1.0, 1.0
-                candidates = np.concatenate([action, closing, opening, fetch_rake(raw)[None]])
-                q = q_values(model, obs, candidates)
-                rows[step].append([*q, action[0, 3], raw["observation"][FINGERS].sum()])
+            yield episode, t, obs, action, active_planner(venv).next_action
             obs, _, done, _ = venv.step(action)
-    return {step: np.array(found) for step, found in rows.items()}
+            t += 1
 
 
 def step_trace(model, venv, episodes: int) -> list[str]:
     """One line per step once the plan first grasps or moves the rake (:data:`HOLD_ACTIONS`)."""
-    lines = []
-    for episode in range(episodes):
-        venv.seed(episode)
-        obs, done, t, holding = venv.reset(), [False], 0, False
-        while not done[0]:
-            action, _ = model.predict(obs, deterministic=True)
-            step = active_planner(venv).next_action
-            holding = holding or step in HOLD_ACTIONS
-            if holding:
-                raw = {key: value[0] for key, value in venv.get_original_obs().items()}
-                fingers, achieved = raw["observation"][FINGERS], raw["achieved_goal"]
-                offset = achieved[:3] - (achieved[3:6] + GRASP_OFFSET)
-                lines.append(
-                    f"{episode} {t:3d} {step or 'final goal':26s} joints {fingers[0]:.4f} {fingers[1]:.4f} "
-                    f"sum {fingers.sum():.4f} | grip - grasp {np.round(offset, 3)} ({np.linalg.norm(offset):.3f}) "
-                    f"| rake xy {np.round(achieved[3:5], 3)} (subgoal {np.round(raw['desired_goal'][3:5], 3)}) "
-                    f"| action {np.round(action[0], 2)}"
-                )
-            obs, _, done, _ = venv.step(action)
-            t += 1
+    lines, held_in = [], set()
+    for episode, t, _, action, step in agent_steps(model, venv, episodes):
+        if step in HOLD_ACTIONS:
+            held_in.add(episode)
+        if episode in held_in:
+            raw = {key: value[0] for key, value in venv.get_original_obs().items()}
+            fingers, achieved = raw["observation"][FINGERS], raw["achieved_goal"]
+            offset = achieved[:3] - (achieved[3:6] + GRASP_OFFSET)
+            lines.append(
+                f"{episode} {t:3d} {step or 'final goal':26s} joints {fingers[0]:.4f} {fingers[1]:.4f} "
+                f"sum {fingers.sum():.4f} | grip - grasp {np.round(offset, 3)} ({np.linalg.norm(offset):.3f}) "
+                f"| rake xy {np.round(achieved[3:5], 3)} (subgoal {np.round(raw['desired_goal'][3:5], 3)}) "
+                f"| action {np.round(action[0], 2)}"
+            )
     return lines
 
 
@@ -163,25 +164,19 @@ def goal_sensitivity(model, venv, episodes: int, shift: float = 0.1) -> dict:
     (plan action, slots, axis). A controller that steers toward the slots answers with a positive
     change (``2 * shift`` times its gain, short of the action's bound), one that ignores them with 0."""
     found = defaultdict(list)
-    for episode in range(episodes):
-        venv.seed(episode)
-        obs, done = venv.reset(), [False]
-        while not done[0]:
-            action, _ = model.predict(obs, deterministic=True)
-            step = active_planner(venv).next_action
-            if step in SENSITIVITY_STEPS:
-                raw = venv.get_original_obs()
-                for slots, entries in GOAL_SLOTS.items():
-                    for axis in (0, 1):
-                        moved = []
-                        for sign in (1.0, -1.0):
-                            shifted = {key: value.copy() for key, value in raw.items()}
-                            for entry in entries:
-                                if entry % 3 == axis:
-                                    shifted["desired_goal"][0, entry] += sign * shift
-                            moved.append(model.predict(venv.normalize_obs(shifted), deterministic=True)[0][0, axis])
-                        found[(step, slots, "xy"[axis])].append(moved[0] - moved[1])
-            obs, _, done, _ = venv.step(action)
+    for *_, step in agent_steps(model, venv, episodes):
+        if step in SENSITIVITY_STEPS:
+            raw = venv.get_original_obs()
+            for slots, entries in GOAL_SLOTS.items():
+                for axis in (0, 1):
+                    moved = []
+                    for sign in (1.0, -1.0):
+                        shifted = {key: value.copy() for key, value in raw.items()}
+                        for entry in entries:
+                            if entry % 3 == axis:
+                                shifted["desired_goal"][0, entry] += sign * shift
+                        moved.append(model.predict(venv.normalize_obs(shifted), deterministic=True)[0][0, axis])
+                    found[(step, slots, "xy"[axis])].append(moved[0] - moved[1])
     return {key: float(np.mean(values)) for key, values in found.items()}
 
 

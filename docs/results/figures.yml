@@ -164,3 +164,9 @@
   variants: [ddpg-entities+relational+l2+subgoal_her+gamma98+shared_goals+scripted50+opening,
              ddpg-entities+relational+l2+subgoal_her+gamma98+shared_goals+scripted50+between_fingers,
              ddpg-entities+relational+l2+subgoal_her+gamma98+shared_goals+scripted50+between_fingers+latch]
+- suffix: hold
+  tasks: [sb3_plan/FetchToolUse-v0]
+  kappas: [0]
+  variants: [ddpg-entities+relational+l2+subgoal_her+gamma98+shared_goals+scripted50+between_fingers+latch,
+             ddpg-entities+relational+l2+subgoal_her+gamma98+shared_goals+scripted50+between_fingers+latch+hold10,
+             ddpg-entities+relational+l2+subgoal_her+gamma98+shared_goals+scripted50+between_fingers+latch+hold10+replay]
