@@ -166,7 +166,7 @@ class ScriptedStartsInTraining(BaseCallback):
     HER relabels them with the goals that episode reaches. They land where SB3 would have stored
     them: after the last episode's final transition, which SB3 stores after this callback's step,
     so each start's steps are added at the step after its reset. One training env only.
-    rl-zoo3: ``callback: [{sb3_plan.callbacks.ScriptedStartsInTraining: {prob: 0.5}}]``."""
+    rl-zoo3: ``callback: [{sb3_plan.callbacks.ScriptedStartsInTraining: {prob: 0.5, replay: true}}]``."""
 
     def __init__(self, prob: float, replay: bool = False, verbose: int = 0):
         super().__init__(verbose)
@@ -195,14 +195,18 @@ class ScriptedStartsInTraining(BaseCallback):
 
     def _on_step(self) -> bool:
         if self.replay:
+            space = self.training_env.action_space
             for obs, action, reward, next_obs in self._pending:
-                batch = lambda o: {key: value[None] for key, value in o.items()}  # noqa: E731
-                space = self.training_env.action_space
                 buffer_action = self.model.policy.scale_action(np.clip(action, space.low, space.high))[None]
-                infos = [{"scripted": True}]
                 self.model.replay_buffer.add(
-                    batch(obs), batch(next_obs), buffer_action, np.array([reward]), np.array([False]), infos
-                )
+                    _one_env(obs), _one_env(next_obs), buffer_action, np.array([reward]), np.array([False]),
+                    [{"scripted": True}],
+                )  # fmt: skip
             self.replayed += len(self._pending)
             self._pending = self.training_env.env_method("pop_scripted_steps")[0]
         return True
+
+
+def _one_env(obs: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
+    """A dict observation as a one-env VecEnv's (a leading axis of 1)."""
+    return {key: value[None] for key, value in obs.items()}

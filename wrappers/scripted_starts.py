@@ -104,7 +104,8 @@ class ScriptedStartWrapper(gym.Wrapper):
                     steps, kept = 0, []
                     break
                 if self.keep_steps:
-                    kept.append((obs, np.asarray(action, dtype=np.float32), float(reward), next_obs))
+                    copies = [{key: np.array(value) for key, value in o.items()} for o in (obs, next_obs)]
+                    kept.append((copies[0], np.array(action, dtype=np.float32), float(reward), copies[1]))
                 obs, info = next_obs, step_info
         self._kept += kept
         return obs, {**info, "scripted_steps": steps}
