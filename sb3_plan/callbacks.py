@@ -203,7 +203,8 @@ class ScriptedStartsInTraining(BaseCallback):
                     [{"scripted": True}],
                 )  # fmt: skip
             self.replayed += len(self._pending)
-            self._pending = self.training_env.env_method("pop_scripted_steps")[0]
+            # a start's steps happen in the reset that follows an episode's end, in this step if it ended
+            self._pending = self.training_env.env_method("pop_scripted_steps")[0] if self.locals["dones"][0] else []
         return True
 
 
