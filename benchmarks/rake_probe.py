@@ -5,7 +5,7 @@
 
 Runs the agent's deterministic episodes on the trial's evaluation task (``--scripted-starts N``: each
 started after 1 to N steps of the scripted rake controller, as ``ScriptedStartWrapper`` does). At
-each step whose subgoal moves the rake (``move_rake_at_obj``, ``move_obj_to_target_by_rake``) it
+each step whose subgoal moves the rake (:data:`RAKE_ACTIONS`) it
 asks the first critic for the Q of the actor's action, of the same action with the fingers closing
 (-1) and opening (+1), and of the scripted controller's action (which closes and drags). It prints,
 per plan action: the steps, those Q values, the actor's mean finger command and the mean finger
@@ -56,7 +56,8 @@ from sb3_plan.controllers import fetch_rake
 from sb3_plan.envs.fetch_tool_use import GRASP_OFFSET, OPENING_HOLD, OPENING_OBSERVED
 from sb3_plan.wrappers import GripperLatchWrapper, PlannerSubgoalWrapper
 
-RAKE_ACTIONS = ("move_rake_at_obj", "move_obj_to_target_by_rake")
+RAKE_ACTIONS = ("move_rake_past_obj", "move_rake_at_obj", "move_obj_to_target_by_rake")
+"""The plan actions that move the held rake (the first only in the domain with ``detour``)."""
 HOLD_ACTIONS = ("grasp_rake", *RAKE_ACTIONS)  # the grasp domain's step, then the rake's
 FINGERS = slice(12, 14)  # FetchToolUse's observation: the two finger joints
 RAKE_XY = slice(3, 5)  # and the rake tip's x, y

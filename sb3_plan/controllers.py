@@ -93,8 +93,8 @@ def fetch_rake(obs: dict[str, np.ndarray]) -> np.ndarray:
 
     Not holding the rake: go to the subgoal's gripper slot (the grasp point) from above and close.
     Holding it: bring the head into contact behind the block (beside the block's row while
-    passing it, then sideways), and once the subgoal moves the block, follow the subgoal's
-    gripper slot, pulling.
+    passing it, then sideways; straight to the subgoal's rake where the subgoal is a point on the
+    way), and once the subgoal moves the block, follow the subgoal's gripper slot, pulling.
     """
     fingers_slot = len(obs["achieved_goal"]) in GRASP_DOMAIN_SIZES
     achieved, desired, mask = goal_parts(obs, 4, size=10) if fingers_slot else goal_parts(obs, 3)
@@ -112,7 +112,10 @@ def fetch_rake(obs: dict[str, np.ndarray]) -> np.ndarray:
     lateral = tip[1] - block[1]
     clear_x = contact[0] + 0.02  # far enough past the block to move sideways without touching it
     past = tip[0] > block[0] + 0.045  # the head's near face is beyond the block's far face
-    if np.linalg.norm((tip - contact)[:2]) > 0.012 and not (
+    pulling = mask[2] and np.linalg.norm(block_goal - block) > 0.03
+    if not pulling and mask[1] and np.linalg.norm((desired[3:6] - contact)[:2]) > 0.06:
+        step = desired[3:6] - tip  # a point on the way behind the block (the domain's detour)
+    elif np.linalg.norm((tip - contact)[:2]) > 0.012 and not (
         tip[0] < contact[0] + 0.005 and abs(tip[1] - contact[1]) < 0.012
     ):
         if not past and abs(lateral) < 0.15:  # the head (11 cm half-width) would touch the block
@@ -123,7 +126,7 @@ def fetch_rake(obs: dict[str, np.ndarray]) -> np.ndarray:
             step = np.array([clear_x - tip[0], contact[1] - tip[1], 0.0])  # sideways, behind it
         else:
             step = contact - tip  # onto the block
-    elif mask[2] and np.linalg.norm(block_goal - block) > 0.03:  # in contact: pull, keeping the block under the head
+    elif pulling:  # in contact: pull, keeping the block under the head
         step = grip_goal - grip
         step[1] += contact[1] - tip[1]
     else:

@@ -144,3 +144,5 @@ def test_tool_use_thresholds_are_parameters():
     assert wide_hold.layout.thresholds.tolist() == [0.02, 0.08, 0.03, 0.01]
     with pytest.raises(ValueError, match=r"unknown slots \['fingers'\] \(the fingers slot exists only with grasp=True"):
         tool_use.domain(thresholds={"fingers": 0.01})
+    with pytest.raises(ValueError, match=r"detour must clear the rake's head and the block: more than 0.1375 m"):
+        tool_use.domain(grasp=True, detour=0.1)

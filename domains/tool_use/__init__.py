@@ -15,6 +15,12 @@ free in the env's goal) and the plan a grasp step: ``move_gripper_to_rake`` also
 at the handle's width while the gripper is at the grasp point), and both rake actions need the
 hold, so their subgoals say what the fingers do. Without the slot, a goal that moves the rake is
 the same whether the fingers held it or pushed it.
+
+With ``detour`` the rake goes behind the block by way of a point past it: ``move_rake_past_obj``
+(``(rake_past obj)``: the tip ``detour`` to the side of the block's row, beyond its far face) and
+then ``move_rake_at_obj``, sideways onto the block. A straight drag from the rake's start to the
+point behind the block sweeps the head (22.5 cm wide) across the block's near corner; each of the
+two legs is a straight drag that clears it.
 """
 
 from __future__ import annotations
@@ -22,7 +28,14 @@ from __future__ import annotations
 import numpy as np
 
 from sb3_plan.domain import PlanningDomain
-from sb3_plan.envs.fetch_tool_use import GRASP_OFFSET, OPENING_HOLD, OPENING_OBSERVED, OPENING_WIDE, behind
+from sb3_plan.envs.fetch_tool_use import (
+    GRASP_OFFSET,
+    HEAD_HALF,
+    OPENING_HOLD,
+    OPENING_OBSERVED,
+    OPENING_WIDE,
+    behind,
+)
 from sb3_plan.planning import StripsAction, StripsDomain
 from sb3_plan.predicates import Predicate
 from sb3_plan.slots import Slot
@@ -32,19 +45,35 @@ FINGERS_THRESHOLD = 0.005
 """The fingers slot's tolerance (m) by default: open is an opening above 0.095, holding 0.026-0.036."""
 FAR = 1.0
 """An opening out of reach: the hold's target where the gripper is not at the grasp point."""
+BLOCK_HALF = 0.025
+PAST_X = 0.07
+"""The detour point's tip beyond the block's centre in x: the head's near face 3 cm past the block."""
 
 
-def strips_domain(grasp: bool = False) -> StripsDomain:
-    """The actions; with ``grasp``, the grasp step and the hold the rake actions need."""
+def past(block: np.ndarray, rake: np.ndarray, detour: float) -> np.ndarray:
+    """The detour point: beyond the block, ``detour`` to its side on the side of y the rake is on."""
+    side = np.where(rake[..., 1:2] >= block[..., 1:2], 1.0, -1.0)
+    return block + np.concatenate([np.full_like(side, PAST_X), side * detour, np.zeros_like(side)], axis=-1)
+
+
+def strips_domain(grasp: bool = False, detour: bool = False) -> StripsDomain:
+    """The actions; with ``grasp``, the grasp step and the hold the rake actions need; with
+    ``detour``, the point past the block on the way behind it."""
     hold = ("(holding rake)",) if grasp else ()
     opened = ("(fingers_open)",) if grasp else ()
+    passed = ("(rake_past obj)",) if detour else ()
     grasping = [StripsAction("grasp_rake", pre=("(gripper_at rake)", *opened), add=hold, delete=opened)]
+    detouring = [StripsAction("move_rake_past_obj", pre=("(gripper_at rake)", *hold), add=passed)]
+    name = "tool_use" + ("_grasp" if grasp else "") + ("_detour" if detour else "")
     return StripsDomain(
-        "tool_use_grasp" if grasp else "tool_use",
+        name,
         [
             StripsAction("move_gripper_to_rake", add=("(gripper_at rake)", *opened), delete=("(gripper_at_target)",)),
             *(grasping if grasp else []),
-            StripsAction("move_rake_at_obj", pre=("(gripper_at rake)", *hold), add=("(at rake obj)",)),
+            *(detouring if detour else []),
+            StripsAction(
+                "move_rake_at_obj", pre=("(gripper_at rake)", *hold, *passed), add=("(at rake obj)",), delete=passed
+            ),
             StripsAction(
                 "move_obj_to_target_by_rake",
                 pre=("(at rake obj)", "(gripper_at rake)", *hold),
@@ -60,6 +89,7 @@ def domain(
     thresholds: dict[str, float] | None = None,
     grasp_offset: np.ndarray = GRASP_OFFSET,
     grasp: bool = False,
+    detour: float | None = None,
 ) -> PlanningDomain:
     """The tool-use domain bound to FetchToolUse's goal vector (gripper, rake tip, block).
 
@@ -70,6 +100,9 @@ def domain(
         thresholds: per slot (``gripper``, ``rake``, ``block``, and with ``grasp`` ``fingers``), in
             place of the seed's :data:`THRESHOLDS` and :data:`FINGERS_THRESHOLD`.
         grasp_offset: the rake's grasp point relative to its tip (xyz, m; FetchToolUse's by default).
+        detour: None to drag the rake straight behind the block; else how far (m) to the side of the
+            block's row the tip passes it (see the module docstring; 0.2 clears the head's 11.25 cm
+            half-width and the block's 2.5 cm by 6 cm).
     """
     defaults = {**THRESHOLDS, "fingers": FINGERS_THRESHOLD} if grasp else THRESHOLDS
     thresholds = {**defaults, **(thresholds or {})}
@@ -77,6 +110,11 @@ def domain(
         unknown = sorted(set(thresholds) - set(defaults))
         fix = " (the fingers slot exists only with grasp=True)" if "fingers" in unknown else ""
         raise ValueError(f"thresholds names unknown slots {unknown}{fix}")
+    if detour is not None and not HEAD_HALF[1] + BLOCK_HALF < detour < FAR:
+        raise ValueError(
+            f"detour must clear the rake's head and the block: more than {HEAD_HALF[1] + BLOCK_HALF:g} m "
+            f"(the head's half-width and the block's) and less than {FAR:g} m, or None; got {detour!r}"
+        )
     grasp_offset = np.asarray(grasp_offset, dtype=np.float64)
     if grasp_offset.shape != (3,):
         raise ValueError(f"grasp_offset must be an xyz vector, got shape {grasp_offset.shape}")
@@ -89,6 +127,8 @@ def domain(
         Predicate("(at rake obj)", "rake", lambda s, g: behind(s["block"], s["rake"])),
         Predicate("(at_target obj)", "block", lambda s, g: g["block"]),
     ]
+    if detour is not None:
+        predicates.append(Predicate("(rake_past obj)", "rake", lambda s, g: past(s["block"], s["rake"], detour)))
     if gripper_target:
         predicates.append(Predicate("(gripper_at_target)", "gripper", lambda s, g: g["gripper"]))
     if grasp:
@@ -102,4 +142,6 @@ def domain(
             Predicate("(fingers_open)", "fingers", lambda s, g: np.full_like(s["fingers"], OPENING_WIDE)),
             Predicate("(holding rake)", "fingers", hold),
         ]
-    return PlanningDomain.from_strips(strips_domain(grasp), slots, predicates, reach_requires_atoms=True)
+    return PlanningDomain.from_strips(
+        strips_domain(grasp, detour is not None), slots, predicates, reach_requires_atoms=True
+    )
