@@ -833,3 +833,27 @@ for s in 0 1 2; do (cd benchmarks && OMP_NUM_THREADS=1 ../$PY trace_episode.py -
 (cd benchmarks && OMP_NUM_THREADS=1 ../$PY rake_probe.py --trial ../$R/seed1 --checkpoint 40000 --episodes 1 --steps \
   > $O/FetchToolUse_replay_seed1_40k_steps.txt; OMP_NUM_THREADS=1 ../$PY rake_probe.py --trial ../$R/seed0 --checkpoint 80000 \
   --episodes 1 --steps > $O/FetchToolUse_replay_seed0_80k_steps.txt)
+
+# --- Session 27: FetchToolUse, the held rake by way of a point past the block (tool_use.domain(detour=0.2)) ---
+# The scripted controller through the detour's subgoals
+(cd benchmarks && $PY oracle.py --env sb3_plan/FetchToolUse-v0 --episodes 25 --domain-kwargs grasp=True \
+  'thresholds={"fingers": 0.01}' detour=0.2 > $O/oracle_FetchToolUse_detour_0.2.json)
+# The hold-band run with the detour
+grasp_run between_fingers+latch+hold10+detour "sb3_plan.wrappers.GripperLatchWrapper, " ", thresholds: {fingers: 0.01}, detour: 0.2"
+# its saves from the usual start (20 episodes), its fallbacks, how its actors follow their subgoal and what its critics
+# rank (10 episodes from scripted starts each); at the last save also from scripted starts, its steps and its buffers
+D=runs/grid/sb3_plan_FetchToolUse-v0/ddpg-entities+relational+l2+subgoal_her+gamma98+shared_goals+scripted50+between_fingers+latch+hold10+detour/kappa0
+detour_probe() {  # checkpoint (thousands), "final" for the last save's extra probes
+  for s in 0 1 2; do (cd benchmarks && T=../$D/seed$s && C=--checkpoint=${1}000 && P=$O/FetchToolUse_detour_seed${s}_${1}k
+    OMP_NUM_THREADS=1 ../$PY trace_episode.py --trial $T $C --episodes 20 --summary > ${P}_20_episodes.txt
+    for n in 0 0.2; do OMP_NUM_THREADS=1 ../$PY rake_probe.py --trial $T $C --episodes 20 --losses --noise $n; done > ${P}_losses.txt
+    OMP_NUM_THREADS=1 ../$PY rake_probe.py --trial $T $C --episodes 10 --scripted-starts 60 --goal-sensitivity \
+      > ${P}_goal_sensitivity_scripted_starts.txt
+    OMP_NUM_THREADS=1 ../$PY rake_probe.py --trial $T $C --episodes 10 --scripted-starts 60 > ${P}_critic_scripted_starts.txt
+    if [ "$2" = final ]; then
+      OMP_NUM_THREADS=1 ../$PY trace_episode.py --trial $T $C --episodes 20 --summary --add-wrapper "$SC" > ${P}_from_scripted_starts.txt
+      OMP_NUM_THREADS=1 ../$PY rake_probe.py --trial $T $C --episodes 2 --steps > ${P}_steps.txt
+    fi); done
+  if [ "$2" = final ]; then (cd benchmarks && OMP_NUM_THREADS=1 ../$PY rake_probe.py \
+    --buffer ../$D/seed*/checkpoints/rl_model_replay_buffer_${1}000_steps.pkl > $O/FetchToolUse_detour_buffer_${1}k.txt); fi
+}

@@ -284,16 +284,20 @@ def main() -> None:
             figure.get("tasks"),
             figure.get("variants"),
             figure.get("kappas"),
+            figure.get("plan_steps"),
         )
     summary = summarise(trials)
     (args.out / "summary.json").write_text(json.dumps(summary, indent=2))
     print(markdown_table(summary))
 
 
-def draw(trials: list[dict], out: Path, suffix: str, tasks=None, variants=None, kappas=None) -> None:
+def draw(
+    trials: list[dict], out: Path, suffix: str, tasks=None, variants=None, kappas=None, plan_steps: int | None = None
+) -> None:
     """The success, subgoal and plan-progress figures of the trials of these tasks, variants (a
     variant's name, or ``algo-variant`` for one algorithm's) and noise levels (None: all), per task,
-    named ``<kind>_<task>_<suffix>.png``."""
+    named ``<kind>_<task>_<suffix>.png``. ``plan_steps``: the full solution's dashed line where the
+    variants' domain plans more steps than the task's default (:data:`FULL_SOLUTION`)."""
     by_task = defaultdict(list)
     for t in trials:
         if (
@@ -306,7 +310,7 @@ def draw(trials: list[dict], out: Path, suffix: str, tasks=None, variants=None, 
     for task, ts in sorted(by_task.items()):
         print(plot_success(task, ts, out, suffix))
         for key in ("train_subgoals", "train_progress"):
-            figure = plot_subgoals(task, ts, out, FULL_SOLUTION.get(task), key, suffix)
+            figure = plot_subgoals(task, ts, out, plan_steps or FULL_SOLUTION.get(task), key, suffix)
             if figure:
                 print(figure)
 

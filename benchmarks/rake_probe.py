@@ -8,8 +8,9 @@ started after 1 to N steps of the scripted rake controller, as ``ScriptedStartWr
 each step whose subgoal moves the rake (:data:`RAKE_ACTIONS`) it
 asks the first critic for the Q of the actor's action, of the same action with the fingers closing
 (-1) and opening (+1), and of the scripted controller's action (which closes and drags). It prints,
-per plan action: the steps, those Q values, the actor's mean finger command and the mean finger
-opening (m; the handle is 3.2 cm wide, 10 cm is open).
+per plan action: the steps, those Q values, the share of steps where the controller's Q is above the
+actor's, the actor's mean finger command and the mean finger opening (m; the handle is 3.2 cm wide,
+10 cm is open).
 
 ``--steps`` prints every step from the first grasp on instead: the plan action, the two finger joints
 and their sum, the gripper's offset from the rake's grasp point, the rake tip's xy and its subgoal's,
@@ -327,16 +328,18 @@ def main() -> None:
                 print(f"| {step} | {slots} | {cells} |")
         return
     found = probe(model, venv, args.episodes)
-    columns = "steps | Q actor | Q closing | Q opening | Q controller | finger command | finger opening (m)"
+    columns = "steps | Q actor | Q closing | Q opening | Q controller | controller above | finger command | opening"
     print(f"| plan action | {columns} |")
-    print("| --- | --- | --- | --- | --- | --- | --- | --- |")
+    print("| --- | --- | --- | --- | --- | --- | --- | --- | --- |")
     for step in RAKE_ACTIONS:
         if step not in found:
-            print(f"| {step} | 0 | - | - | - | - | - | - |")
+            print(f"| {step} | 0 | - | - | - | - | - | - | - |")
             continue
         rows = found[step]
         means = rows.mean(axis=0)
-        print(f"| {step} | {len(rows)} | " + " | ".join(f"{x:.2f}" for x in means[:5]) + f" | {means[5]:.3f} |")
+        above = np.mean(rows[:, 3] > rows[:, 0])  # the steps where the critic prefers the controller's action
+        q_means = " | ".join(f"{x:.2f}" for x in means[:4])
+        print(f"| {step} | {len(rows)} | {q_means} | {above:.0%} | {means[4]:.2f} | {means[5]:.3f} |")
 
 
 if __name__ == "__main__":

@@ -1,5 +1,6 @@
 # Every figure in docs/results.md and docs/notebook.md: python benchmarks/plot_results.py --figures docs/results/figures.yml
-# (each entry draws success_<task>_<suffix>.png and, where logged, subgoals_ and progress_ figures, from docs/results/logs/)
+# (each entry draws success_<task>_<suffix>.png and, where logged, subgoals_ and progress_ figures, from docs/results/logs/;
+# plan_steps: the dashed full-solution line, where the variants' domain plans more steps than the task's default)
 - suffix: ""  # every run
 - suffix: clipq
   tasks: [FetchPickAndPlace-v4, sb3_plan/FetchStack1-v0]
@@ -164,9 +165,17 @@
   variants: [ddpg-entities+relational+l2+subgoal_her+gamma98+shared_goals+scripted50+opening,
              ddpg-entities+relational+l2+subgoal_her+gamma98+shared_goals+scripted50+between_fingers,
              ddpg-entities+relational+l2+subgoal_her+gamma98+shared_goals+scripted50+between_fingers+latch]
+  plan_steps: 4  # the grasp domain's reach, grasp, rake behind the block, pull
 - suffix: hold
   tasks: [sb3_plan/FetchToolUse-v0]
   kappas: [0]
   variants: [ddpg-entities+relational+l2+subgoal_her+gamma98+shared_goals+scripted50+between_fingers+latch,
              ddpg-entities+relational+l2+subgoal_her+gamma98+shared_goals+scripted50+between_fingers+latch+hold10,
              ddpg-entities+relational+l2+subgoal_her+gamma98+shared_goals+scripted50+between_fingers+latch+hold10+replay]
+  plan_steps: 4
+- suffix: detour
+  tasks: [sb3_plan/FetchToolUse-v0]
+  kappas: [0]
+  variants: [ddpg-entities+relational+l2+subgoal_her+gamma98+shared_goals+scripted50+between_fingers+latch+hold10,
+             ddpg-entities+relational+l2+subgoal_her+gamma98+shared_goals+scripted50+between_fingers+latch+hold10+detour]
+  plan_steps: 5  # the detour adds the point past the block (the hold10 arm plans 4)
