@@ -835,6 +835,8 @@ for s in 0 1 2; do (cd benchmarks && OMP_NUM_THREADS=1 ../$PY trace_episode.py -
   --episodes 1 --steps > $O/FetchToolUse_replay_seed0_80k_steps.txt)
 
 # --- Session 27: FetchToolUse, the held rake by way of a point past the block (tool_use.domain(detour=0.2)) ---
+# Straight drags from the rake's start on 300 starts: to the point behind the block, and along the detour's two legs
+(cd benchmarks && $PY rake_probe.py --sweeps 300 > $O/FetchToolUse_straight_sweeps_300.txt)
 # The scripted controller through the detour's subgoals
 (cd benchmarks && $PY oracle.py --env sb3_plan/FetchToolUse-v0 --episodes 25 --domain-kwargs grasp=True \
   'thresholds={"fingers": 0.01}' detour=0.2 > $O/oracle_FetchToolUse_detour_0.2.json)

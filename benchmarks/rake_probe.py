@@ -30,9 +30,11 @@ one's gain is 8, so up to the action's bound); one that ignores them, by 0.
 
 ``--commands`` needs no agent: after the scripted controller's grasp, it holds each of a few finger
 commands for 8 steps (the arm's part the controller's) and prints the opening after each step.
-``--press`` needs none either: after the grasp, with the fingers switched closed, it holds a drag
-sideways and forward, each with and without the arm pressing down, and prints how far the rake
-moved and the finger joints.
+``--sweeps N`` needs none either: on N starts, whether the rake's head meets the block when its tip
+is dragged straight to the point behind the block, and along the two legs of the detour
+(``tool_use.domain(detour=0.2)``). ``--press`` needs none: after the grasp, with the fingers
+switched closed, it holds a drag sideways and forward, each with and without the arm pressing down,
+and prints how far the rake moved and the finger joints.
 
 ``--buffer PKL`` reads a saved replay buffer instead (``checkpoints/rl_model_replay_buffer_*``): how
 often the rake moved in a transition, and how often it moved with the fingers closed to the handle's width or less,
@@ -54,7 +56,8 @@ from trace_episode import active_planner, load_trial_agent
 
 import sb3_plan  # noqa: F401  (registers the sb3_plan/ envs)
 from sb3_plan.controllers import fetch_rake
-from sb3_plan.envs.fetch_tool_use import GRASP_OFFSET, OPENING_HOLD, OPENING_OBSERVED
+from sb3_plan.domains import tool_use
+from sb3_plan.envs.fetch_tool_use import GRASP_OFFSET, HEAD_HALF, OPENING_HOLD, OPENING_OBSERVED, behind
 from sb3_plan.wrappers import GripperLatchWrapper, PlannerSubgoalWrapper
 
 RAKE_ACTIONS = ("move_rake_past_obj", "move_rake_at_obj", "move_obj_to_target_by_rake")
@@ -231,6 +234,28 @@ def pressed_drags(steps: int = 10) -> list[str]:
     return lines
 
 
+def head_meets_block(start: np.ndarray, end: np.ndarray, block: np.ndarray, points: int = 200) -> bool:
+    """Whether the rake's head, its tip dragged straight from ``start`` to ``end`` (xy), overlaps the block."""
+    reach = HEAD_HALF[:2] + tool_use.BLOCK_HALF
+    tips = np.linspace(start[:2], end[:2], points)
+    return bool(np.any(np.all(np.abs(tips - block[:2]) < reach, axis=1)))
+
+
+def straight_sweeps(starts: int, detour: float = 0.2) -> list[str]:
+    """Over ``starts`` resets, how often a straight drag from the rake's start meets the block: to the
+    point behind it, and along the two legs of ``tool_use.domain(detour=...)``'s route."""
+    env = gym.make("sb3_plan/FetchToolUse-v0")
+    met = defaultdict(int)
+    for seed in range(starts):
+        obs, _ = env.reset(seed=seed)
+        rake, block = obs["achieved_goal"][3:6], obs["achieved_goal"][6:9]
+        point_past = tool_use.past(block, rake, detour)
+        met["straight to the point behind the block"] += head_meets_block(rake, behind(block, rake), block)
+        met[f"to the point past it (detour {detour:g})"] += head_meets_block(rake, point_past, block)
+        met["from there to the point behind it"] += head_meets_block(point_past, behind(block, rake), block)
+    return [f"{name}: the head meets the block on {count} of {starts} starts" for name, count in met.items()]
+
+
 def buffer_moves(path: Path) -> str:
     """How often the rake moved (> 5 mm, > 1 cm) in a saved buffer's transitions, and with the fingers closed."""
     with open(path, "rb") as f:
@@ -284,6 +309,9 @@ def main() -> None:
     parser.add_argument("--commands", action="store_true", help="the opening under each finger command (no agent)")
     parser.add_argument("--press", action="store_true", help="drags held with and without pressing down (no agent)")
     parser.add_argument(
+        "--sweeps", type=int, metavar="N", help="on N starts, whether straight drags meet the block (no agent)"
+    )
+    parser.add_argument(
         "--goal-sensitivity", action="store_true", help="how the actor's arm command follows its subgoal's slots"
     )
     parser.add_argument("--noise", type=float, default=0.0, help="with --losses: Gaussian action noise (std)")
@@ -292,6 +320,9 @@ def main() -> None:
         help="one more env wrapper, after the task's (a name, or a YAML mapping of a name to its arguments)",
     )  # fmt: skip
     args = parser.parse_args()
+    if args.sweeps:
+        print("\n".join(straight_sweeps(args.sweeps)))
+        return
     if args.commands or args.press:
         print("\n".join(finger_commands() if args.commands else pressed_drags()))
         return

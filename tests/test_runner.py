@@ -721,6 +721,18 @@ def test_rake_probe_press_shows_a_drag_pressed_down_moving_the_rake_less_and_pus
     assert abs(sum(float(j) for j in lines["sideways"].split()[-1].split("/")) - 0.0306) < 0.002
 
 
+def test_rake_probe_sweeps_find_the_straight_drag_behind_the_block_meeting_it_and_the_detour_clear_of_it():
+    sys.path.insert(0, str(ROOT / "benchmarks"))
+    from rake_probe import head_meets_block, straight_sweeps
+
+    block = np.array([1.83, 0.75, 0.425])
+    assert head_meets_block(np.array([1.55, 0.75]), np.array([2.0, 0.75]), block)  # through its centre
+    assert not head_meets_block(np.array([1.55, 0.95]), np.array([2.0, 0.95]), block)  # 20 cm aside
+    assert not head_meets_block(np.array([1.55, 0.75]), np.array([1.75, 0.75]), block)  # stops short of it
+    straight, leg1, leg2 = (int(line.split(" on ")[1].split()[0]) for line in straight_sweeps(10))
+    assert (straight, leg1, leg2) == (10, 0, 0)
+
+
 def test_rake_probe_goal_sensitivity_is_large_for_a_controller_that_steers_and_zero_for_one_that_does_not():
     import gymnasium as gym
     from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
