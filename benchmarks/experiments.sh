@@ -419,9 +419,9 @@ $PY benchmarks/keep_agents.py --seeds 0 1 2 \
     --trial 'runs/grid/sb3_plan_FetchStack1-v0/ddpg-entities+settle_actions=move_o+settle_steps=2+relational+l2+pnp_targets/kappa0/seed{seed}' \
     --out 'docs/results/agents/FetchStack1-v0_relational_settle_placements/seed{seed}'
 # The scripted controllers with settling on every action and on the placements only (50 episodes; docs/results/oracle_settle/)
-(cd benchmarks && $PY oracle.py --env sb3_plan/FetchStack1-v0 --episodes 50 --settle-steps 2 \
+(cd benchmarks && ../$PY oracle.py --env sb3_plan/FetchStack1-v0 --episodes 50 --settle-steps 2 \
   > ../docs/results/oracle_settle/oracle_FetchStack1-v0_settle2.json)
-for e in FetchStack1-v0 FetchStack2-v0 FetchStack3-v0; do (cd benchmarks && $PY oracle.py --env sb3_plan/$e --episodes 50 \
+for e in FetchStack1-v0 FetchStack2-v0 FetchStack3-v0; do (cd benchmarks && ../$PY oracle.py --env sb3_plan/$e --episodes 50 \
   --settle-steps 2 --settle-actions move_o > ../docs/results/oracle_settle/oracle_${e}_settle2_move_o.json); done
 
 # Session 18. The two-block arm from session 17's kept FetchStack1 agents, with the zoo's planning (placements
@@ -787,7 +787,7 @@ for s in 0 1 2; do (cd benchmarks && OMP_NUM_THREADS=1 ../$PY trace_episode.py -
 
 # --- Session 26: FetchToolUse, a hold band that admits the grip's squeeze ---
 # The scripted controller with the fingers slot's tolerance 0.01 (0.021-0.041 holds) beside the default 0.005
-for t in 0.005 0.01; do (cd benchmarks && $PY oracle.py --env sb3_plan/FetchToolUse-v0 --episodes 25 --domain-kwargs grasp=True \
+for t in 0.005 0.01; do (cd benchmarks && ../$PY oracle.py --env sb3_plan/FetchToolUse-v0 --episodes 25 --domain-kwargs grasp=True \
   "thresholds={\"fingers\": $t}" > $O/oracle_FetchToolUse_fingers_threshold_$t.json); done
 # The finger-switch run with that tolerance
 grasp_run between_fingers+latch+hold10 "sb3_plan.wrappers.GripperLatchWrapper, " ", thresholds: {fingers: 0.01}"
@@ -836,9 +836,9 @@ for s in 0 1 2; do (cd benchmarks && OMP_NUM_THREADS=1 ../$PY trace_episode.py -
 
 # --- Session 27: FetchToolUse, the held rake by way of a point past the block (tool_use.domain(detour=0.2)) ---
 # Straight drags from the rake's start on 300 starts: to the point behind the block, and along the detour's two legs
-(cd benchmarks && $PY rake_probe.py --sweeps 300 > $O/FetchToolUse_straight_sweeps_300.txt)
+(cd benchmarks && ../$PY rake_probe.py --sweeps 300 > $O/FetchToolUse_straight_sweeps_300.txt)
 # The scripted controller through the detour's subgoals
-(cd benchmarks && $PY oracle.py --env sb3_plan/FetchToolUse-v0 --episodes 25 --domain-kwargs grasp=True \
+(cd benchmarks && ../$PY oracle.py --env sb3_plan/FetchToolUse-v0 --episodes 25 --domain-kwargs grasp=True \
   'thresholds={"fingers": 0.01}' detour=0.2 > $O/oracle_FetchToolUse_detour_0.2.json)
 # The hold-band run with the detour
 grasp_run between_fingers+latch+hold10+detour "sb3_plan.wrappers.GripperLatchWrapper, " ", thresholds: {fingers: 0.01}, detour: 0.2"
