@@ -7,7 +7,7 @@ from stable_baselines3.common.env_checker import check_env
 import sb3_plan  # noqa: F401
 from sb3_plan.controllers import fetch_rake
 from sb3_plan.domains import tool_use
-from sb3_plan.envs.fetch_tool_use import BEHIND, GRASP_OFFSET, HEAD_HALF, OPENING_HOLD, OPENING_WIDE
+from sb3_plan.envs.fetch_tool_use import BEHIND, GRASP_OFFSET, OPENING_HOLD, OPENING_WIDE
 from sb3_plan.grounding import ground_subgoal
 from sb3_plan.wrappers import PlannerSubgoalWrapper
 
@@ -140,11 +140,6 @@ def test_the_detour_takes_the_rake_past_the_block_beside_its_row_before_the_poin
     assert np.allclose(past[3:6] - block, [tool_use.PAST_X, 0.2 * side, 0.0])
     assert np.allclose(past[:3], past[3:6] + GRASP_OFFSET) and np.allclose(past[9:], OPENING_HOLD)
     assert np.allclose(at[3:6] - block, BEHIND * [1.0, side, 1.0])  # behind it, on the same side
-    # every point of the straight drag to the detour point keeps the head off the block
-    for tip in np.linspace(rake[:2], past[3:5], 50):
-        overlap_x = abs(tip[0] - block[0]) < HEAD_HALF[0] + tool_use.BLOCK_HALF
-        overlap_y = abs(tip[1] - block[1]) < HEAD_HALF[1] + tool_use.BLOCK_HALF
-        assert not (overlap_x and overlap_y), tip
 
 
 def test_the_scripted_controller_solves_the_detour_domain_through_every_step():

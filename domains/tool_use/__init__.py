@@ -19,8 +19,8 @@ the same whether the fingers held it or pushed it.
 With ``detour`` the rake goes behind the block by way of a point past it: ``move_rake_past_obj``
 (``(rake_past obj)``: the tip ``detour`` to the side of the block's row, beyond its far face) and
 then ``move_rake_at_obj``, sideways onto the block. A straight drag from the rake's start to the
-point behind the block sweeps the head (22.5 cm wide) across the block's near corner; each of the
-two legs is a straight drag that clears it.
+point behind the block runs the head (22.5 cm wide) into the block; each of the two legs is a
+straight drag that clears it.
 """
 
 from __future__ import annotations
@@ -46,6 +46,7 @@ FINGERS_THRESHOLD = 0.005
 FAR = 1.0
 """An opening out of reach: the hold's target where the gripper is not at the grasp point."""
 BLOCK_HALF = 0.025
+"""Half the block's side (m)."""
 PAST_X = 0.07
 """The detour point's tip beyond the block's centre in x: the head's near face 3 cm past the block."""
 
