@@ -845,17 +845,30 @@ grasp_run between_fingers+latch+hold10+detour "sb3_plan.wrappers.GripperLatchWra
 # its saves from the usual start (20 episodes), its fallbacks, how its actors follow their subgoal and what its critics
 # rank (10 episodes from scripted starts each); at the last save also from scripted starts, its steps and its buffers
 D=runs/grid/sb3_plan_FetchToolUse-v0/ddpg-entities+relational+l2+subgoal_her+gamma98+shared_goals+scripted50+between_fingers+latch+hold10+detour/kappa0
-detour_probe() {  # checkpoint (thousands), "final" for the last save's extra probes
-  for s in 0 1 2; do (cd benchmarks && T=../$D/seed$s && C=--checkpoint=${1}000 && P=$O/FetchToolUse_detour_seed${s}_${1}k
+arm_probe() {  # the arm's folder, its name in the output files, its algorithm, the save (thousands), "final" for more
+  for s in 0 1 2; do (cd benchmarks && T="../$1/seed$s --algo $3" && C=--checkpoint=${4}000 && P=$O/FetchToolUse_${2}_seed${s}_${4}k
     OMP_NUM_THREADS=1 ../$PY trace_episode.py --trial $T $C --episodes 20 --summary > ${P}_20_episodes.txt
     for n in 0 0.2; do OMP_NUM_THREADS=1 ../$PY rake_probe.py --trial $T $C --episodes 20 --losses --noise $n; done > ${P}_losses.txt
     OMP_NUM_THREADS=1 ../$PY rake_probe.py --trial $T $C --episodes 10 --scripted-starts 60 --goal-sensitivity \
       > ${P}_goal_sensitivity_scripted_starts.txt
     OMP_NUM_THREADS=1 ../$PY rake_probe.py --trial $T $C --episodes 10 --scripted-starts 60 > ${P}_critic_scripted_starts.txt
-    if [ "$2" = final ]; then
+    if [ "${5:-}" = final ]; then
       OMP_NUM_THREADS=1 ../$PY trace_episode.py --trial $T $C --episodes 20 --summary --add-wrapper "$SC" > ${P}_from_scripted_starts.txt
       OMP_NUM_THREADS=1 ../$PY rake_probe.py --trial $T $C --episodes 2 --steps > ${P}_steps.txt
     fi); done
-  if [ "$2" = final ]; then (cd benchmarks && OMP_NUM_THREADS=1 ../$PY rake_probe.py \
-    --buffer ../$D/seed*/checkpoints/rl_model_replay_buffer_${1}000_steps.pkl > $O/FetchToolUse_detour_buffer_${1}k.txt); fi
+  if [ "${5:-}" = final ]; then (cd benchmarks && OMP_NUM_THREADS=1 ../$PY rake_probe.py \
+    --buffer ../$1/seed*/checkpoints/rl_model_replay_buffer_${4}000_steps.pkl > $O/FetchToolUse_${2}_buffer_${4}k.txt); fi
 }
+for k in 40 80 120; do arm_probe $D detour ddpg $k; done
+arm_probe $D detour ddpg 140 final
+# The same arm with SAC (the zoo's sac entry: no action noise, no target clamp, no actor penalty; the extractor and
+# everything else as above), stopped at the session's end; its saves probed as the DDPG arm's
+$G --num-cpus 3 --algo sac --tasks sb3_plan/FetchToolUse-v0 --variants entities --seeds 0 1 2 --steps 300000 \
+  --checkpoint-freq 25000 --eval-freq 10000 --eval-episodes 20 \
+  --hyperparams "policy_kwargs=dict(net_arch=[256, 256], $XG)" gamma=0.98 \
+    "replay_buffer_class=__import__('sb3_plan.replay', fromlist=['x']).SubgoalHerReplayBuffer" \
+    "env_wrapper=[sb3_plan.wrappers.GripperLatchWrapper, {sb3_plan.wrappers.ObservationNoiseWrapper: {kappa: 0.0}}, {sb3_plan.wrappers.PlannerSubgoalWrapper: {domain_kwargs: {grasp: true, thresholds: {fingers: 0.01}, detour: 0.2}}}, {sb3_plan.wrappers.ScriptedStartWrapper: {controller: fetch_rake, max_steps: 60}}]" \
+    "callback=[sb3_plan.goal_normalization.SharedGoalStatistics, {sb3_plan.callbacks.ScriptedStartsInTraining: {prob: 0.5}}]" \
+  --tag "relational+subgoal_her+gamma98+shared_goals+scripted50+between_fingers+latch+hold10+detour"
+DS=runs/grid/sb3_plan_FetchToolUse-v0/sac-entities+relational+subgoal_her+gamma98+shared_goals+scripted50+between_fingers+latch+hold10+detour/kappa0
+arm_probe $DS sac_detour sac 40
