@@ -872,3 +872,7 @@ $G --num-cpus 3 --algo sac --tasks sb3_plan/FetchToolUse-v0 --variants entities 
   --tag "relational+subgoal_her+gamma98+shared_goals+scripted50+between_fingers+latch+hold10+detour"
 DS=runs/grid/sb3_plan_FetchToolUse-v0/sac-entities+relational+subgoal_her+gamma98+shared_goals+scripted50+between_fingers+latch+hold10+detour/kappa0
 arm_probe $DS sac_detour sac 40
+for s in 0 1 2; do (cd benchmarks && OMP_NUM_THREADS=1 ../$PY trace_episode.py --trial ../$DS/seed$s --algo sac \
+  --checkpoint 60000 --episodes 20 --summary > $O/FetchToolUse_sac_detour_seed${s}_60k_20_episodes.txt); done
+(cd benchmarks && OMP_NUM_THREADS=1 ../$PY rake_probe.py --trial ../$DS/seed0 --algo sac --checkpoint 60000 --episodes 1 --steps \
+  > $O/FetchToolUse_sac_detour_seed0_60k_steps.txt)
