@@ -109,30 +109,16 @@ def test_holding_needs_the_gripper_at_the_grasp_point_as_well_as_the_fingers_at_
     assert "(holding rake)" not in GRASP.abstraction.state(away, env.final_goal)
 
 
-@pytest.mark.parametrize("subgoal_slots", ["held", "free"])
-def test_the_scripted_controller_solves_the_grasp_domain_through_every_step(subgoal_slots):
-    env = PlannerSubgoalWrapper(gym.make(ENV_ID), GRASP, subgoal_slots=subgoal_slots)
-    obs, _ = env.reset(seed=0)
-    actions = [env.next_action]
-    for _ in range(100):
-        obs, _, terminated, truncated, info = env.step(fetch_rake(obs))
-        if env.next_action not in (None, actions[-1]):
-            actions.append(env.next_action)
-        if info["is_success"] or terminated or truncated:
-            break
-    assert info["is_success"] and info["plan_progress"] == 4
-    assert actions == ["move_gripper_to_rake", "grasp_rake", "move_rake_at_obj", "move_obj_to_target_by_rake"]
-
-
+GRASP_ACTIONS = ["move_gripper_to_rake", "grasp_rake", "move_rake_at_obj", "move_obj_to_target_by_rake"]
 DETOUR = tool_use.domain(grasp=True, thresholds={"fingers": 0.01}, detour=0.2)
-DETOUR_ACTIONS = ["move_gripper_to_rake", "grasp_rake", "move_rake_past_obj", "move_rake_at_obj"]
+DETOUR_ACTIONS = [*GRASP_ACTIONS[:2], "move_rake_past_obj", *GRASP_ACTIONS[2:]]
 
 
 def test_the_detour_takes_the_rake_past_the_block_beside_its_row_before_the_point_behind_it():
     env = PlannerSubgoalWrapper(gym.make(ENV_ID), DETOUR)
     obs, _ = env.reset(seed=0)
     plan = env.planner.plan(env.abstract_state, env.goal_atoms)
-    assert list(plan.actions) == [*DETOUR_ACTIONS, "move_obj_to_target_by_rake"]
+    assert list(plan.actions) == DETOUR_ACTIONS
     achieved, final = obs["achieved_goal"], env.final_goal
     past, at = (ground_subgoal(DETOUR.layout, DETOUR.by_atom, s, achieved, final) for s in plan.states[3:5])
     block, rake = achieved[6:9], achieved[3:6]
@@ -142,15 +128,24 @@ def test_the_detour_takes_the_rake_past_the_block_beside_its_row_before_the_poin
     assert np.allclose(at[3:6] - block, BEHIND * [1.0, side, 1.0])  # behind it, on the same side
 
 
-def test_the_scripted_controller_solves_the_detour_domain_through_every_step():
-    env = PlannerSubgoalWrapper(gym.make(ENV_ID), DETOUR)
+@pytest.mark.parametrize(
+    "domain, subgoal_slots, actions",
+    [
+        (GRASP, "held", GRASP_ACTIONS),
+        (GRASP, "free", GRASP_ACTIONS),
+        (DETOUR, "held", DETOUR_ACTIONS),
+    ],
+    ids=["grasp-held", "grasp-free", "detour-held"],
+)
+def test_the_scripted_controller_solves_the_grasp_domains_through_every_step(domain, subgoal_slots, actions):
+    env = PlannerSubgoalWrapper(gym.make(ENV_ID), domain, subgoal_slots=subgoal_slots)
     obs, _ = env.reset(seed=0)
-    actions = [env.next_action]
+    taken = [env.next_action]
     for _ in range(100):
         obs, _, terminated, truncated, info = env.step(fetch_rake(obs))
-        if env.next_action not in (None, actions[-1]):
-            actions.append(env.next_action)
+        if env.next_action not in (None, taken[-1]):
+            taken.append(env.next_action)
         if info["is_success"] or terminated or truncated:
             break
-    assert info["is_success"] and info["plan_progress"] == 5
-    assert actions == [*DETOUR_ACTIONS, "move_obj_to_target_by_rake"]
+    assert info["is_success"] and info["plan_progress"] == len(actions)
+    assert taken == actions
