@@ -249,10 +249,10 @@ def straight_sweeps(starts: int, detour: float = 0.2) -> list[str]:
     for seed in range(starts):
         obs, _ = env.reset(seed=seed)
         rake, block = obs["achieved_goal"][3:6], obs["achieved_goal"][6:9]
-        point_past = tool_use.past(block, rake, detour)
-        met["straight to the point behind the block"] += head_meets_block(rake, behind(block, rake), block)
+        point_past, point_behind = tool_use.past(block, rake, detour), behind(block, rake)
+        met["straight to the point behind the block"] += head_meets_block(rake, point_behind, block)
         met[f"to the point past it (detour {detour:g})"] += head_meets_block(rake, point_past, block)
-        met["from there to the point behind it"] += head_meets_block(point_past, behind(block, rake), block)
+        met["from there to the point behind it"] += head_meets_block(point_past, point_behind, block)
     return [f"{name}: the head meets the block on {count} of {starts} starts" for name, count in met.items()]
 
 

@@ -35,6 +35,7 @@ from sb3_plan.envs.fetch_tool_use import (
     OPENING_OBSERVED,
     OPENING_WIDE,
     behind,
+    on_rake_side,
 )
 from sb3_plan.planning import StripsAction, StripsDomain
 from sb3_plan.predicates import Predicate
@@ -53,8 +54,7 @@ PAST_X = 0.07
 
 def past(block: np.ndarray, rake: np.ndarray, detour: float) -> np.ndarray:
     """The detour point: beyond the block, ``detour`` to its side on the side of y the rake is on."""
-    side = np.where(rake[..., 1:2] >= block[..., 1:2], 1.0, -1.0)
-    return block + np.concatenate([np.full_like(side, PAST_X), side * detour, np.zeros_like(side)], axis=-1)
+    return on_rake_side(block, rake, np.array([PAST_X, detour, 0.0]))
 
 
 def strips_domain(grasp: bool = False, detour: bool = False) -> StripsDomain:

@@ -47,10 +47,16 @@ BEHIND = np.array([HEAD_HALF[0] + 0.025 + 0.005, 0.075, 0.0])
 the block sits under one half of the head, clear of the handle (the rake drags with an edge)."""
 
 
+def on_rake_side(block: np.ndarray, rake: np.ndarray, offset: np.ndarray) -> np.ndarray:
+    """The block's position plus ``offset`` (xyz, given for the +y side), its y mirrored where the
+    rake lies on the block's -y side."""
+    side = np.where(rake[..., 1:2] >= block[..., 1:2], 1.0, -1.0)
+    return block + np.asarray(offset) * np.concatenate([np.ones_like(side), side, np.ones_like(side)], axis=-1)
+
+
 def behind(block: np.ndarray, rake: np.ndarray) -> np.ndarray:
     """Where the rake tip pulls the block from: behind it, on the side of y the rake is on."""
-    side = np.where(rake[..., 1:2] >= block[..., 1:2], 1.0, -1.0)
-    return block + BEHIND * np.concatenate([np.ones_like(side), side, np.ones_like(side)], axis=-1)
+    return on_rake_side(block, rake, BEHIND)
 
 
 TABLE_Z = 0.4
