@@ -876,3 +876,11 @@ for s in 0 1 2; do (cd benchmarks && OMP_NUM_THREADS=1 ../$PY trace_episode.py -
   --checkpoint 60000 --episodes 20 --summary > $O/FetchToolUse_sac_detour_seed${s}_60k_20_episodes.txt); done
 (cd benchmarks && OMP_NUM_THREADS=1 ../$PY rake_probe.py --trial ../$DS/seed0 --algo sac --checkpoint 60000 --episodes 1 --steps \
   > $O/FetchToolUse_sac_detour_seed0_60k_steps.txt)
+
+# --- Session 28: FetchToolUse, the pull in legs of at most 15 cm (tool_use.domain(pull_step=0.15)) ---
+# The scripted controller through the legs' subgoals
+(cd benchmarks && ../$PY oracle.py --env sb3_plan/FetchToolUse-v0 --episodes 25 --domain-kwargs grasp=True \
+  'thresholds={"fingers": 0.01}' detour=0.2 pull_step=0.15 > $O/oracle_FetchToolUse_legs_0.15.json)
+# The detour arm with the pull in legs
+grasp_run between_fingers+latch+hold10+detour+legs15 "sb3_plan.wrappers.GripperLatchWrapper, " \
+  ", thresholds: {fingers: 0.01}, detour: 0.2, pull_step: 0.15"

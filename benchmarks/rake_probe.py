@@ -60,8 +60,12 @@ from sb3_plan.domains import tool_use
 from sb3_plan.envs.fetch_tool_use import GRASP_OFFSET, HEAD_HALF, OPENING_HOLD, OPENING_OBSERVED, behind
 from sb3_plan.wrappers import GripperLatchWrapper, PlannerSubgoalWrapper
 
-RAKE_ACTIONS = ("move_rake_past_obj", "move_rake_at_obj", "move_obj_to_target_by_rake")
-"""The plan actions that move the held rake (the first only in the domain with ``detour``)."""
+RAKE_ACTIONS = (
+    "move_rake_past_obj", "move_rake_at_obj",
+    *(tool_use.leg_action(r) for r in tool_use.pull_radii(0.05)), "move_obj_to_target_by_rake",
+)  # fmt: skip
+"""The plan actions that move the held rake (the first only in the domain with ``detour``, the legs
+of the pull, ``move_obj_within_<cm>_by_rake``, only with ``pull_step``: every leg of steps of 5 cm)."""
 HOLD_ACTIONS = ("grasp_rake", *RAKE_ACTIONS)  # the grasp domain's step, then the rake's
 FINGERS = slice(12, 14)  # FetchToolUse's observation: the two finger joints
 RAKE_XY = slice(3, 5)  # and the rake tip's x, y
@@ -353,6 +357,8 @@ def main() -> None:
         print("| plan action | subgoal slots moved 20 cm | action x change (along x) | action y change (along y) |")
         print("| --- | --- | --- | --- |")
         for step in SENSITIVITY_STEPS:
+            if step.startswith("move_obj_within_") and not any(key[0] == step for key in found):
+                continue  # a leg this domain's pull_step does not make, or the agent never reached
             for slots in GOAL_SLOTS:
                 x, y = found.get((step, slots, "x")), found.get((step, slots, "y"))
                 cells = " | ".join("-" if v is None else f"{v:+.3f}" for v in (x, y))
@@ -363,6 +369,8 @@ def main() -> None:
     print(f"| plan action | {columns} |")
     print("| --- | --- | --- | --- | --- | --- | --- | --- | --- |")
     for step in RAKE_ACTIONS:
+        if step not in found and step.startswith("move_obj_within_"):
+            continue  # a leg this domain's pull_step does not make, or the agent never reached
         if step not in found:
             print(f"| {step} | 0 | - | - | - | - | - | - | - |")
             continue

@@ -234,9 +234,11 @@ def main() -> None:
     if started_at:
         begun = np.array([start for _, start in started_at], dtype=int)
         advanced = sum(progress[episode] > start for episode, start in started_at)  # plan progress never falls
+        solved = np.bincount(begun, weights=[successes[episode] for episode, _ in started_at]).astype(int)
         print(
             f"{len(started_at)} episodes started along a scripted run; by the plan progress they started at "
-            f"0, 1, ...: {np.bincount(begun).tolist()}; {advanced} of them went further"
+            f"0, 1, ...: {np.bincount(begun).tolist()}; {advanced} of them went further; "
+            f"successes by the progress they started at: {solved.tolist()}"
         )
     if progress_without:
         by_progress = np.bincount(np.array(progress_without, dtype=int)).tolist()

@@ -313,7 +313,8 @@ def test_env_kwargs_reach_the_env_and_eval_env_kwargs_the_evaluations(tmp_path):
                             text=True, timeout=300)  # fmt: skip
     assert traced.returncode == 0, traced.stderr[-2000:]
     assert re.search(r"2 episodes started along a scripted run; by the plan progress they started at 0, 1, \.\.\.: "
-                     r"\[.*\]; \d of them went further", traced.stdout), traced.stdout  # fmt: skip
+                     r"\[.*\]; \d of them went further; successes by the progress they started at: \[[\d, ]*\]",
+                     traced.stdout), traced.stdout  # fmt: skip
 
 
 def test_rake_probe_counts_the_transitions_that_moved_the_rake_and_those_with_closed_fingers(tmp_path):

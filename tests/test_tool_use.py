@@ -112,6 +112,8 @@ def test_holding_needs_the_gripper_at_the_grasp_point_as_well_as_the_fingers_at_
 GRASP_ACTIONS = ["move_gripper_to_rake", "grasp_rake", "move_rake_at_obj", "move_obj_to_target_by_rake"]
 DETOUR = tool_use.domain(grasp=True, thresholds={"fingers": 0.01}, detour=0.2)
 DETOUR_ACTIONS = [*GRASP_ACTIONS[:2], "move_rake_past_obj", *GRASP_ACTIONS[2:]]
+LEGS = tool_use.domain(grasp=True, thresholds={"fingers": 0.01}, detour=0.2, pull_step=0.15)
+LEGS_ACTIONS = [*DETOUR_ACTIONS[:-1], "move_obj_within_15_by_rake", DETOUR_ACTIONS[-1]]  # seed 0: within 30 cm
 
 
 def test_the_detour_takes_the_rake_past_the_block_beside_its_row_before_the_point_behind_it():
@@ -134,8 +136,9 @@ def test_the_detour_takes_the_rake_past_the_block_beside_its_row_before_the_poin
         (GRASP, "held", GRASP_ACTIONS),
         (GRASP, "free", GRASP_ACTIONS),
         (DETOUR, "held", DETOUR_ACTIONS),
+        (LEGS, "held", LEGS_ACTIONS),
     ],
-    ids=["grasp-held", "grasp-free", "detour-held"],
+    ids=["grasp-held", "grasp-free", "detour-held", "legs-held"],
 )
 def test_the_scripted_controller_solves_the_grasp_domains_through_every_step(domain, subgoal_slots, actions):
     env = PlannerSubgoalWrapper(gym.make(ENV_ID), domain, subgoal_slots=subgoal_slots)
@@ -149,3 +152,35 @@ def test_the_scripted_controller_solves_the_grasp_domains_through_every_step(dom
             break
     assert info["is_success"] and info["plan_progress"] == len(actions)
     assert taken == actions
+
+
+def test_the_pull_in_legs_ends_each_leg_pull_step_nearer_the_target_with_the_rake_behind_the_block():
+    env = PlannerSubgoalWrapper(gym.make(ENV_ID), LEGS)
+    obs, _ = env.reset(seed=1)
+    achieved, final = obs["achieved_goal"].copy(), env.final_goal
+    assert np.linalg.norm(achieved[6:9] - final[6:9]) > 0.33  # this start needs both legs
+    plan = env.planner.plan(env.abstract_state, env.goal_atoms)
+    assert list(plan.actions[4:]) == ["move_obj_within_30_by_rake", "move_obj_within_15_by_rake", DETOUR_ACTIONS[-1]]
+    side = np.sign(achieved[4] - achieved[7])
+    for state, radius in zip(plan.states[5:], (0.3, 0.15, 0.0)):
+        subgoal = ground_subgoal(LEGS.layout, LEGS.by_atom, state, achieved, final)
+        block = subgoal[6:9]
+        assert np.linalg.norm(block - final[6:9]) == pytest.approx(radius, abs=1e-9)
+        assert np.allclose(subgoal[3:6] - block, BEHIND * [1.0, side, 1.0])
+        assert np.allclose(subgoal[:3], subgoal[3:6] + GRASP_OFFSET)
+        # the leg's own atom holds at its end, and the one after it does not yet
+        atoms = LEGS.abstraction.state(subgoal, final)
+        assert tool_use.within_atom(radius) in atoms if radius else "(at_target obj)" in atoms
+        assert radius != 0.3 or tool_use.within_atom(0.15) not in atoms
+
+
+@pytest.mark.parametrize("pull_step", [0.03, 0.45, -0.1])
+def test_a_pull_step_outside_the_blocks_threshold_and_the_longest_pull_is_refused(pull_step):
+    with pytest.raises(ValueError, match="pull_step must be more than the block's threshold"):
+        tool_use.domain(grasp=True, pull_step=pull_step)
+
+
+def test_the_legs_radii_are_the_multiples_of_the_step_below_the_longest_pull():
+    assert tool_use.pull_radii(0.15) == [0.3, 0.15]
+    assert tool_use.pull_radii(0.1) == [0.4, 0.3, 0.2, 0.1]
+    assert tool_use.pull_radii(0.2) == [0.4, 0.2]

@@ -21,6 +21,12 @@ With ``detour`` the rake goes behind the block by way of a point past it: ``move
 then ``move_rake_at_obj``, sideways onto the block. A straight drag from the rake's start to the
 point behind the block runs the head (22.5 cm wide) into the block; each of the two legs is a
 straight drag that clears it.
+
+With ``pull_step`` the pull goes in legs: ``move_obj_within_<cm>_by_rake`` brings the block within
+``<cm>`` of its target (``(obj_within_<cm> obj)``, the rake behind it, the gripper at its grasp point),
+for the radii ``pull_step``, ``2 * pull_step``, ... below the longest pull (:data:`PULL_MAX`), and
+``move_obj_to_target_by_rake`` goes the last ``pull_step``. Each leg ends ``pull_step`` nearer the
+target; the plan skips the radii a block starts within.
 """
 
 from __future__ import annotations
@@ -48,6 +54,8 @@ FAR = 1.0
 """An opening out of reach: the hold's target where the gripper is not at the grasp point."""
 BLOCK_HALF = 0.025
 """Half the block's side (m)."""
+PULL_MAX = 0.45
+"""FetchToolUse's longest pull (m): a block at x 1.86 to a target at x 1.42, 2 cm aside."""
 PAST_X = 0.07
 """The detour point's tip beyond the block's centre in x: the head's near face 3 cm past the block."""
 
@@ -57,15 +65,44 @@ def past(block: np.ndarray, rake: np.ndarray, detour: float) -> np.ndarray:
     return on_rake_side(block, rake, np.array([PAST_X, detour, 0.0]))
 
 
-def strips_domain(grasp: bool = False, detour: bool = False) -> StripsDomain:
+def toward(block: np.ndarray, target: np.ndarray, radius: float) -> np.ndarray:
+    """The point ``radius`` from the target on the line to the block; the block itself within it."""
+    offset = block - target
+    distance = np.linalg.norm(offset, axis=-1, keepdims=True)
+    return np.where(distance > radius, target + offset * radius / np.maximum(distance, 1e-12), block)
+
+
+def pull_radii(pull_step: float) -> list[float]:
+    """The legs' radii, farthest first: the multiples of ``pull_step`` below :data:`PULL_MAX`."""
+    count = int(np.ceil(PULL_MAX / pull_step - 1e-9)) - 1
+    return [round(pull_step * k, 6) for k in range(count, 0, -1)]
+
+
+def within_atom(radius: float) -> str:
+    """The atom of the block within ``radius`` (m) of its target."""
+    return f"(obj_within_{round(radius * 100)} obj)"
+
+
+def leg_action(radius: float) -> str:
+    """The plan action of the pull's leg that ends ``radius`` (m) from the target."""
+    return f"move_obj_within_{round(radius * 100)}_by_rake"
+
+
+def strips_domain(grasp: bool = False, detour: bool = False, radii: tuple[float, ...] = ()) -> StripsDomain:
     """The actions; with ``grasp``, the grasp step and the hold the rake actions need; with
-    ``detour``, the point past the block on the way behind it."""
+    ``detour``, the point past the block on the way behind it; with ``radii``, the pull's legs."""
     hold = ("(holding rake)",) if grasp else ()
     opened = ("(fingers_open)",) if grasp else ()
     passed = ("(rake_past obj)",) if detour else ()
     grasping = [StripsAction("grasp_rake", pre=("(gripper_at rake)", *opened), add=hold, delete=opened)]
     detouring = [StripsAction("move_rake_past_obj", pre=("(gripper_at rake)", *hold), add=passed)]
-    name = "tool_use" + ("_grasp" if grasp else "") + ("_detour" if detour else "")
+    pulling = ("(at rake obj)", "(gripper_at rake)", *hold)
+    legs, before = [], ()
+    for radius in radii:
+        atom = within_atom(radius)
+        legs.append(StripsAction(leg_action(radius), pre=(*pulling, *before), add=(atom, "(at rake obj)")))
+        before = (atom,)
+    name = "tool_use" + ("_grasp" if grasp else "") + ("_detour" if detour else "") + ("_legs" if radii else "")
     return StripsDomain(
         name,
         [
@@ -75,9 +112,10 @@ def strips_domain(grasp: bool = False, detour: bool = False) -> StripsDomain:
             StripsAction(
                 "move_rake_at_obj", pre=("(gripper_at rake)", *hold, *passed), add=("(at rake obj)",), delete=passed
             ),
+            *legs,
             StripsAction(
                 "move_obj_to_target_by_rake",
-                pre=("(at rake obj)", "(gripper_at rake)", *hold),
+                pre=(*pulling, *before),
                 add=("(at_target obj)", "(at rake obj)"),
             ),
             StripsAction("move_gripper_to_target", add=("(gripper_at_target)",), delete=("(gripper_at rake)", *hold)),
@@ -91,6 +129,7 @@ def domain(
     grasp_offset: np.ndarray = GRASP_OFFSET,
     grasp: bool = False,
     detour: float | None = None,
+    pull_step: float | None = None,
 ) -> PlanningDomain:
     """The tool-use domain bound to FetchToolUse's goal vector (gripper, rake tip, block).
 
@@ -104,6 +143,9 @@ def domain(
         detour: None to drag the rake straight behind the block; else how far (m) to the side of the
             block's row the tip passes it (see the module docstring; 0.2 clears the head's 11.25 cm
             half-width and the block's 2.5 cm by 6 cm).
+        pull_step: None for one pull to the target; else the most (m) the block moves in one leg of
+            the pull (see the module docstring; more than the block's threshold, less than
+            :data:`PULL_MAX`).
     """
     defaults = {**THRESHOLDS, "fingers": FINGERS_THRESHOLD} if grasp else THRESHOLDS
     thresholds = {**defaults, **(thresholds or {})}
@@ -116,6 +158,12 @@ def domain(
             f"detour must clear the rake's head and the block: more than {HEAD_HALF[1] + BLOCK_HALF:g} m "
             f"(the head's half-width and the block's) and less than {FAR:g} m, or None; got {detour!r}"
         )
+    if pull_step is not None and not thresholds["block"] < pull_step < PULL_MAX:
+        raise ValueError(
+            f"pull_step must be more than the block's threshold ({thresholds['block']:g} m) and less than the "
+            f"longest pull ({PULL_MAX:g} m), or None; got {pull_step!r}"
+        )
+    radii = pull_radii(pull_step) if pull_step is not None else []
     grasp_offset = np.asarray(grasp_offset, dtype=np.float64)
     if grasp_offset.shape != (3,):
         raise ValueError(f"grasp_offset must be an xyz vector, got shape {grasp_offset.shape}")
@@ -127,6 +175,10 @@ def domain(
         Predicate("(gripper_at rake)", "gripper", lambda s, g: s["rake"] + grasp_offset),
         Predicate("(at rake obj)", "rake", lambda s, g: behind(s["block"], s["rake"])),
         Predicate("(at_target obj)", "block", lambda s, g: g["block"]),
+    ]
+    predicates += [
+        Predicate(within_atom(r), "block", lambda s, g, r=r: toward(s["block"], g["block"], r), shares_slot=True)
+        for r in radii
     ]
     if detour is not None:
         predicates.append(Predicate("(rake_past obj)", "rake", lambda s, g: past(s["block"], s["rake"], detour)))
@@ -144,5 +196,5 @@ def domain(
             Predicate("(holding rake)", "fingers", hold),
         ]
     return PlanningDomain.from_strips(
-        strips_domain(grasp, detour is not None), slots, predicates, reach_requires_atoms=True
+        strips_domain(grasp, detour is not None, tuple(radii)), slots, predicates, reach_requires_atoms=True
     )
