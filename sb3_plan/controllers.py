@@ -9,6 +9,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from sb3_plan.envs.fetch_tool_use import BEHIND, GRASP_OFFSET, HANDLE_HALF, on_rake_side
+
 REACHED = 0.025
 """The blocks domain's threshold: a block within it of its subgoal needs no moving."""
 CLOSED_WIDTH = 0.055
@@ -75,15 +77,6 @@ def _action(delta: np.ndarray, close: bool, gain: float = 12.0) -> np.ndarray:
     return np.append(np.clip(delta * gain, -1.0, 1.0), -1.0 if close else 1.0).astype(np.float32)
 
 
-HANDLE_WIDTH = 0.032
-RAKE_GRASP = np.array([-0.45, 0.0, 0.0])
-"""The rake's grasp point relative to its tip (FetchToolUse's geometry, read off the subgoal too)."""
-
-
-RAKE_CONTACT = np.array([0.046, 0.075, 0.0])
-"""Rake tip relative to a block it drags: behind it, the block under one half of the head."""
-
-
 GRASP_DOMAIN_SIZES = (10, 14)
 """The goal sizes of the tool-use domain with its fingers slot (``grasp=True``), without and with the mask."""
 
@@ -101,14 +94,14 @@ def fetch_rake(obs: dict[str, np.ndarray]) -> np.ndarray:
     grip, tip, block = achieved[:3], achieved[3:6], achieved[6:9]
     grip_goal, block_goal = desired[:3], desired[6:9]
     width = float(obs["observation"][12] + obs["observation"][13])
-    grasp = tip + RAKE_GRASP
-    holding = np.linalg.norm(grip - grasp) < 0.03 and width < HANDLE_WIDTH + 0.01
+    grasp = tip + GRASP_OFFSET
+    holding = np.linalg.norm(grip - grasp) < 0.03 and width < 2 * HANDLE_HALF[1] + 0.01
     if not holding:
         if np.linalg.norm(grip - grasp) < 0.012:
             return _action(np.zeros(3), close=True)
         return _action(_via_above(grip, grasp, tip[None]), close=False)
-    side = 1.0 if tip[1] >= block[1] else -1.0
-    contact = block + RAKE_CONTACT * [1.0, side, 1.0]
+    contact = on_rake_side(block, tip, BEHIND)  # the tip where it drags the block, on the rake's side
+    side = np.sign(contact[1] - block[1])
     lateral = tip[1] - block[1]
     clear_x = contact[0] + 0.02  # far enough past the block to move sideways without touching it
     past = tip[0] > block[0] + 0.045  # the head's near face is beyond the block's far face

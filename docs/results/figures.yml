@@ -180,3 +180,9 @@
              ddpg-entities+relational+l2+subgoal_her+gamma98+shared_goals+scripted50+between_fingers+latch+hold10+detour,
              sac-entities+relational+subgoal_her+gamma98+shared_goals+scripted50+between_fingers+latch+hold10+detour]
   plan_steps: 5  # the detour adds the point past the block (the hold10 arm plans 4)
+- suffix: legs
+  tasks: [sb3_plan/FetchToolUse-v0]
+  kappas: [0]
+  variants: [ddpg-entities+relational+l2+subgoal_her+gamma98+shared_goals+scripted50+between_fingers+latch+hold10+detour,
+             ddpg-entities+relational+l2+subgoal_her+gamma98+shared_goals+scripted50+between_fingers+latch+hold10+detour+legs15]
+  plan_steps: 6  # the detour arm's 5 and one leg; a block that starts more than 30 cm from its target needs 7
