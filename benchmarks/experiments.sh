@@ -884,3 +884,6 @@ for s in 0 1 2; do (cd benchmarks && OMP_NUM_THREADS=1 ../$PY trace_episode.py -
 # The detour arm with the pull in legs
 grasp_run between_fingers+latch+hold10+detour+legs15 "sb3_plan.wrappers.GripperLatchWrapper, " \
   ", thresholds: {fingers: 0.01}, detour: 0.2, pull_step: 0.15"
+# The detour arm's saves from scripted starts (20 episodes each; its 140k ones again, with the successes by where they started)
+for k in 40 80 140; do for s in 0 1 2; do (cd benchmarks && OMP_NUM_THREADS=1 ../$PY trace_episode.py --trial ../$D/seed$s \
+  --checkpoint ${k}000 --episodes 20 --summary --add-wrapper "$SC" > $O/FetchToolUse_detour_seed${s}_${k}k_from_scripted_starts.txt); done; done
