@@ -1,4 +1,5 @@
-"""Run a scripted controller through PlannerSubgoalWrapper; print success and subgoals as JSON.
+"""Run a scripted controller through PlannerSubgoalWrapper; print success, subgoals and the median
+steps spent under each plan action (over the episodes that reach it) as JSON.
 
     python benchmarks/oracle.py --env FetchPickAndPlace-v4 --episodes 50
     python benchmarks/oracle.py --env sb3_plan/FetchStack2-v0 --kappa 0.04 --replan-patience 5
@@ -51,16 +52,20 @@ def run(
         subgoal_slots=subgoal_slots, settle_steps=settle_steps, settle_actions=settle_actions,
     )  # fmt: skip
     controller = CONTROLLERS[env_id]
-    successes, reached, sequences = [], [], collections.Counter()
+    successes, reached, sequences, spent = [], [], collections.Counter(), collections.defaultdict(list)
     for episode in range(episodes):
         obs, info = env.reset(seed=seed + episode)
         actions = [env.next_action]
+        steps_under = collections.Counter()
         done = False
         while not done:
+            steps_under[env.next_action or "<final goal>"] += 1
             obs, _, terminated, truncated, info = env.step(controller(obs))
             done = terminated or truncated
             if env.next_action != actions[-1]:
                 actions.append(env.next_action)
+        for action, steps in steps_under.items():
+            spent[action].append(steps)
         successes.append(float(info["is_success"]))
         reached.append(info["subgoals_reached"])
         names = [a or "<final goal>" for a in actions]
@@ -80,6 +85,7 @@ def run(
         "mean_subgoals_reached": float(np.mean(reached)),
         "min_subgoals_reached": int(np.min(reached)),
         "subgoal_sequences": dict(sequences.most_common(5)),
+        "median_steps_per_action": {action: float(np.median(steps)) for action, steps in spent.items()},
         "planner_cache_hit_rate": env.planner.hit_rate,
     }
 

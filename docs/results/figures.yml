@@ -186,3 +186,7 @@
   variants: [ddpg-entities+relational+l2+subgoal_her+gamma98+shared_goals+scripted50+between_fingers+latch+hold10+detour,
              ddpg-entities+relational+l2+subgoal_her+gamma98+shared_goals+scripted50+between_fingers+latch+hold10+detour+legs15]
   plan_steps: 6  # the detour arm's 5 and one leg; a block that starts more than 30 cm from its target needs 7
+- suffix: tqc
+  tasks: [sb3_plan/PointFourRooms-v0]
+  kappas: [0]
+  variants: [sac-planned, tqc-planned+sac_settings, ddpg-planned+g98]
