@@ -60,16 +60,25 @@ from sb3_plan.domains import tool_use
 from sb3_plan.envs.fetch_tool_use import GRASP_OFFSET, HEAD_HALF, OPENING_HOLD, OPENING_OBSERVED, behind
 from sb3_plan.wrappers import GripperLatchWrapper, PlannerSubgoalWrapper
 
-RAKE_ACTIONS = (
-    "move_rake_past_obj", "move_rake_at_obj",
-    *(tool_use.leg_action(r) for r in tool_use.pull_radii(0.05)), "move_obj_to_target_by_rake",
-)  # fmt: skip
-"""The plan actions that move the held rake (the first only in the domain with ``detour``, the legs
-of the pull, ``move_obj_within_<cm>_by_rake``, only with ``pull_step``: every leg of steps of 5 cm)."""
-HOLD_ACTIONS = ("grasp_rake", *RAKE_ACTIONS)  # the grasp domain's step, then the rake's
+RAKE_ACTIONS = ("move_rake_past_obj", "move_rake_at_obj", "move_obj_to_target_by_rake")
+"""The plan actions that move the held rake (the first only in the domain with ``detour``); with
+``pull_step`` the legs of the pull (``move_obj_within_<cm>_by_rake``) too: :func:`moves_rake`."""
 FINGERS = slice(12, 14)  # FetchToolUse's observation: the two finger joints
 RAKE_XY = slice(3, 5)  # and the rake tip's x, y
 CLOSED = 0.045  # a finger opening below this is closed to the 3.2 cm handle's width or less (m)
+
+
+def moves_rake(step: str | None) -> bool:
+    """Whether a plan action moves the held rake: one of :data:`RAKE_ACTIONS` or a leg of the pull."""
+    return step in RAKE_ACTIONS or (step or "").startswith(tool_use.LEG_PREFIX)
+
+
+def table_steps(found, first: tuple[str, ...] = ()) -> list[str]:
+    """The rows of a table by plan action: ``first``, then :data:`RAKE_ACTIONS` with the legs of the
+    pull among ``found`` (the farthest first) before the last leg, the pull to the target."""
+    legs = {step for step in found if step.startswith(tool_use.LEG_PREFIX)}
+    legs = sorted(legs, key=lambda step: -int(step[len(tool_use.LEG_PREFIX) :].split("_")[0]))
+    return [*first, *RAKE_ACTIONS[:-1], *legs, RAKE_ACTIONS[-1]]
 
 
 def probe(model, venv, episodes: int) -> dict[str, np.ndarray]:
@@ -77,7 +86,7 @@ def probe(model, venv, episodes: int) -> dict[str, np.ndarray]:
     opening, of the controller's action; the actor's finger command; the finger opening."""
     rows = defaultdict(list)
     for _, _, obs, action, step in agent_steps(model, venv, episodes):
-        if step in RAKE_ACTIONS:
+        if moves_rake(step):
             raw = {key: value[0] for key, value in venv.get_original_obs().items()}
             closing, opening = action.copy(), action.copy()
             closing[0, 3], opening[0, 3] = -1.0, 1.0
@@ -101,10 +110,10 @@ def agent_steps(model, venv, episodes: int):
 
 
 def step_trace(model, venv, episodes: int) -> list[str]:
-    """One line per step once the plan first grasps or moves the rake (:data:`HOLD_ACTIONS`)."""
+    """One line per step once the plan first grasps or moves the rake (:func:`moves_rake`)."""
     lines, held_in = [], set()
     for episode, t, _, action, step in agent_steps(model, venv, episodes):
-        if step in HOLD_ACTIONS:
+        if step == "grasp_rake" or moves_rake(step):
             held_in.add(episode)
         if episode in held_in:
             raw = {key: value[0] for key, value in venv.get_original_obs().items()}
@@ -120,7 +129,7 @@ def step_trace(model, venv, episodes: int) -> list[str]:
 
 
 def hold_losses(model, venv, episodes: int, noise: float = 0.0) -> tuple[Counter, int]:
-    """Why the plan fell back from a rake step (:data:`RAKE_ACTIONS`), counted; and the steps spent in them.
+    """Why the plan fell back from a rake step (:func:`moves_rake`), counted; and the steps spent in them.
     ``noise``: the std of Gaussian noise added to the actor's actions, as DDPG explores in training."""
     losses, rake_steps, rng = Counter(), 0, np.random.default_rng(0)
     for episode in range(episodes):
@@ -128,7 +137,7 @@ def hold_losses(model, venv, episodes: int, noise: float = 0.0) -> tuple[Counter
         obs, done, before, closed = venv.reset(), [False], None, False
         while not done[0]:
             planner = active_planner(venv)
-            if before in RAKE_ACTIONS and planner.next_action in ("move_gripper_to_rake", "grasp_rake"):
+            if moves_rake(before) and planner.next_action in ("move_gripper_to_rake", "grasp_rake"):
                 if "(gripper_at rake)" in planner.state:
                     opening = venv.get_original_obs()["observation"][0, OPENING_OBSERVED]
                     if opening < OPENING_HOLD:
@@ -141,7 +150,7 @@ def hold_losses(model, venv, episodes: int, noise: float = 0.0) -> tuple[Counter
                     offset = achieved[:3] - (achieved[3:6] + GRASP_OFFSET)
                     losses[f"the gripper left the grasp point, most along {'xyz'[np.argmax(np.abs(offset))]}"] += 1
             before = planner.next_action
-            rake_steps += before in RAKE_ACTIONS
+            rake_steps += moves_rake(before)
             action, _ = model.predict(obs, deterministic=True)
             if noise:
                 action = np.clip(action + rng.normal(0.0, noise, action.shape), -1.0, 1.0)
@@ -163,18 +172,17 @@ def fingers_commanded_closed(venv, action: np.ndarray) -> bool:
 
 GOAL_SLOTS = {"gripper": (0, 1), "rake": (3, 4), "gripper and rake": (0, 1, 3, 4)}
 """The subgoal's x, y entries that ``--goal-sensitivity`` moves (the grasp domain's goal vector)."""
-SENSITIVITY_STEPS = ("move_gripper_to_rake", *RAKE_ACTIONS)
 
 
 def goal_sensitivity(model, venv, episodes: int, shift: float = 0.1) -> dict:
-    """How the actor's arm command follows its subgoal: at each step under one of
-    :data:`SENSITIVITY_STEPS`, the change of the action's x (y) when the subgoal's slots of
+    """How the actor's arm command follows its subgoal: at each step under the reach or a rake step
+    (:func:`moves_rake`), the change of the action's x (y) when the subgoal's slots of
     :data:`GOAL_SLOTS` move ``shift`` along x (y) less when they move ``-shift``; mean per
     (plan action, slots, axis). A controller that steers toward the slots answers with a positive
     change (``2 * shift`` times its gain, short of the action's bound), one that ignores them with 0."""
     found = defaultdict(list)
     for *_, step in agent_steps(model, venv, episodes):
-        if step in SENSITIVITY_STEPS:
+        if step == "move_gripper_to_rake" or moves_rake(step):
             raw = venv.get_original_obs()
             for slots, entries in GOAL_SLOTS.items():
                 for axis in (0, 1):
@@ -356,9 +364,7 @@ def main() -> None:
         found = goal_sensitivity(model, venv, args.episodes)
         print("| plan action | subgoal slots moved 20 cm | action x change (along x) | action y change (along y) |")
         print("| --- | --- | --- | --- |")
-        for step in SENSITIVITY_STEPS:
-            if step.startswith("move_obj_within_") and not any(key[0] == step for key in found):
-                continue  # a leg this domain's pull_step does not make, or the agent never reached
+        for step in table_steps({key[0] for key in found}, first=("move_gripper_to_rake",)):
             for slots in GOAL_SLOTS:
                 x, y = found.get((step, slots, "x")), found.get((step, slots, "y"))
                 cells = " | ".join("-" if v is None else f"{v:+.3f}" for v in (x, y))
@@ -368,9 +374,7 @@ def main() -> None:
     columns = "steps | Q actor | Q closing | Q opening | Q controller | controller above | finger command | opening"
     print(f"| plan action | {columns} |")
     print("| --- | --- | --- | --- | --- | --- | --- | --- | --- |")
-    for step in RAKE_ACTIONS:
-        if step not in found and step.startswith("move_obj_within_"):
-            continue  # a leg this domain's pull_step does not make, or the agent never reached
+    for step in table_steps(found):
         if step not in found:
             print(f"| {step} | 0 | - | - | - | - | - | - | - |")
             continue

@@ -317,6 +317,20 @@ def test_env_kwargs_reach_the_env_and_eval_env_kwargs_the_evaluations(tmp_path):
                      traced.stdout), traced.stdout  # fmt: skip
 
 
+def test_rake_probe_counts_the_pulls_legs_as_rake_steps_and_lists_them_farthest_first_before_the_pull():
+    sys.path.insert(0, str(ROOT / "benchmarks"))
+    from rake_probe import RAKE_ACTIONS, moves_rake, table_steps
+
+    from sb3_plan.domains import tool_use
+
+    legs = [tool_use.leg_action(r) for r in tool_use.pull_radii(0.12)]  # 36, 24 and 12 cm
+    assert all(moves_rake(step) for step in [*RAKE_ACTIONS, *legs])
+    assert not any(moves_rake(step) for step in ("grasp_rake", "move_gripper_to_rake", None))
+    rows = table_steps({legs[2], legs[0], "grasp_rake", legs[1]}, first=("move_gripper_to_rake",))
+    assert rows == ["move_gripper_to_rake", *RAKE_ACTIONS[:2], *legs, RAKE_ACTIONS[2]]
+    assert table_steps(set()) == list(RAKE_ACTIONS)
+
+
 def test_rake_probe_counts_the_transitions_that_moved_the_rake_and_those_with_closed_fingers(tmp_path):
     import pickle
     from types import SimpleNamespace

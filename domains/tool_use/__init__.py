@@ -83,9 +83,13 @@ def within_atom(radius: float) -> str:
     return f"(obj_within_{round(radius * 100)} obj)"
 
 
+LEG_PREFIX = "move_obj_within_"
+"""How the name of every leg of the pull begins."""
+
+
 def leg_action(radius: float) -> str:
     """The plan action of the pull's leg that ends ``radius`` (m) from the target."""
-    return f"move_obj_within_{round(radius * 100)}_by_rake"
+    return f"{LEG_PREFIX}{round(radius * 100)}_by_rake"
 
 
 def strips_domain(grasp: bool = False, detour: bool = False, radii: tuple[float, ...] = ()) -> StripsDomain:
