@@ -887,19 +887,24 @@ grasp_run between_fingers+latch+hold10+detour+legs15 "sb3_plan.wrappers.GripperL
 # The detour arm's saves from scripted starts (20 episodes each; its 140k ones again, with the successes by where they started)
 for k in 40 80 140; do for s in 0 1 2; do (cd benchmarks && OMP_NUM_THREADS=1 ../$PY trace_episode.py --trial ../$D/seed$s \
   --checkpoint ${k}000 --episodes 20 --summary --add-wrapper "$SC" > $O/FetchToolUse_detour_seed${s}_${k}k_from_scripted_starts.txt); done; done
-# its saves from the usual start and from scripted starts (20 episodes each), and at 80k its fallbacks and seed 0's steps
-# from scripted starts
+# its saves from the usual start and from scripted starts (20 episodes each); at 80k and 180k its fallbacks from scripted
+# starts, at 180k how its actors follow their subgoals; seed 0's steps, critic and goal sensitivity at 80k and 120k
 L=runs/grid/sb3_plan_FetchToolUse-v0/ddpg-entities+relational+l2+subgoal_her+gamma98+shared_goals+scripted50+between_fingers+latch+hold10+detour+legs15/kappa0
-for k in 40 80; do for s in 0 1 2; do (cd benchmarks && P=$O/FetchToolUse_legs_seed${s}_${k}k
+for k in 40 80 120 180; do for s in 0 1 2; do (cd benchmarks && P=$O/FetchToolUse_legs_seed${s}_${k}k
   OMP_NUM_THREADS=1 ../$PY trace_episode.py --trial ../$L/seed$s --checkpoint ${k}000 --episodes 20 --summary > ${P}_20_episodes.txt
   OMP_NUM_THREADS=1 ../$PY trace_episode.py --trial ../$L/seed$s --checkpoint ${k}000 --episodes 20 --summary --add-wrapper "$SC" \
     > ${P}_from_scripted_starts.txt); done; done
-for s in 0 1 2; do (cd benchmarks && OMP_NUM_THREADS=1 ../$PY rake_probe.py --trial ../$L/seed$s --checkpoint 80000 --episodes 20 \
-  --scripted-starts 60 --losses > $O/FetchToolUse_legs_seed${s}_80k_losses_scripted_starts.txt); done
-(cd benchmarks && OMP_NUM_THREADS=1 ../$PY rake_probe.py --trial ../$L/seed0 --checkpoint 80000 --episodes 6 --scripted-starts 60 \
-  --steps > $O/FetchToolUse_legs_seed0_80k_steps_scripted_starts.txt)
+for k in 80 180; do for s in 0 1 2; do (cd benchmarks && OMP_NUM_THREADS=1 ../$PY rake_probe.py --trial ../$L/seed$s \
+  --checkpoint ${k}000 --episodes 20 --scripted-starts 60 --losses > $O/FetchToolUse_legs_seed${s}_${k}k_losses_scripted_starts.txt); done; done
+for s in 0 1 2; do (cd benchmarks && OMP_NUM_THREADS=1 ../$PY rake_probe.py --trial ../$L/seed$s --checkpoint 180000 --episodes 10 \
+  --scripted-starts 60 --goal-sensitivity > $O/FetchToolUse_legs_seed${s}_180k_goal_sensitivity_scripted_starts.txt); done
+for k in 80 120; do (cd benchmarks && T="--trial ../$L/seed0 --checkpoint ${k}000 --scripted-starts 60" && P=$O/FetchToolUse_legs_seed0_${k}k
+  OMP_NUM_THREADS=1 ../$PY rake_probe.py $T --episodes 6 --steps > ${P}_steps_scripted_starts.txt
+  OMP_NUM_THREADS=1 ../$PY rake_probe.py $T --episodes 10 > ${P}_critic_scripted_starts.txt
+  OMP_NUM_THREADS=1 ../$PY rake_probe.py $T --episodes 10 --goal-sensitivity > ${P}_goal_sensitivity_scripted_starts.txt); done
 
 # --- Session 28: PointFourRooms with TQC on SAC's settings (zoo_configs/sac.py's entry, its critics TQC's truncated
-# quantile critics: 2 critics of 25 quantiles, the top 2 of each dropped), 3 seeds, beside sac-planned ---
+# quantile critics: 2 critics of 25 quantiles, the top 2 of each dropped), 3 seeds, beside sac-planned; stopped at 40k,
+# once seed 1 had failed the held test (50 % at 30k) ---
 $G --num-cpus 3 --algo tqc --tasks sb3_plan/PointFourRooms-v0 --variants planned --seeds 0 1 2 --steps 200000 --eval-freq 10000 \
   --hyperparams "policy_kwargs=dict(net_arch=[48, 48, 48], n_critics=2)" batch_size=256 gradient_steps=210 --tag sac_settings
