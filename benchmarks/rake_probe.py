@@ -70,14 +70,13 @@ CLOSED = 0.045  # a finger opening below this is closed to the 3.2 cm handle's w
 
 def moves_rake(step: str | None) -> bool:
     """Whether a plan action moves the held rake: one of :data:`RAKE_ACTIONS` or a leg of the pull."""
-    return step in RAKE_ACTIONS or (step or "").startswith(tool_use.LEG_PREFIX)
+    return step in RAKE_ACTIONS or tool_use.leg_radius(step) is not None
 
 
 def table_steps(found, first: tuple[str, ...] = ()) -> list[str]:
     """The rows of a table by plan action: ``first``, then :data:`RAKE_ACTIONS` with the legs of the
     pull among ``found`` (the farthest first) before the last leg, the pull to the target."""
-    legs = {step for step in found if step.startswith(tool_use.LEG_PREFIX)}
-    legs = sorted(legs, key=lambda step: -int(step[len(tool_use.LEG_PREFIX) :].split("_")[0]))
+    legs = sorted({step for step in found if tool_use.leg_radius(step) is not None}, key=tool_use.leg_radius)[::-1]
     return [*first, *RAKE_ACTIONS[:-1], *legs, RAKE_ACTIONS[-1]]
 
 

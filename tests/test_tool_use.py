@@ -184,3 +184,5 @@ def test_the_legs_radii_are_the_multiples_of_the_step_below_the_longest_pull():
     assert tool_use.pull_radii(0.15) == [0.3, 0.15]
     assert tool_use.pull_radii(0.1) == [0.4, 0.3, 0.2, 0.1]
     assert tool_use.pull_radii(0.2) == [0.4, 0.2]
+    assert [tool_use.leg_radius(tool_use.leg_action(r)) for r in tool_use.pull_radii(0.12)] == [0.36, 0.24, 0.12]
+    assert tool_use.leg_radius("move_obj_to_target_by_rake") is None and tool_use.leg_radius(None) is None

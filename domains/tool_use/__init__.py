@@ -92,6 +92,14 @@ def leg_action(radius: float) -> str:
     return f"{LEG_PREFIX}{round(radius * 100)}_by_rake"
 
 
+def leg_radius(action: str | None) -> float | None:
+    """The radius (m) a leg of the pull ends at, read off its name (:func:`leg_action`); None for
+    any other action."""
+    if not (action or "").startswith(LEG_PREFIX):
+        return None
+    return int(action[len(LEG_PREFIX) :].split("_")[0]) / 100
+
+
 def strips_domain(grasp: bool = False, detour: bool = False, radii: tuple[float, ...] = ()) -> StripsDomain:
     """The actions; with ``grasp``, the grasp step and the hold the rake actions need; with
     ``detour``, the point past the block on the way behind it; with ``radii``, the pull's legs."""
