@@ -53,6 +53,7 @@ from trial_logs import Checkpoint, env_steps_at, latest_checkpoint, lay_out_save
 from sb3_plan import zoo
 
 ROOT = Path(__file__).resolve().parents[1]
+METRICS = "sb3_plan.callbacks.SubgoalMetricsCallback"  # a zoo entry's metrics: each trial logs to its own file
 VARIANTS = {  # name: (through the planner, the policy's features)
     "planned": (True, "mlp"),
     "plain": (False, "mlp"),
@@ -121,9 +122,10 @@ def trial_config(
         if isinstance(wrapper, dict) and "sb3_plan.wrappers.ObservationNoiseWrapper" in wrapper:
             wrapper["sb3_plan.wrappers.ObservationNoiseWrapper"]["kappa"] = float(kappa)
     override_planner_kwargs(entry, wrapper_kwargs or {}, f"the {variant} variant of {task}")
-    callbacks = []
-    if "callback" in entry:
-        callbacks.append({"sb3_plan.callbacks.SubgoalMetricsCallback": {"log_path": str(segment / "subgoals.csv")}})
+    callbacks = [
+        {METRICS: {"log_path": str(segment / "subgoals.csv")}} if callback == METRICS else callback
+        for callback in entry.get("callback", [])
+    ]
     if checkpoint_freq > 0:
         callbacks.append(
             {

@@ -1,6 +1,6 @@
 """SB3 callbacks that log what the planner and the subgoals do, beside SB3's own statistics,
-a checkpoint callback that bounds the disk its replay buffers take, and one that turns on scripted
-starts in the training env.
+a checkpoint callback that bounds the disk its replay buffers take, one that turns on scripted
+starts in the training env, and one that acts and evaluates with an averaged actor.
 
 The logging ones read the ``info`` that :class:`~sb3_plan.wrappers.PlannerSubgoalWrapper` writes, so
 they work under any VecEnv and with rl-zoo3 (``callback: sb3_plan.callbacks.SubgoalMetricsCallback``).
@@ -8,12 +8,15 @@ they work under any VecEnv and with rl-zoo3 (``callback: sb3_plan.callbacks.Subg
 
 from __future__ import annotations
 
+import math
 import re
+import weakref
 from collections import deque
 from pathlib import Path
 from typing import Any
 
 import numpy as np
+import torch
 from stable_baselines3.common.callbacks import BaseCallback, CheckpointCallback, EvalCallback
 
 
@@ -211,3 +214,81 @@ class ScriptedStartsInTraining(BaseCallback):
 def _one_env(obs: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
     """A dict observation as a one-env VecEnv's (a leading axis of 1)."""
     return {key: value[None] for key, value in obs.items()}
+
+
+_ACTING_AVERAGES: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
+"""Each model's AveragedActorCallback, with the learn() run it serves: two in one run would swap
+each other's weights."""
+
+
+class AveragedActorCallback(BaseCallback):
+    """Act and evaluate with an exponential moving average of the actor's weights; train the live one.
+
+    An off-policy learner (DDPG, TD3, SAC, TQC) trains its actor between rollouts. This callback puts
+    the live weights back into the actor before each training round and, after it, moves an average
+    toward them by ``1 - exp(-n / horizon)`` for the ``n`` env steps since the last round and loads the
+    average for the next rollout. So the training env's actions, rl-zoo3's evaluations and the
+    checkpoints saved during a rollout come from the average, whose time constant is ``horizon`` env
+    steps, and one training round cannot turn the agent's command around. The model left when
+    training ends holds the average too, so a resumed run trains on from it (its live weights are
+    not saved). rl-zoo3: ``callback: [{sb3_plan.callbacks.AveragedActorCallback: {horizon: 10000}}]``."""
+
+    def __init__(self, horizon: float, verbose: int = 0):
+        super().__init__(verbose)
+        if not horizon > 0:
+            raise ValueError(f"horizon is the average's time constant in env steps, > 0; got {horizon}")
+        self.horizon = float(horizon)
+        self._average: list[torch.Tensor] = []
+        self._live: list[torch.Tensor] = []
+        self._averaged_at = 0
+        self._acting_with_average = False
+
+    def _weights(self) -> list[torch.Tensor]:
+        return [parameter.data for parameter in self.model.actor.parameters()]
+
+    def _on_training_start(self) -> None:
+        if not isinstance(getattr(self.model, "actor", None), torch.nn.Module):
+            raise ValueError(
+                "AveragedActorCallback needs an off-policy actor-critic learner with an actor network (DDPG, TD3, "
+                f"SAC, TQC); got {type(self.model).__name__}"
+            )
+        this_run = getattr(self.model, "start_time", None)  # set anew by each learn()
+        run, other = _ACTING_AVERAGES.get(self.model, (this_run, self))
+        if run == this_run and other is not self:
+            raise ValueError(
+                "the model already acts with another AveragedActorCallback; give it one (the zoo's SAC entries "
+                "have one already)"
+            )
+        _ACTING_AVERAGES[self.model] = (this_run, self)
+        self._average = [weight.clone() for weight in self._weights()]
+        self._live = [weight.clone() for weight in self._weights()]
+        self._averaged_at = self.model.num_timesteps
+        self._acting_with_average = False
+
+    def _act_with_average(self) -> None:
+        if self._acting_with_average:
+            return
+        rate = 1.0 - math.exp(-(self.model.num_timesteps - self._averaged_at) / self.horizon)
+        self._averaged_at = self.model.num_timesteps
+        with torch.no_grad():
+            for average, live, weight in zip(self._average, self._live, self._weights()):
+                live.copy_(weight)
+                average.lerp_(weight, rate)
+                weight.copy_(average)
+        self._acting_with_average = True
+
+    def _on_rollout_start(self) -> None:
+        self._act_with_average()
+
+    def _on_rollout_end(self) -> None:
+        with torch.no_grad():
+            for live, weight in zip(self._live, self._weights()):
+                weight.copy_(live)
+        self._acting_with_average = False
+
+    def _on_step(self) -> bool:
+        return True
+
+    def _on_training_end(self) -> None:
+        self._act_with_average()
+        _ACTING_AVERAGES.pop(self.model, None)

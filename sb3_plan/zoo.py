@@ -95,6 +95,8 @@ LIFT_COLUMN = {"column": 0.12, "column_from": 0.085}
 over the block below does not, nor the hover's 14 cm (docs/results.md, sessions 18 and 20)."""
 MIXTURE_NORMALIZE = f"{{'norm_obs': True, 'norm_reward': False, 'norm_obs_keys': {list(OBS_KEYS)}}}"
 """A mixture's VecNormalize: its ``object_mask`` stays 0 or 1."""
+AVERAGED_ACTOR = {"sb3_plan.callbacks.AveragedActorCallback": {"horizon": 10000}}
+"""SAC acts and is evaluated with a moving average of its actor's weights over about 10k env steps."""
 ALGOS = ("ddpg", "td3", "sac", "tqc")
 PLANNER = "sb3_plan.wrappers.PlannerSubgoalWrapper"
 NOISE = "sb3_plan.wrappers.ObservationNoiseWrapper"  # kappa 0 here; benchmarks/run_grid.py sets it
@@ -148,11 +150,12 @@ def td3(task: Task, planned: bool = True, plans_inside: bool = False) -> dict:
 def sac(task: Task, planned: bool = True, plans_inside: bool = False) -> dict:
     """SAC with DDPG's networks, batch, learning rate and update ratio: a stochastic actor whose
     entropy bonus is tuned (``ent_coef`` auto) instead of DDPG's action noise, SB3's twin critics,
-    no target clamp (SB3's SAC policy has none)."""
+    no target clamp (SB3's SAC policy has none); it acts and is evaluated with a
+    :data:`AVERAGED_ACTOR` average of its actor's weights."""
     entry = {k: v for k, v in ddpg(task, planned, plans_inside).items() if k not in ("noise_type", "noise_std")}
     width = task.width
     return {**entry, "policy": "MultiInputPolicy", "policy_kwargs": f"dict(net_arch=[{width}, {width}, {width}])",
-            "ent_coef": "auto"}  # fmt: skip
+            "ent_coef": "auto", "callback": [*entry.get("callback", []), copy.deepcopy(AVERAGED_ACTOR)]}  # fmt: skip
 
 
 def tqc(task: Task, planned: bool = True, plans_inside: bool = False) -> dict:

@@ -164,3 +164,67 @@ def test_tensorboard_gets_the_subgoal_curves(tmp_path):
     events = EventAccumulator(str(run))
     events.Reload()
     assert {"subgoals/plan_progress", "subgoals/subgoals_reached"} <= set(events.Tags()["scalars"])
+
+
+def _actor_weights(model) -> list[np.ndarray]:
+    return [p.detach().numpy().copy() for p in model.actor.parameters()]
+
+
+def test_the_averaged_actor_acts_between_training_rounds_and_the_live_one_trains():
+    import torch
+
+    from sb3_plan.callbacks import AveragedActorCallback
+
+    model = DDPG("MultiInputPolicy", PointGoalEnv(), learning_starts=10, buffer_size=500, seed=0)
+    averaged = AveragedActorCallback(horizon=100)
+    averaged.init_callback(model)
+    averaged.on_training_start({}, {})
+    start = _actor_weights(model)
+    with torch.no_grad():  # a training round moves the live weights
+        for p in model.actor.parameters():
+            p.add_(1.0)
+    model.num_timesteps += 100
+    averaged.on_rollout_start()
+    rate = 1 - np.exp(-1.0)
+    for acting, before in zip(_actor_weights(model), start):
+        np.testing.assert_allclose(acting, before + rate, rtol=1e-5, atol=1e-5)
+    averaged.on_rollout_end()  # the next training round starts from the live weights
+    for live, before in zip(_actor_weights(model), start):
+        np.testing.assert_allclose(live, before + 1.0, rtol=1e-6, atol=1e-6)
+    averaged.on_training_end()
+    for acting, before in zip(_actor_weights(model), start):
+        np.testing.assert_allclose(acting, before + rate, rtol=1e-5, atol=1e-5)
+
+
+def test_a_model_trained_with_the_averaged_actor_ends_holding_the_average():
+    from sb3_plan.callbacks import AveragedActorCallback
+
+    model = DDPG("MultiInputPolicy", PointGoalEnv(), learning_starts=20, buffer_size=500, seed=0,
+                 train_freq=(10, "step"), gradient_steps=5)  # fmt: skip
+    averaged = AveragedActorCallback(horizon=1e9)  # an average that hardly moves
+    start = _actor_weights(model)
+    model.learn(200, callback=averaged)
+    for acting, before in zip(_actor_weights(model), start):
+        np.testing.assert_allclose(acting, before, atol=1e-5)
+    assert any(not np.allclose(live.numpy(), before) for live, before in zip(averaged._live, start))
+
+
+def test_the_averaged_actor_rejects_bad_arguments():
+    from stable_baselines3 import PPO
+
+    from sb3_plan.callbacks import AveragedActorCallback
+
+    with pytest.raises(ValueError, match="horizon is the average's time constant"):
+        AveragedActorCallback(horizon=0)
+    model = PPO("MultiInputPolicy", PointGoalEnv(), n_steps=16, batch_size=16)
+    with pytest.raises(ValueError, match="needs an off-policy actor-critic learner"):
+        model.learn(16, callback=AveragedActorCallback(horizon=10))
+
+
+def test_two_averaged_actors_on_one_model_are_refused():
+    from sb3_plan.callbacks import AveragedActorCallback
+
+    model = DDPG("MultiInputPolicy", PointGoalEnv(), learning_starts=10, buffer_size=500, seed=0)
+    with pytest.raises(ValueError, match="already acts with another AveragedActorCallback"):
+        model.learn(20, callback=[AveragedActorCallback(horizon=10), AveragedActorCallback(horizon=10)])
+    model.learn(20, callback=AveragedActorCallback(horizon=10))  # one is fine after the refusal

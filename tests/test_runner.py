@@ -187,6 +187,11 @@ def test_trial_config_overrides_wrapper_kwargs_and_hyperparams_and_refuses_them_
     ]["callback"]
     names = [next(iter(c)) if isinstance(c, dict) else c for c in callbacks]
     assert names == ["sb3_plan.callbacks.SubgoalMetricsCallback", "sb3_plan.callbacks.PrunedCheckpointCallback", shared]
+    sac = trial_config("sb3_plan/PointFourRooms-v0", "sac", "planned", 0.0, tmp_path, 0)["sb3_plan/PointFourRooms-v0"]
+    assert sac["callback"] == [  # the entry's own callbacks kept, its metrics logged to the trial's file
+        {"sb3_plan.callbacks.SubgoalMetricsCallback": {"log_path": str(tmp_path / "subgoals.csv")}},
+        {"sb3_plan.callbacks.AveragedActorCallback": {"horizon": 10000}},
+    ]
     with pytest.raises(ValueError, match="no PlannerSubgoalWrapper"):
         trial_config("FetchPickAndPlace-v4", "ddpg", "plain", 0.0, tmp_path, 0, {"replan_patience": 3})
 

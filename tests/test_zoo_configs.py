@@ -43,6 +43,13 @@ def test_the_plain_twin_is_the_planned_entry_without_the_planner():
         }
 
 
+def test_sac_acts_with_an_averaged_actor_planned_and_plain():
+    for planned in (True, False):
+        for env_id, entry in zoo.hyperparams("sac", planned).items():
+            assert zoo.AVERAGED_ACTOR in entry["callback"], env_id
+    assert all("callback" not in entry for entry in zoo.hyperparams("ddpg", planned=False).values())
+
+
 def test_the_paper_settings_for_a_long_task():
     entry = zoo.hyperparams("ddpg")["sb3_plan/AntFourRooms-v0"]
     assert entry["gamma"] == 0.99857 and entry["gradient_steps"] == 210 and entry["buffer_size"] == 1_000_000

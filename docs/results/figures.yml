@@ -190,3 +190,11 @@
   tasks: [sb3_plan/PointFourRooms-v0]
   kappas: [0]
   variants: [sac-planned, tqc-planned+sac_settings, ddpg-planned+g98]
+- suffix: averaged
+  tasks: [sb3_plan/PointFourRooms-v0]
+  kappas: [0]
+  variants: [sac-planned, sac-planned+averaged10k, sac-plain]
+- suffix: averaged
+  tasks: [sb3_plan/FetchStack1-v0]
+  kappas: [0]
+  variants: [ddpg-entities+relational+l2+pnp_targets, ddpg-entities+relational+l2+pnp_targets+averaged10k]
