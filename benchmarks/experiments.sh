@@ -908,3 +908,14 @@ for k in 80 120; do (cd benchmarks && T="--trial ../$L/seed0 --checkpoint ${k}00
 # once seed 1 had failed the held test (50 % at 30k) ---
 $G --num-cpus 3 --algo tqc --tasks sb3_plan/PointFourRooms-v0 --variants planned --seeds 0 1 2 --steps 200000 --eval-freq 10000 \
   --hyperparams "policy_kwargs=dict(net_arch=[48, 48, 48], n_critics=2)" batch_size=256 gradient_steps=210 --tag sac_settings
+
+# --- Session 29: the averaged actor (sb3_plan.callbacks.AveragedActorCallback, horizon 10k env steps). It ran at
+# fd0d136, given through --hyperparams "callback=[{sb3_plan.callbacks.AveragedActorCallback: {horizon: 10000}}]";
+# the zoo's sac entry has it since, so the SAC command is the session-10 one with a tag (a second one is refused) ---
+# PointFourRooms, SAC, 3 seeds, 200k, beside sac-planned (session 10)
+$G --num-cpus 3 --algo sac --tasks sb3_plan/PointFourRooms-v0 --variants planned --seeds 0 1 2 --steps 200000 --eval-freq 10000 \
+  --tag averaged10k
+# FetchStack1 from scratch, the relational object-centric DDPG (session 11's relational+l2+pnp_targets), 3 seeds, 300k
+$G --num-cpus 3 --tasks sb3_plan/FetchStack1-v0 --variants entities --seeds 0 1 2 --steps 300000 --checkpoint-freq 25000 $TK \
+    --hyperparams "policy_kwargs=dict(net_arch=[256, 256], target_q_bounds=(-50, 0), action_l2=1.0, $X)" \
+    "callback=[{sb3_plan.callbacks.AveragedActorCallback: {horizon: 10000}}]" --tag relational+l2+pnp_targets+averaged10k
