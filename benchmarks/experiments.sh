@@ -919,3 +919,7 @@ $G --num-cpus 3 --algo sac --tasks sb3_plan/PointFourRooms-v0 --variants planned
 $G --num-cpus 3 --tasks sb3_plan/FetchStack1-v0 --variants entities --seeds 0 1 2 --steps 300000 --checkpoint-freq 25000 $TK \
     --hyperparams "policy_kwargs=dict(net_arch=[256, 256], target_q_bounds=(-50, 0), action_l2=1.0, $X)" \
     "callback=[{sb3_plan.callbacks.AveragedActorCallback: {horizon: 10000}}]" --tag relational+l2+pnp_targets+averaged10k
+# FetchToolUse, session 28's legs arm acting with the average (the fourth argument closes ScriptedStartsInTraining's
+# entry and adds the callback after it); started in the session's last 30 min: it resumes from its saves
+grasp_run between_fingers+latch+hold10+detour+legs15+averaged10k "sb3_plan.wrappers.GripperLatchWrapper, " \
+  ", thresholds: {fingers: 0.01}, detour: 0.2, pull_step: 0.15" "}}, {sb3_plan.callbacks.AveragedActorCallback: {horizon: 10000"
