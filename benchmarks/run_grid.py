@@ -53,7 +53,6 @@ from trial_logs import Checkpoint, env_steps_at, latest_checkpoint, lay_out_save
 from sb3_plan import zoo
 
 ROOT = Path(__file__).resolve().parents[1]
-METRICS = "sb3_plan.callbacks.SubgoalMetricsCallback"  # a zoo entry's metrics: each trial logs to its own file
 VARIANTS = {  # name: (through the planner, the policy's features)
     "planned": (True, "mlp"),
     "plain": (False, "mlp"),
@@ -123,7 +122,7 @@ def trial_config(
             wrapper["sb3_plan.wrappers.ObservationNoiseWrapper"]["kappa"] = float(kappa)
     override_planner_kwargs(entry, wrapper_kwargs or {}, f"the {variant} variant of {task}")
     callbacks = [
-        {METRICS: {"log_path": str(segment / "subgoals.csv")}} if callback == METRICS else callback
+        {zoo.METRICS: {"log_path": str(segment / "subgoals.csv")}} if callback == zoo.METRICS else callback
         for callback in entry.get("callback", [])
     ]
     if checkpoint_freq > 0:

@@ -100,6 +100,7 @@ AVERAGED_ACTOR = {"sb3_plan.callbacks.AveragedActorCallback": {"horizon": 10000}
 ALGOS = ("ddpg", "td3", "sac", "tqc")
 PLANNER = "sb3_plan.wrappers.PlannerSubgoalWrapper"
 NOISE = "sb3_plan.wrappers.ObservationNoiseWrapper"  # kappa 0 here; benchmarks/run_grid.py sets it
+METRICS = "sb3_plan.callbacks.SubgoalMetricsCallback"  # a planned entry's; benchmarks/run_grid.py gives it a file
 
 
 def _common(task: Task, planned: bool, plans_inside: bool = False) -> dict:
@@ -109,7 +110,7 @@ def _common(task: Task, planned: bool, plans_inside: bool = False) -> dict:
     if planned:
         if not plans_inside:
             wrappers.append({PLANNER: {}})
-        entry["callback"] = ["sb3_plan.callbacks.SubgoalMetricsCallback"]
+        entry["callback"] = [METRICS]
     return {
         **entry,
         "monitor_kwargs": "dict(info_keywords=('is_success',))",

@@ -3,7 +3,12 @@ import pytest
 from stable_baselines3 import DDPG, HerReplayBuffer
 from stable_baselines3.common.logger import configure
 
-from sb3_plan.callbacks import PrunedCheckpointCallback, SubgoalEvalCallback, SubgoalMetricsCallback
+from sb3_plan.callbacks import (
+    AveragedActorCallback,
+    PrunedCheckpointCallback,
+    SubgoalEvalCallback,
+    SubgoalMetricsCallback,
+)
 from sb3_plan.wrappers import ObservationNoiseWrapper, PlannerSubgoalWrapper
 
 from conftest import make_pick_and_place
@@ -173,8 +178,6 @@ def _actor_weights(model) -> list[np.ndarray]:
 def test_the_averaged_actor_acts_between_training_rounds_and_the_live_one_trains():
     import torch
 
-    from sb3_plan.callbacks import AveragedActorCallback
-
     model = DDPG("MultiInputPolicy", PointGoalEnv(), learning_starts=10, buffer_size=500, seed=0)
     averaged = AveragedActorCallback(horizon=100)
     averaged.init_callback(model)
@@ -197,8 +200,6 @@ def test_the_averaged_actor_acts_between_training_rounds_and_the_live_one_trains
 
 
 def test_a_model_trained_with_the_averaged_actor_ends_holding_the_average():
-    from sb3_plan.callbacks import AveragedActorCallback
-
     model = DDPG("MultiInputPolicy", PointGoalEnv(), learning_starts=20, buffer_size=500, seed=0,
                  train_freq=(10, "step"), gradient_steps=5)  # fmt: skip
     averaged = AveragedActorCallback(horizon=1e9)  # an average that hardly moves
@@ -212,8 +213,6 @@ def test_a_model_trained_with_the_averaged_actor_ends_holding_the_average():
 def test_the_averaged_actor_rejects_bad_arguments():
     from stable_baselines3 import PPO
 
-    from sb3_plan.callbacks import AveragedActorCallback
-
     with pytest.raises(ValueError, match="horizon is the average's time constant"):
         AveragedActorCallback(horizon=0)
     model = PPO("MultiInputPolicy", PointGoalEnv(), n_steps=16, batch_size=16)
@@ -222,8 +221,6 @@ def test_the_averaged_actor_rejects_bad_arguments():
 
 
 def test_two_averaged_actors_on_one_model_are_refused():
-    from sb3_plan.callbacks import AveragedActorCallback
-
     model = DDPG("MultiInputPolicy", PointGoalEnv(), learning_starts=10, buffer_size=500, seed=0)
     with pytest.raises(ValueError, match="already acts with another AveragedActorCallback"):
         model.learn(20, callback=[AveragedActorCallback(horizon=10), AveragedActorCallback(horizon=10)])
