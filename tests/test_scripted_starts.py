@@ -39,6 +39,12 @@ def test_a_scripted_start_is_the_controllers_run_from_the_usual_start():
         assert wrapped.unwrapped.t == steps  # the steps count in the episode
 
 
+def test_min_steps_keeps_the_starts_to_the_later_part_of_the_run():
+    wrapped = ScriptedStartWrapper(PointGoalEnv(), toward_goal, max_steps=5, prob=1.0, min_steps=3)
+    wrapped.reset(seed=0)
+    assert {wrapped.reset()[1]["scripted_steps"] for _ in range(40)} == {3, 4, 5}
+
+
 def test_an_episode_that_ends_during_the_scripted_steps_starts_over_from_the_usual_start():
     wrapped = ScriptedStartWrapper(gym.wrappers.TimeLimit(PointGoalEnv(), 3), toward_goal, max_steps=20, prob=1.0)
     wrapped.reset(seed=0)
@@ -61,6 +67,11 @@ def test_bad_arguments_are_refused_with_what_is_allowed():
         ScriptedStartWrapper(PointGoalEnv(), "rake", max_steps=10)
     with pytest.raises(ValueError, match="at least 1"):
         ScriptedStartWrapper(PointGoalEnv(), toward_goal, max_steps=0)
+    for fewest in (0, 11):
+        with pytest.raises(
+            ValueError, match=r"min_steps is the fewest scripted steps at a reset, from 1 to max_steps \(10\)"
+        ):
+            ScriptedStartWrapper(PointGoalEnv(), toward_goal, max_steps=10, min_steps=fewest)
     with pytest.raises(ValueError, match=r"probability in \[0, 1\]"):
         ScriptedStartWrapper(PointGoalEnv(), toward_goal, max_steps=10, prob=1.5)
     with pytest.raises(ValueError, match=r"probability in \[0, 1\]"):

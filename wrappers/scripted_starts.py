@@ -14,7 +14,7 @@ Controller = Callable[[dict[str, np.ndarray]], np.ndarray]
 
 
 class ScriptedStartWrapper(gym.Wrapper):
-    """With probability ``prob``, end each reset with 1 to ``max_steps`` steps of a scripted controller.
+    """With probability ``prob``, end each reset with ``min_steps`` to ``max_steps`` steps of a scripted controller.
 
     A subgoal the agent has never come near teaches it nothing: HER relabels with the goals it
     reached, and the planner's later subgoals (the rake behind the block, the block at its
@@ -39,11 +39,13 @@ class ScriptedStartWrapper(gym.Wrapper):
         env: the planner's env (its observation is what the controller reads).
         controller: a function from observation to action, or the name of one in
             :mod:`sb3_plan.controllers` (``"fetch_rake"``, ``"fetch_blocks"``, ``"point_mass"``).
-        max_steps: the most scripted steps; the number is drawn uniformly from 1..max_steps.
+        max_steps: the most scripted steps; the number is drawn uniformly from min_steps..max_steps.
         prob: the share of resets that start along the scripted run.
         seed: seeds the draws; ``reset(seed=...)`` seeds them again.
         keep_steps: keep the last reset's scripted transitions for :meth:`pop_scripted_steps`
             (``ScriptedStartsInTraining(replay=True)`` puts them in the replay buffer).
+        min_steps: the fewest scripted steps (1: starts anywhere along the run; more: only its later
+            part, a stage that practises the plan's last steps).
     """
 
     def __init__(
@@ -54,6 +56,7 @@ class ScriptedStartWrapper(gym.Wrapper):
         prob: float = 0.0,
         seed: int | None = None,
         keep_steps: bool = False,
+        min_steps: int = 1,
     ):
         super().__init__(env)
         if isinstance(controller, str):
@@ -65,8 +68,12 @@ class ScriptedStartWrapper(gym.Wrapper):
             raise TypeError(f"controller must be a function from observation to action or its name, got {controller!r}")
         if int(max_steps) < 1:
             raise ValueError(f"max_steps is the most scripted steps at a reset, at least 1; got {max_steps}")
+        if not 1 <= int(min_steps) <= int(max_steps):
+            raise ValueError(
+                f"min_steps is the fewest scripted steps at a reset, from 1 to max_steps ({max_steps}); got {min_steps}"
+            )
         self.controller = controller
-        self.max_steps = int(max_steps)
+        self.min_steps, self.max_steps = int(min_steps), int(max_steps)
         self.set_start_prob(prob)
         self._rng = np.random.default_rng(seed)
         self.keep_steps = bool(keep_steps)
@@ -95,7 +102,7 @@ class ScriptedStartWrapper(gym.Wrapper):
         obs, info = self.env.reset(seed=seed, options=options)
         steps, kept = 0, []
         if self.prob and self._rng.uniform() < self.prob:
-            for _ in range(int(self._rng.integers(1, self.max_steps + 1))):
+            for _ in range(int(self._rng.integers(self.min_steps, self.max_steps + 1))):
                 action = self.controller(obs)
                 next_obs, reward, terminated, truncated, step_info = self.env.step(action)
                 steps += 1
