@@ -22,6 +22,7 @@ or the gripper left the grasp point (``(gripper_at rake)``, by the axis it left 
 that opened are told apart by the last finger command: opened by it, or pushed open by the handle
 while it closed them (behind a ``GripperLatchWrapper``, the switch's state).
 ``--noise STD`` adds DDPG's Gaussian exploration noise to the actor's actions (0.2 in training).
+``--target-actor`` acts with DDPG's target actor instead of the saved one (``trace_episode.py``'s).
 
 ``--goal-sensitivity`` asks how the actor's arm command follows its subgoal: under the reach and the
 rake steps, how much the action's x (y) changes when the subgoal's gripper, rake, or both move 20 cm
@@ -52,7 +53,7 @@ import gymnasium as gym
 import numpy as np
 import yaml
 from critic_probe import q_values
-from trace_episode import active_planner, load_trial_agent
+from trace_episode import act_with_target_actor, active_planner, load_trial_agent
 
 import sb3_plan  # noqa: F401  (registers the sb3_plan/ envs)
 from sb3_plan.controllers import fetch_rake
@@ -330,6 +331,7 @@ def main() -> None:
         "--add-wrapper", action="append", default=[], metavar="NAME",
         help="one more env wrapper, after the task's (a name, or a YAML mapping of a name to its arguments)",
     )  # fmt: skip
+    parser.add_argument("--target-actor", action="store_true", help="act with the target actor (DDPG, TD3)")
     args = parser.parse_args()
     if args.sweeps:
         print("\n".join(straight_sweeps(args.sweeps)))
@@ -347,6 +349,11 @@ def main() -> None:
     added = [{"sb3_plan.wrappers.ScriptedStartWrapper": scripted}] if args.scripted_starts else []
     added += [yaml.safe_load(wrapper) for wrapper in args.add_wrapper]
     task, _, model, venv = load_trial_agent(args.trial, args.checkpoint, args.algo, add_wrappers=added)
+    if args.target_actor:
+        try:
+            act_with_target_actor(model)
+        except ValueError as error:
+            parser.error(str(error))
     starts = f", started after 1-{args.scripted_starts} scripted steps" if args.scripted_starts else ""
     print(f"{task}, {args.trial} at {args.checkpoint}: {args.episodes} episodes{starts}")
     if args.steps:

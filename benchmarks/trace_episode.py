@@ -20,7 +20,12 @@ stuck); ``--atoms`` prints the planner's abstract state S, its action and G_sub 
 or the action changed (what the planner saw). ``--progress-skipping PATTERN`` also counts plan
 progress over the plans' other actions only, those whose names the regular expression does not match
 (``lift_from_``: the seed paper's plan steps in a blocks domain with ``lift``;
-``lift_from_|move_o\d+_over_`` with ``hover`` too).
+``lift_from_|move_o\d+_over_`` with ``hover`` too). ``--target-actor`` acts with DDPG's or TD3's target
+actor, a polyak average of the live actor over the last few dozen gradient steps, instead of the
+saved actor (in a run with ``AveragedActorCallback`` the saved actor is the long average, and the
+target actor the nearest the save keeps to the live one). ``--zero-actions`` sends zero actions instead
+of the agent's (the arm still; behind a ``GripperLatchWrapper`` the fingers keep their switch): the
+floor for starts that end in success without the agent.
 """
 
 from __future__ import annotations
@@ -76,6 +81,14 @@ def load_carried(algo: str, model_path: Path, stats_path: Path, make, entities: 
     venv = VecNormalize(DummyVecEnv([make]), training=False, norm_reward=False, norm_obs_keys=list(OBS_KEYS))
     carry_saved_normalization(stats_path, venv, entities)
     return load_agent(ALGOS[algo], str(model_path), venv, custom_objects=NO_BUFFER), venv
+
+
+def act_with_target_actor(model) -> None:
+    """Load a DDPG or TD3 agent's target actor into its actor, which then acts."""
+    if not hasattr(model, "actor_target"):
+        name = type(model).__name__
+        raise ValueError(f"--target-actor needs a learner with a target actor (DDPG, TD3); {name} has none")
+    model.actor.load_state_dict(model.actor_target.state_dict())
 
 
 def active_planner(venv) -> PlannerSubgoalWrapper:
@@ -150,6 +163,10 @@ def main() -> None:
         "--progress-skipping", default="", metavar="PATTERN",
         help="also count plan progress without the actions whose names PATTERN matches (re.match: lift_from_)",
     )  # fmt: skip
+    parser.add_argument(
+        "--target-actor", action="store_true", help="act with the target actor (DDPG, TD3) instead of the saved actor"
+    )
+    parser.add_argument("--zero-actions", action="store_true", help="send zero actions instead of the agent's")
     args = parser.parse_args()
     if args.task and args.task_from:
         parser.error("--task and --task-from name the same thing; give one")
@@ -178,6 +195,11 @@ def main() -> None:
         model, venv = load_carried(args.algo, model_path, stats_path, make, args.carry)
     else:
         model, venv = load_normalised(args.algo, model_path, stats_path, make)
+    if args.target_actor:
+        try:
+            act_with_target_actor(model)
+        except ValueError as error:
+            parser.error(str(error))
 
     successes, progress, progress_without, started_at = [], [], [], []
     for episode in range(args.episodes):
@@ -190,6 +212,8 @@ def main() -> None:
         atoms, seen = [], None
         while not done[0]:
             action, _ = model.predict(obs, deterministic=True)
+            if args.zero_actions:
+                action = np.zeros_like(action)
             actions.append(action[0])
             if args.progress_skipping:  # the state the agent acts in (the reset's, then each step's)
                 lengths.append(plan_length_without(active_planner(venv), args.progress_skipping))

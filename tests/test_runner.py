@@ -137,6 +137,13 @@ def test_killed_trial_resumes_from_its_checkpoint_and_a_finished_one_extends(tmp
     assert checkpoint_files(trial, "1500")[0].is_relative_to(trial / "from1000")
     with pytest.raises(SystemExit, match="no save at step 999; its saves: 1000, 1500, 2000"):
         checkpoint_files(trial, "999")
+    from actor_drift import actor_weights, relative_distance
+
+    first, last = actor_weights(trial, "1000"), actor_weights(trial, "final")  # saves of two segments
+    assert first.ndim == 1 and first.shape == last.shape == actor_weights(trial, "1000", "actor_target.").shape
+    assert relative_distance(first, first) == 0 and relative_distance(2 * first, first) == pytest.approx(1.0)
+    with pytest.raises(SystemExit, match="has no critic_target.x"):
+        actor_weights(trial, "1000", "critic_target.x")
 
     # A new variant fine-tunes the finished trial's agent: its model and statistics, not its buffer.
     init_from = ["--init-from", str(trial.parent / "seed{seed}")]
@@ -320,6 +327,27 @@ def test_env_kwargs_reach_the_env_and_eval_env_kwargs_the_evaluations(tmp_path):
     assert re.search(r"2 episodes started along a scripted run; by the plan progress they started at 0, 1, \.\.\.: "
                      r"\[.*\]; \d of them went further; successes by the progress they started at: \[[\d, ]*\]",
                      traced.stdout), traced.stdout  # fmt: skip
+    still = subprocess.run([*trace, "--zero-actions"], cwd=ROOT / "benchmarks", capture_output=True, text=True,
+                           timeout=300)  # fmt: skip
+    assert still.returncode == 0, still.stderr[-2000:]
+    assert "success 0% over 2 episodes" in still.stdout and "plan progress 0, 1, ...: [2]" in still.stdout, still.stdout
+
+
+def test_trace_episode_acts_with_the_target_actor_and_refuses_a_learner_without_one():
+    sys.path.insert(0, str(ROOT / "benchmarks"))
+    import torch
+    from stable_baselines3 import DDPG, SAC
+    from trace_episode import act_with_target_actor
+
+    model = DDPG("MlpPolicy", "Pendulum-v1", policy_kwargs={"net_arch": [8]})
+    with torch.no_grad():
+        for weight in model.actor_target.parameters():
+            weight.add_(1.0)  # the target actor apart from the actor
+    act_with_target_actor(model)
+    target = dict(model.actor_target.named_parameters())
+    assert all(torch.equal(weight, target[name]) for name, weight in model.actor.named_parameters())
+    with pytest.raises(ValueError, match="needs a learner with a target actor .DDPG, TD3.; SAC has none"):
+        act_with_target_actor(SAC("MlpPolicy", "Pendulum-v1", policy_kwargs={"net_arch": [8]}))
 
 
 def test_rake_probe_counts_the_pulls_legs_as_rake_steps_and_lists_them_farthest_first_before_the_pull():
