@@ -923,3 +923,46 @@ $G --num-cpus 3 --tasks sb3_plan/FetchStack1-v0 --variants entities --seeds 0 1 
 # entry and adds the callback after it); started in the session's last 30 min: it resumes from its saves
 grasp_run between_fingers+latch+hold10+detour+legs15+averaged10k "sb3_plan.wrappers.GripperLatchWrapper, " \
   ", thresholds: {fingers: 0.01}, detour: 0.2, pull_step: 0.15" "}}, {sb3_plan.callbacks.AveragedActorCallback: {horizon: 10000"
+
+# --- Session 30: the FetchToolUse averaged arm (session 29's command above) resumed from its 20k saves, stopped at
+# its 140k ones; its saves from the usual start and from scripted starts (20 episodes each), acting with the saved
+# actor (the average) and with the target actor (nearest the live one), and how its actors follow the reach's
+# subgoal; the legs arm's (session 28) at the same saves; how far the actors' weights move (FetchStack1's averaged
+# run of session 29 beside) ---
+A=runs/grid/sb3_plan_FetchToolUse-v0/ddpg-entities+relational+l2+subgoal_her+gamma98+shared_goals+scripted50+between_fingers+latch+hold10+detour+legs15+averaged10k/kappa0
+L=runs/grid/sb3_plan_FetchToolUse-v0/ddpg-entities+relational+l2+subgoal_her+gamma98+shared_goals+scripted50+between_fingers+latch+hold10+detour+legs15/kappa0
+F=runs/grid/sb3_plan_FetchStack1-v0/ddpg-entities+relational+l2+pnp_targets+averaged10k/kappa0
+for k in 40 80 120; do for s in 0 1 2; do (cd benchmarks && P=$O/FetchToolUse_averaged_seed${s}_${k}k
+  for who in "" --target-actor; do W=${who:+_target_actor}
+    OMP_NUM_THREADS=1 ../$PY trace_episode.py --trial ../$A/seed$s --checkpoint ${k}000 --episodes 20 --summary $who \
+      > ${P}${W}_20_episodes.txt
+    OMP_NUM_THREADS=1 ../$PY trace_episode.py --trial ../$A/seed$s --checkpoint ${k}000 --episodes 20 --summary $who \
+      --add-wrapper "$SC" > ${P}${W}_from_scripted_starts.txt
+    OMP_NUM_THREADS=1 ../$PY rake_probe.py --trial ../$A/seed$s --checkpoint ${k}000 --episodes 5 --goal-sensitivity $who \
+      > ${P}${W}_goal_sensitivity.txt; done
+  OMP_NUM_THREADS=1 ../$PY rake_probe.py --trial ../$L/seed$s --checkpoint ${k}000 --episodes 5 --goal-sensitivity \
+    > $O/FetchToolUse_legs_seed${s}_${k}k_goal_sensitivity.txt); done; done
+for s in 0 1 2; do (cd benchmarks && for T in averaged legs; do [ $T = averaged ] && D=$A || D=$L
+  OMP_NUM_THREADS=1 ../$PY actor_drift.py --trial ../$D/seed$s --checkpoints 20000 40000 80000 120000 140000 \
+    > $O/FetchToolUse_${T}_seed${s}_actor_drift.txt; done
+  OMP_NUM_THREADS=1 ../$PY actor_drift.py --trial ../$F/seed$s --checkpoints 25000 50000 100000 150000 250000 \
+    > ../docs/results/averaged/FetchStack1_averaged_seed${s}_actor_drift.txt); done
+# The rake and block positions a start begins at, by the scripted steps before it (12 starts each)
+OMP_NUM_THREADS=1 $PY benchmarks/scripted_start_progress.py --trial $A/seed0 --steps 24 30 36 42 48 54 60 66 72 78 \
+  > docs/results/grasp/FetchToolUse_legs_scripted_start_progress.txt
+# The pull stage: the legs arm (session 28) with every episode, training and evaluation, started after 40-75 steps of
+# the scripted controller (the rake behind the block, or one or two legs on), no ScriptedStartsInTraining; 3 seeds
+XG="features_extractor_class=__import__('sb3_plan.extractors', fromlist=['x']).EntityExtractor, features_extractor_kwargs=dict(entities='fetch_tool_use_grasp', token_layers=(256,), embed_dim=128, robot_context=True)"
+$G --num-cpus 3 --tasks sb3_plan/FetchToolUse-v0 --variants entities --seeds 0 1 2 --steps 300000 --checkpoint-freq 20000 \
+  --eval-freq 10000 --eval-episodes 20 \
+  --hyperparams "policy_kwargs=dict(net_arch=[256, 256], target_q_bounds=(-50, 0), action_l2=1.0, $XG)" gamma=0.98 \
+    "replay_buffer_class=__import__('sb3_plan.replay', fromlist=['x']).SubgoalHerReplayBuffer" \
+    "env_wrapper=[sb3_plan.wrappers.GripperLatchWrapper, {sb3_plan.wrappers.ObservationNoiseWrapper: {kappa: 0.0}}, {sb3_plan.wrappers.PlannerSubgoalWrapper: {domain_kwargs: {grasp: true, thresholds: {fingers: 0.01}, detour: 0.2, pull_step: 0.15}}}, {sb3_plan.wrappers.ScriptedStartWrapper: {controller: fetch_rake, min_steps: 40, max_steps: 75, prob: 1.0}}]" \
+    "callback=[sb3_plan.goal_normalization.SharedGoalStatistics]" \
+  --tag "relational+l2+subgoal_her+gamma98+shared_goals+between_fingers+latch+hold10+detour+legs15+pull_stage"
+# The pull stage's starts without the agent (zero actions; the floor), and the legs arm's saves from them (20 episodes)
+PS="{sb3_plan.wrappers.ScriptedStartWrapper: {controller: fetch_rake, min_steps: 40, max_steps: 75, prob: 1.0}}"
+(cd benchmarks && OMP_NUM_THREADS=1 ../$PY trace_episode.py --trial ../$L/seed0 --checkpoint 80000 --episodes 60 --summary \
+  --zero-actions --add-wrapper "$PS" > $O/FetchToolUse_pull_starts_zero_actions_60_episodes.txt)
+for k in 80 180; do for s in 0 1 2; do (cd benchmarks && OMP_NUM_THREADS=1 ../$PY trace_episode.py --trial ../$L/seed$s \
+  --checkpoint ${k}000 --episodes 20 --summary --add-wrapper "$PS" > $O/FetchToolUse_legs_seed${s}_${k}k_from_pull_starts.txt); done; done

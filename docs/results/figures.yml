@@ -198,3 +198,14 @@
   tasks: [sb3_plan/FetchStack1-v0]
   kappas: [0]
   variants: [ddpg-entities+relational+l2+pnp_targets, ddpg-entities+relational+l2+pnp_targets+averaged10k]
+- suffix: averaged
+  tasks: [sb3_plan/FetchToolUse-v0]
+  kappas: [0]
+  variants: [ddpg-entities+relational+l2+subgoal_her+gamma98+shared_goals+scripted50+between_fingers+latch+hold10+detour+legs15,
+             ddpg-entities+relational+l2+subgoal_her+gamma98+shared_goals+scripted50+between_fingers+latch+hold10+detour+legs15+averaged10k]
+  plan_steps: 6
+- suffix: pull_stage
+  tasks: [sb3_plan/FetchToolUse-v0]
+  kappas: [0]
+  variants: [ddpg-entities+relational+l2+subgoal_her+gamma98+shared_goals+between_fingers+latch+hold10+detour+legs15+pull_stage]
+  plan_steps: 6
