@@ -951,8 +951,8 @@ for s in 0 1 2; do (cd benchmarks && for T in averaged legs; do [ $T = averaged 
 OMP_NUM_THREADS=1 $PY benchmarks/scripted_start_progress.py --trial $A/seed0 --steps 24 30 36 42 48 54 60 66 72 78 \
   > docs/results/grasp/FetchToolUse_legs_scripted_start_progress.txt
 # The pull stage: the legs arm (session 28) with every episode, training and evaluation, started after 40-75 steps of
-# the scripted controller (the rake behind the block, or one or two legs on), no ScriptedStartsInTraining; 3 seeds
-XG="features_extractor_class=__import__('sb3_plan.extractors', fromlist=['x']).EntityExtractor, features_extractor_kwargs=dict(entities='fetch_tool_use_grasp', token_layers=(256,), embed_dim=128, robot_context=True)"
+# the scripted controller (the rake behind the block, or one or two legs on), no ScriptedStartsInTraining; 3 seeds,
+# stopped at 60k (grasp_run's command but for the starts' wrapper and the callbacks; XG as set above it)
 $G --num-cpus 3 --tasks sb3_plan/FetchToolUse-v0 --variants entities --seeds 0 1 2 --steps 300000 --checkpoint-freq 20000 \
   --eval-freq 10000 --eval-episodes 20 \
   --hyperparams "policy_kwargs=dict(net_arch=[256, 256], target_q_bounds=(-50, 0), action_l2=1.0, $XG)" gamma=0.98 \
@@ -966,3 +966,9 @@ PS="{sb3_plan.wrappers.ScriptedStartWrapper: {controller: fetch_rake, min_steps:
   --zero-actions --add-wrapper "$PS" > $O/FetchToolUse_pull_starts_zero_actions_60_episodes.txt)
 for k in 80 180; do for s in 0 1 2; do (cd benchmarks && OMP_NUM_THREADS=1 ../$PY trace_episode.py --trial ../$L/seed$s \
   --checkpoint ${k}000 --episodes 20 --summary --add-wrapper "$PS" > $O/FetchToolUse_legs_seed${s}_${k}k_from_pull_starts.txt); done; done
+# The pull stage's saves (its own starts; 20 episodes each, successes by the plan progress they started at) and how its
+# holds are lost (20 episodes)
+P=runs/grid/sb3_plan_FetchToolUse-v0/ddpg-entities+relational+l2+subgoal_her+gamma98+shared_goals+between_fingers+latch+hold10+detour+legs15+pull_stage/kappa0
+for k in 20 40 60; do for s in 0 1 2; do (cd benchmarks && Q=$O/FetchToolUse_pull_stage_seed${s}_${k}k
+  OMP_NUM_THREADS=1 ../$PY trace_episode.py --trial ../$P/seed$s --checkpoint ${k}000 --episodes 20 --summary > ${Q}_20_episodes.txt
+  OMP_NUM_THREADS=1 ../$PY rake_probe.py --trial ../$P/seed$s --checkpoint ${k}000 --episodes 20 --losses > ${Q}_losses.txt); done; done
