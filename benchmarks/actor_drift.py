@@ -11,19 +11,18 @@ listed save's. Reads the saves' ``policy.pth`` only.
 from __future__ import annotations
 
 import argparse
-import io
-import zipfile
 from pathlib import Path
 
 import torch
+from stable_baselines3.common.save_util import load_from_zip_file
 from trace_episode import checkpoint_files
 
 
 def actor_weights(trial: Path, checkpoint: str, prefix: str = "actor.") -> torch.Tensor:
     """The weights of a save's network whose parameter names start with ``prefix``, as one vector."""
     model_path, _ = checkpoint_files(trial, checkpoint)
-    with zipfile.ZipFile(model_path) as saved:
-        state = torch.load(io.BytesIO(saved.read("policy.pth")), map_location="cpu")
+    _, params, _ = load_from_zip_file(model_path, load_data=False, device="cpu")
+    state = params["policy"]
     weights = [value.flatten().float() for name, value in sorted(state.items()) if name.startswith(prefix)]
     if not weights:
         raise SystemExit(f"{model_path} has no {prefix}* weights (a learner with a target actor: DDPG, TD3)")

@@ -3,8 +3,9 @@
     python benchmarks/scripted_start_progress.py --trial runs/grid/sb3_plan_FetchToolUse-v0/<variant>/kappa0/seed0 \\
         --steps 24 36 48 60 [--starts 12] [--controller fetch_rake]
 
-Builds the trial's task from its config.yml (its wrappers, without its ``ScriptedStartWrapper``) and,
-for each k, starts ``--starts`` episodes after exactly k scripted steps (``min_steps = max_steps = k``).
+Builds the trial's task from its config.yml (its wrappers, without its ``ScriptedStartWrapper``) with the
+env arguments it was evaluated with and, for each k, starts ``--starts`` episodes after exactly k
+scripted steps (``min_steps = max_steps = k``).
 It prints k and how many starts begin at plan progress 0, 1, ...: the range of k to give
 ``ScriptedStartWrapper(min_steps=..., max_steps=...)`` for a stage that starts at a given plan step.
 """
@@ -18,6 +19,7 @@ import gymnasium as gym
 import numpy as np
 import yaml
 from rl_zoo3.utils import get_wrapper_class
+from trace_episode import trial_env_kwargs
 
 import sb3_plan  # noqa: F401  (registers the sb3_plan/ envs)
 from sb3_plan.wrappers import ScriptedStartWrapper
@@ -32,7 +34,7 @@ def main() -> None:
     args = parser.parse_args()
     task, entry = next(iter(yaml.safe_load((args.trial / "config.yml").read_text()).items()))
     entry["env_wrapper"] = [w for w in entry.get("env_wrapper", []) if "ScriptedStartWrapper" not in str(w)]
-    env = get_wrapper_class(entry)(gym.make(task))
+    env = get_wrapper_class(entry)(gym.make(task, **trial_env_kwargs(args.trial)))
     print(f"{task}: starts by plan progress 0, 1, ... after k scripted steps ({args.starts} starts each)")
     for k in args.steps:
         starts = ScriptedStartWrapper(env, args.controller, max_steps=k, min_steps=k, prob=1.0)
