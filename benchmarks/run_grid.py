@@ -323,8 +323,10 @@ def run_trial(trial: Trial, out: str, schedule: Schedule) -> dict:
 def fork(source_trial: Path, step: int, folder: Path, entry: dict) -> str:
     """Lay ``source_trial``'s save at ``step`` (model, replay buffer, statistics) out as ``folder``'s
     own checkpoint, so the trial resumes from it with its own config; "" or what is missing."""
-    save = next((c for c in saves(source_trial) if c.step == step), None)
-    if save is None or not save.replay_buffer.exists() or save.vecnormalize is None:
+    at_step = [c for c in saves(source_trial) if c.step == step]  # a finished segment's end has two: its
+    # last checkpoint, whose buffer was pruned, and its final save
+    save = next((c for c in at_step if c.replay_buffer.exists() and c.vecnormalize is not None), None)
+    if save is None:
         found = ", ".join(str(c.step) for c in saves(source_trial) if c.replay_buffer.exists()) or "none"
         return f"--fork-from {source_trial} has no complete save at {step} (with its replay buffer: {found})"
     lay_out_save(save, folder)

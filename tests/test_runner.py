@@ -482,6 +482,34 @@ def test_a_fork_continues_the_sources_save_with_its_buffer_under_its_own_config(
     assert wall_seconds(folder) == 0  # its top folder holds the save, no training of its own
 
 
+def test_a_fork_at_a_finished_segments_end_takes_its_final_save_not_the_pruned_checkpoint(tmp_path):
+    sys.path.insert(0, str(ROOT / "benchmarks"))
+    import yaml
+    from run_grid import fork
+    from trial_logs import latest_checkpoint
+
+    source, folder = tmp_path / "source", tmp_path / "fork"
+    segment = source / "from1000"
+    (segment / "checkpoints").mkdir(parents=True)
+    for name in ("rl_model_500_steps.zip", "rl_model_vecnormalize_500_steps.pkl"):  # its buffer pruned at the end
+        (segment / "checkpoints" / name).write_text(name)
+    run = segment / "logs" / "ddpg" / "sb3_plan-FetchStack2-v0_1"
+    (run / "sb3_plan-FetchStack2-v0").mkdir(parents=True)
+    for path in (
+        run / "sb3_plan-FetchStack2-v0.zip",
+        run / "replay_buffer.pkl",
+        run / "sb3_plan-FetchStack2-v0" / "vecnormalize.pkl",
+    ):
+        path.write_text(path.name)
+    (segment / "segment.yml").write_text(yaml.safe_dump({"start": 1000, "steps": 500}))
+    entry = {"sb3_plan/FetchStack2-v0": {"normalize": "{'norm_obs': True}"}}
+    (segment / "config.yml").write_text(yaml.safe_dump(entry))
+    assert fork(source, 1500, folder, entry) == ""
+    save = latest_checkpoint(folder)
+    assert save.step == 1500 and save.replay_buffer.read_text() == "replay_buffer.pkl"
+    assert save.model.read_text() == "sb3_plan-FetchStack2-v0.zip"
+
+
 def test_a_kept_agent_is_a_save_without_its_buffer_that_a_trial_can_start_from(tmp_path):
     sys.path.insert(0, str(ROOT / "benchmarks"))
     import yaml
