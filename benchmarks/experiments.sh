@@ -972,3 +972,36 @@ P=runs/grid/sb3_plan_FetchToolUse-v0/ddpg-entities+relational+l2+subgoal_her+gam
 for k in 20 40 60; do for s in 0 1 2; do (cd benchmarks && Q=$O/FetchToolUse_pull_stage_seed${s}_${k}k
   OMP_NUM_THREADS=1 ../$PY trace_episode.py --trial ../$P/seed$s --checkpoint ${k}000 --episodes 20 --summary > ${Q}_20_episodes.txt
   OMP_NUM_THREADS=1 ../$PY rake_probe.py --trial ../$P/seed$s --checkpoint ${k}000 --episodes 20 --losses > ${Q}_losses.txt); done; done
+
+# --- Session 31: a reverse curriculum on the scripted run, forked from the pull stage's 60k saves (run_grid
+# --fork-from: its model, replay buffer and step count). Each stage changes only where training episodes start;
+# every stage's evaluations start from the usual start, and train_freq is in steps (7 gradient steps every 10 env
+# steps, the pull stage's 0.7 per env step) so the update ratio does not change with the episodes' length ---
+T=runs/grid/sb3_plan_FetchToolUse-v0
+TAGP=relational+l2+subgoal_her+gamma98+shared_goals+between_fingers+latch+hold10+detour+legs15+pull_stage
+reverse_stage() {  # its tag's last part, the trial it forks from, the save, its last step, min_steps, the start prob
+  $G --num-cpus 3 --tasks sb3_plan/FetchToolUse-v0 --variants entities --seeds 0 1 2 --steps $4 --checkpoint-freq 20000 \
+    --eval-freq 10000 --eval-episodes 20 --fork-from "$2/kappa0/seed{seed}" --fork-at $3 \
+    --hyperparams "policy_kwargs=dict(net_arch=[256, 256], target_q_bounds=(-50, 0), action_l2=1.0, $XG)" gamma=0.98 \
+      "train_freq=[10, step]" gradient_steps=7 \
+      "replay_buffer_class=__import__('sb3_plan.replay', fromlist=['x']).SubgoalHerReplayBuffer" \
+      "env_wrapper=[sb3_plan.wrappers.GripperLatchWrapper, {sb3_plan.wrappers.ObservationNoiseWrapper: {kappa: 0.0}}, {sb3_plan.wrappers.PlannerSubgoalWrapper: {domain_kwargs: {grasp: true, thresholds: {fingers: 0.01}, detour: 0.2, pull_step: 0.15}}}, {sb3_plan.wrappers.ScriptedStartWrapper: {controller: fetch_rake, min_steps: $5, max_steps: 75}}]" \
+      "callback=[sb3_plan.goal_normalization.SharedGoalStatistics, {sb3_plan.callbacks.ScriptedStartsInTraining: {prob: $6}}]" \
+    --tag "$TAGP+$1"
+}
+# every training episode started after 20-75 scripted steps (the pull and the grasped rake's carry), 60k to 100k
+reverse_stage starts20 $T/ddpg-entities+$TAGP 60000 100000 20 1.0
+# then half of them after 1-75 scripted steps and half from the usual start (the legs arm's mix), from 100k on;
+# stopped at 180k (it first ran with a1ba0f0's fork fix)
+reverse_stage starts20+starts1 $T/ddpg-entities+$TAGP+starts20 100000 200000 1 0.5
+# their saves from the usual start, from scripted starts and from the pull stage's starts (20 episodes each)
+SC="{sb3_plan.wrappers.ScriptedStartWrapper: {controller: fetch_rake, max_steps: 60, prob: 1.0}}"
+S20="{sb3_plan.wrappers.ScriptedStartWrapper: {controller: fetch_rake, min_steps: 20, max_steps: 75, prob: 1.0}}"
+for stage in "starts20 100" "starts20+starts1 140" "starts20+starts1 180"; do set -- $stage
+  [ $1 = starts20 ] && { N=starts20; W=("$S20" own); } || { N=reverse; W=("$SC" scripted); }
+  for s in 0 1 2; do (cd benchmarks && C="--trial ../$T/ddpg-entities+$TAGP+$1/kappa0/seed$s --checkpoint ${2}000" \
+    && Q=$O/FetchToolUse_${N}_seed${s}_${2}k
+    OMP_NUM_THREADS=1 ../$PY trace_episode.py $C --episodes 20 --summary > ${Q}_20_episodes.txt
+    OMP_NUM_THREADS=1 ../$PY trace_episode.py $C --episodes 20 --summary --add-wrapper "${W[0]}" > ${Q}_from_${W[1]}_starts.txt
+    OMP_NUM_THREADS=1 ../$PY trace_episode.py $C --episodes 20 --summary --add-wrapper "$PS" > ${Q}_from_pull_starts.txt); done
+done
