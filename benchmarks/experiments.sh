@@ -979,13 +979,14 @@ for k in 20 40 60; do for s in 0 1 2; do (cd benchmarks && Q=$O/FetchToolUse_pul
 # steps, the pull stage's 0.7 per env step) so the update ratio does not change with the episodes' length ---
 T=runs/grid/sb3_plan_FetchToolUse-v0
 TAGP=relational+l2+subgoal_her+gamma98+shared_goals+between_fingers+latch+hold10+detour+legs15+pull_stage
-reverse_stage() {  # its tag's last part, the trial it forks from, the save, its last step, min_steps, the start prob
+reverse_stage() {  # its tag's last part, the trial it forks from, the save, its last step, min_steps, the start
+  # prob, max_steps (75 unless given)
   $G --num-cpus 3 --tasks sb3_plan/FetchToolUse-v0 --variants entities --seeds 0 1 2 --steps $4 --checkpoint-freq 20000 \
     --eval-freq 10000 --eval-episodes 20 --fork-from "$2/kappa0/seed{seed}" --fork-at $3 \
     --hyperparams "policy_kwargs=dict(net_arch=[256, 256], target_q_bounds=(-50, 0), action_l2=1.0, $XG)" gamma=0.98 \
       "train_freq=[10, step]" gradient_steps=7 \
       "replay_buffer_class=__import__('sb3_plan.replay', fromlist=['x']).SubgoalHerReplayBuffer" \
-      "env_wrapper=[sb3_plan.wrappers.GripperLatchWrapper, {sb3_plan.wrappers.ObservationNoiseWrapper: {kappa: 0.0}}, {sb3_plan.wrappers.PlannerSubgoalWrapper: {domain_kwargs: {grasp: true, thresholds: {fingers: 0.01}, detour: 0.2, pull_step: 0.15}}}, {sb3_plan.wrappers.ScriptedStartWrapper: {controller: fetch_rake, min_steps: $5, max_steps: 75}}]" \
+      "env_wrapper=[sb3_plan.wrappers.GripperLatchWrapper, {sb3_plan.wrappers.ObservationNoiseWrapper: {kappa: 0.0}}, {sb3_plan.wrappers.PlannerSubgoalWrapper: {domain_kwargs: {grasp: true, thresholds: {fingers: 0.01}, detour: 0.2, pull_step: 0.15}}}, {sb3_plan.wrappers.ScriptedStartWrapper: {controller: fetch_rake, min_steps: $5, max_steps: ${7:-75}}}]" \
       "callback=[sb3_plan.goal_normalization.SharedGoalStatistics, {sb3_plan.callbacks.ScriptedStartsInTraining: {prob: $6}}]" \
     --tag "$TAGP+$1"
 }
@@ -1005,3 +1006,10 @@ for stage in "starts20 100" "starts20+starts1 140" "starts20+starts1 180"; do se
     OMP_NUM_THREADS=1 ../$PY trace_episode.py $C --episodes 20 --summary --add-wrapper "${W[0]}" > ${Q}_from_${W[1]}_starts.txt
     OMP_NUM_THREADS=1 ../$PY trace_episode.py $C --episodes 20 --summary --add-wrapper "$PS" > ${Q}_from_pull_starts.txt); done
 done
+# then half of them after 15-45 scripted steps (the held rake's carry past the block and behind it) and half from
+# the usual start, from 180k, to 220k
+reverse_stage starts20+starts1+carry $T/ddpg-entities+$TAGP+starts20+starts1 180000 220000 15 0.5 45
+# its saves from the usual start (20 episodes)
+for k in 200 220; do for s in 0 1 2; do (cd benchmarks && OMP_NUM_THREADS=1 ../$PY trace_episode.py \
+  --trial ../$T/ddpg-entities+$TAGP+starts20+starts1+carry/kappa0/seed$s --checkpoint ${k}000 --episodes 20 --summary \
+  > $O/FetchToolUse_carry_seed${s}_${k}k_20_episodes.txt); done; done

@@ -214,5 +214,6 @@
   kappas: [0]
   variants: [ddpg-entities+relational+l2+subgoal_her+gamma98+shared_goals+scripted50+between_fingers+latch+hold10+detour+legs15,
              ddpg-entities+relational+l2+subgoal_her+gamma98+shared_goals+between_fingers+latch+hold10+detour+legs15+pull_stage+starts20,
-             ddpg-entities+relational+l2+subgoal_her+gamma98+shared_goals+between_fingers+latch+hold10+detour+legs15+pull_stage+starts20+starts1]
+             ddpg-entities+relational+l2+subgoal_her+gamma98+shared_goals+between_fingers+latch+hold10+detour+legs15+pull_stage+starts20+starts1,
+             ddpg-entities+relational+l2+subgoal_her+gamma98+shared_goals+between_fingers+latch+hold10+detour+legs15+pull_stage+starts20+starts1+carry]
   plan_steps: 6
