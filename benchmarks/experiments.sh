@@ -995,17 +995,18 @@ reverse_stage starts20 $T/ddpg-entities+$TAGP 60000 100000 20 1.0
 # then half of them after 1-75 scripted steps and half from the usual start (the legs arm's mix), from 100k on;
 # stopped at 180k (it first ran with a1ba0f0's fork fix)
 reverse_stage starts20+starts1 $T/ddpg-entities+$TAGP+starts20 100000 200000 1 0.5
-# their saves from the usual start, from scripted starts and from the pull stage's starts (20 episodes each)
-SC="{sb3_plan.wrappers.ScriptedStartWrapper: {controller: fetch_rake, max_steps: 60, prob: 1.0}}"
+# their saves from the usual start, from scripted starts ($SC as set in session 23, or stage 1's own) and from the
+# pull stage's starts (20 episodes each)
 S20="{sb3_plan.wrappers.ScriptedStartWrapper: {controller: fetch_rake, min_steps: 20, max_steps: 75, prob: 1.0}}"
-for stage in "starts20 100" "starts20+starts1 140" "starts20+starts1 180"; do set -- $stage
-  [ $1 = starts20 ] && { N=starts20; W=("$S20" own); } || { N=reverse; W=("$SC" scripted); }
-  for s in 0 1 2; do (cd benchmarks && C="--trial ../$T/ddpg-entities+$TAGP+$1/kappa0/seed$s --checkpoint ${2}000" \
-    && Q=$O/FetchToolUse_${N}_seed${s}_${2}k
+stage_traces() {  # the output files' name, the stage's tag part, the save (thousands), the starts' wrapper and name
+  for s in 0 1 2; do (cd benchmarks && C="--trial ../$T/ddpg-entities+$TAGP+$2/kappa0/seed$s --checkpoint ${3}000" \
+    && Q=$O/FetchToolUse_${1}_seed${s}_${3}k
     OMP_NUM_THREADS=1 ../$PY trace_episode.py $C --episodes 20 --summary > ${Q}_20_episodes.txt
-    OMP_NUM_THREADS=1 ../$PY trace_episode.py $C --episodes 20 --summary --add-wrapper "${W[0]}" > ${Q}_from_${W[1]}_starts.txt
+    OMP_NUM_THREADS=1 ../$PY trace_episode.py $C --episodes 20 --summary --add-wrapper "$4" > ${Q}_from_${5}_starts.txt
     OMP_NUM_THREADS=1 ../$PY trace_episode.py $C --episodes 20 --summary --add-wrapper "$PS" > ${Q}_from_pull_starts.txt); done
-done
+}
+stage_traces starts20 starts20 100 "$S20" own
+for k in 140 180; do stage_traces reverse starts20+starts1 $k "$SC" scripted; done
 # then half of them after 15-45 scripted steps (the held rake's carry past the block and behind it) and half from
 # the usual start, from 180k, to 220k
 reverse_stage starts20+starts1+carry $T/ddpg-entities+$TAGP+starts20+starts1 180000 220000 15 0.5 45
