@@ -980,14 +980,15 @@ for k in 20 40 60; do for s in 0 1 2; do (cd benchmarks && Q=$O/FetchToolUse_pul
 T=runs/grid/sb3_plan_FetchToolUse-v0
 TAGP=relational+l2+subgoal_her+gamma98+shared_goals+between_fingers+latch+hold10+detour+legs15+pull_stage
 reverse_stage() {  # its tag's last part, the trial it forks from, the save, its last step, min_steps, the start
-  # prob, max_steps (75 unless given)
+  # prob, max_steps (75 unless given); $CB, when set, is the starts' callback instead of ScriptedStartsInTraining
+  local cb=${CB:-"{sb3_plan.callbacks.ScriptedStartsInTraining: {prob: $6}}"}
   $G --num-cpus 3 --tasks sb3_plan/FetchToolUse-v0 --variants entities --seeds 0 1 2 --steps $4 --checkpoint-freq 20000 \
     --eval-freq 10000 --eval-episodes 20 --fork-from "$2/kappa0/seed{seed}" --fork-at $3 \
     --hyperparams "policy_kwargs=dict(net_arch=[256, 256], target_q_bounds=(-50, 0), action_l2=1.0, $XG)" gamma=0.98 \
       "train_freq=[10, step]" gradient_steps=7 \
       "replay_buffer_class=__import__('sb3_plan.replay', fromlist=['x']).SubgoalHerReplayBuffer" \
       "env_wrapper=[sb3_plan.wrappers.GripperLatchWrapper, {sb3_plan.wrappers.ObservationNoiseWrapper: {kappa: 0.0}}, {sb3_plan.wrappers.PlannerSubgoalWrapper: {domain_kwargs: {grasp: true, thresholds: {fingers: 0.01}, detour: 0.2, pull_step: 0.15}}}, {sb3_plan.wrappers.ScriptedStartWrapper: {controller: fetch_rake, min_steps: $5, max_steps: ${7:-75}}}]" \
-      "callback=[sb3_plan.goal_normalization.SharedGoalStatistics, {sb3_plan.callbacks.ScriptedStartsInTraining: {prob: $6}}]" \
+      "callback=[sb3_plan.goal_normalization.SharedGoalStatistics, $cb]" \
     --tag "$TAGP+$1"
 }
 # every training episode started after 20-75 scripted steps (the pull and the grasped rake's carry), 60k to 100k
@@ -1014,3 +1015,10 @@ reverse_stage starts20+starts1+carry $T/ddpg-entities+$TAGP+starts20+starts1 180
 for k in 200 220; do for s in 0 1 2; do (cd benchmarks && OMP_NUM_THREADS=1 ../$PY trace_episode.py \
   --trial ../$T/ddpg-entities+$TAGP+starts20+starts1+carry/kappa0/seed$s --checkpoint ${k}000 --episodes 20 --summary \
   > $O/FetchToolUse_carry_seed${s}_${k}k_20_episodes.txt); done; done
+
+# --- session 32: a reverse curriculum in plan steps (sb3_plan.callbacks.PlanStepCurriculum) from the pull stage's
+# 60k saves: training episodes start where the scripted run leaves 1 plan step, half at the frontier and half over the
+# steps after it; the frontier moves one plan step back once 50 % of the last 30 episodes started there succeed
+# (120k, to 180k: stage 2's budget)
+CB="{sb3_plan.callbacks.PlanStepCurriculum: {threshold: 0.5, window: 30}}" \
+  reverse_stage plan_steps $T/ddpg-entities+$TAGP 60000 180000 1 0

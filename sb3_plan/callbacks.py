@@ -1,6 +1,7 @@
 """SB3 callbacks that log what the planner and the subgoals do, beside SB3's own statistics,
-a checkpoint callback that bounds the disk its replay buffers take, one that turns on scripted
-starts in the training env, and one that acts and evaluates with an averaged actor.
+a checkpoint callback that bounds the disk its replay buffers take, two that turn on scripted
+starts in the training env (a fixed spread, or a reverse curriculum in plan steps), and one that
+acts and evaluates with an averaged actor.
 
 The logging ones read the ``info`` that :class:`~sb3_plan.wrappers.PlannerSubgoalWrapper` writes, so
 they work under any VecEnv and with rl-zoo3 (``callback: sb3_plan.callbacks.SubgoalMetricsCallback``).
@@ -208,6 +209,79 @@ class ScriptedStartsInTraining(BaseCallback):
             self.replayed += len(self._pending)
             # a start's steps happen in the reset that follows an episode's end, in this step if it ended
             self._pending = self.training_env.env_method("pop_scripted_steps")[0] if self.locals["dones"][0] else []
+        return True
+
+
+class PlanStepCurriculum(BaseCallback):
+    """A reverse curriculum in plan steps: start the training env's episodes ``steps_left`` plan steps
+    from the end of a scripted run (:meth:`~sb3_plan.wrappers.ScriptedStartWrapper.set_plan_starts`),
+    and move that frontier one plan step back once ``threshold`` of the last ``window`` episodes
+    started there succeed. A share ``frontier_share`` of the episodes start at the frontier, the rest
+    spread evenly over the plan steps after it, which it has passed. Once the frontier's starts are
+    all the usual start (the plan is no longer than the frontier), it stays.
+
+    A step no stage skips: each stage begins where the last one's starts ended, and lasts as long
+    as its own starts need, not a fixed budget. The evaluation env keeps the usual start.
+    ``steps_left`` is the first frontier; a resumed run starts there again and walks back at the
+    same threshold. The frontier and its success are under ``curriculum/`` in SB3's logger.
+    rl-zoo3: ``callback: [{sb3_plan.callbacks.PlanStepCurriculum: {threshold: 0.5, window: 30}}]``."""
+
+    def __init__(
+        self, threshold: float, window: int, frontier_share: float = 0.5, steps_left: int = 1, verbose: int = 1
+    ):
+        super().__init__(verbose)
+        if not 0.0 < threshold <= 1.0:
+            raise ValueError(f"threshold is the frontier's success rate to move on at, in (0, 1]; got {threshold}")
+        if int(window) < 1:
+            raise ValueError(f"window is how many frontier episodes the success rate is over, at least 1; got {window}")
+        if not 0.0 < frontier_share <= 1.0:
+            raise ValueError(f"frontier_share is the share of starts at the frontier, in (0, 1]; got {frontier_share}")
+        if int(steps_left) < 1:
+            raise ValueError(
+                f"steps_left is the first frontier in plan steps from the end, at least 1; got {steps_left}"
+            )
+        self.threshold, self.frontier_share = float(threshold), float(frontier_share)
+        self.steps_left = int(steps_left)
+        self._recent: deque[tuple[float, bool]] = deque(maxlen=int(window))
+        self.moves: list[tuple[int, int]] = []
+        """(timestep, steps_left) at each move of the frontier."""
+
+    def weights(self) -> list[float]:
+        """The start weights for plan steps left 1, 2, ..., ``steps_left``."""
+        if self.steps_left == 1:
+            return [1.0]
+        rest = (1.0 - self.frontier_share) / (self.steps_left - 1)
+        return [rest] * (self.steps_left - 1) + [self.frontier_share]
+
+    def _on_training_start(self) -> None:
+        try:
+            self.training_env.env_method("set_plan_starts", self.weights())
+        except AttributeError as error:
+            raise ValueError(
+                "PlanStepCurriculum needs a ScriptedStartWrapper over the planner in the training env (rl-zoo3: add "
+                "{sb3_plan.wrappers.ScriptedStartWrapper: {controller: ..., max_steps: ...}} after the planner in "
+                "env_wrapper)"
+            ) from error
+        self.moves.append((self.num_timesteps, self.steps_left))
+
+    def _on_step(self) -> bool:
+        for info, done in zip(self.locals["infos"], self.locals["dones"]):
+            if done and info.get("start_steps_left") == self.steps_left:
+                self._recent.append((float(info.get("is_success", 0.0)), info.get("scripted_steps", 0) > 0))
+        if len(self._recent) == self._recent.maxlen:
+            success = float(np.mean([s for s, _ in self._recent]))
+            self.logger.record("curriculum/frontier_success", success)
+            if success >= self.threshold and any(scripted for _, scripted in self._recent):
+                self.steps_left += 1
+                self._recent.clear()
+                self.training_env.env_method("set_plan_starts", self.weights())
+                self.moves.append((self.num_timesteps, self.steps_left))
+                if self.verbose:
+                    print(
+                        f"PlanStepCurriculum: at step {self.num_timesteps} the starts move to {self.steps_left} plan "
+                        f"steps from the end ({success:.0%} of the last {self._recent.maxlen} there succeeded)"
+                    )
+        self.logger.record("curriculum/steps_left", self.steps_left)
         return True
 
 

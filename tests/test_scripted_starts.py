@@ -1,4 +1,4 @@
-"""ScriptedStartWrapper and the callback that turns it on in the training env only."""
+"""ScriptedStartWrapper and the callbacks that turn it on in the training env only."""
 
 import gymnasium as gym
 import numpy as np
@@ -7,7 +7,7 @@ from stable_baselines3 import DDPG, HerReplayBuffer
 from stable_baselines3.common.vec_env import DummyVecEnv
 
 import sb3_plan  # noqa: F401  (registers the sb3_plan/ envs)
-from sb3_plan.callbacks import ScriptedStartsInTraining
+from sb3_plan.callbacks import PlanStepCurriculum, ScriptedStartsInTraining
 from sb3_plan.wrappers import PlannerSubgoalWrapper, ScriptedStartWrapper
 
 from stub_envs import PointGoalEnv
@@ -139,3 +139,78 @@ def test_replay_needs_an_off_policy_learner_and_one_env():
         DDPG("MultiInputPolicy", two, replay_buffer_class=HerReplayBuffer).learn(
             10, callback=ScriptedStartsInTraining(1.0, replay=True)
         )
+
+
+class CountdownPlan(gym.Wrapper):
+    """A plan of 5 steps of which each env step does one; every episode succeeds when ``succeed``."""
+
+    def __init__(self, env, succeed=True):
+        super().__init__(env)
+        self.succeed = succeed
+
+    def reset(self, **kwargs):
+        obs, info = self.env.reset(**kwargs)
+        self.done = 0
+        return obs, {**info, "plan_length": 5}
+
+    def step(self, action):
+        obs, reward, terminated, truncated, info = self.env.step(action)
+        self.done += 1
+        return obs, reward, terminated, truncated, {**info, "plan_length": max(5 - self.done, 0),
+                                                    "is_success": float(self.succeed)}  # fmt: skip
+
+
+def test_plan_step_starts_run_the_script_until_that_many_plan_steps_are_left():
+    wrapped = ScriptedStartWrapper(CountdownPlan(PointGoalEnv()), toward_goal, max_steps=20)
+    wrapped.set_plan_starts([0, 0, 1])
+    obs, info = wrapped.reset(seed=0)
+    assert info["scripted_steps"] == 2 and info["plan_length"] == 3 and info["start_steps_left"] == 3
+    assert wrapped.step(toward_goal(obs))[4]["start_steps_left"] == 3
+    wrapped.set_plan_starts([0, 0, 0, 0, 0, 1])  # more steps left than the plan has: the usual start
+    assert wrapped.reset()[1]["scripted_steps"] == 0
+    wrapped.set_plan_starts([1, 1])
+    assert {wrapped.reset()[1]["scripted_steps"] for _ in range(30)} == {3, 4}
+    wrapped.set_plan_starts(None)
+    assert "start_steps_left" not in wrapped.reset()[1]
+
+
+def test_plan_step_starts_need_the_planners_info_and_sensible_weights():
+    wrapped = ScriptedStartWrapper(PointGoalEnv(), toward_goal, max_steps=20)
+    wrapped.set_plan_starts([1])
+    with pytest.raises(ValueError, match="info\\['plan_length'\\].*over a PlannerSubgoalWrapper"):
+        wrapped.reset(seed=0)
+    for weights in ([], [-1, 2], [0, 0]):
+        with pytest.raises(ValueError, match="one per plan steps left"):
+            wrapped.set_plan_starts(weights)
+
+
+@pytest.mark.parametrize("succeed", [True, False])
+def test_the_curriculum_moves_its_frontier_back_only_as_its_starts_succeed(succeed):
+    def make():
+        return ScriptedStartWrapper(
+            gym.wrappers.TimeLimit(CountdownPlan(PointGoalEnv(), succeed), 8), toward_goal, max_steps=20
+        )
+
+    train, evaluation = DummyVecEnv([make]), DummyVecEnv([make])
+    model = DDPG("MultiInputPolicy", train, replay_buffer_class=HerReplayBuffer, learning_starts=1000, seed=0)
+    curriculum = PlanStepCurriculum(threshold=1.0, window=2, verbose=0)
+    model.learn(600, callback=curriculum)
+    if succeed:  # back to 5 steps left, the whole plan: the usual start, where it stays
+        assert [left for _, left in curriculum.moves] == [1, 2, 3, 4, 5]
+        assert curriculum.weights() == [0.125, 0.125, 0.125, 0.125, 0.5]
+    else:
+        assert [left for _, left in curriculum.moves] == [1]
+    assert evaluation.get_attr("plan_starts") == [None]
+    plain = DDPG("MultiInputPolicy", DummyVecEnv([PointGoalEnv]), replay_buffer_class=HerReplayBuffer, seed=0)
+    with pytest.raises(ValueError, match="needs a ScriptedStartWrapper over the planner"):
+        plain.learn(10, callback=PlanStepCurriculum(0.5, 10))
+    with pytest.raises(ValueError, match=r"threshold .* in \(0, 1\]"):
+        PlanStepCurriculum(0.0, 10)
+
+
+def test_on_the_tool_use_task_plan_step_starts_leave_that_many_steps():
+    env = ScriptedStartWrapper(PlannerSubgoalWrapper(gym.make("sb3_plan/FetchToolUse-v0")), "fetch_rake", max_steps=75)
+    env.set_plan_starts([0, 1])
+    env.reset(seed=0)
+    lengths = [env.reset()[1]["plan_length"] for _ in range(4)]
+    assert sum(length <= 2 for length in lengths) >= 3  # the scripted controller solves 96 %

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from typing import Any
 
 import gymnasium as gym
@@ -34,6 +34,10 @@ class ScriptedStartWrapper(gym.Wrapper):
     ``prob=0`` (the default) makes the wrapper a pass-through, and rl-zoo3 gives the evaluation env
     the same wrappers, so set ``prob`` in the training env only with
     :class:`~sb3_plan.callbacks.ScriptedStartsInTraining`.
+
+    :meth:`set_plan_starts` counts a start in plan steps instead: the scripted run goes on until the
+    plan has ``r`` steps left (``info["plan_length"]``), ``r`` drawn per reset; a reverse curriculum
+    (:class:`~sb3_plan.callbacks.PlanStepCurriculum`) moves ``r`` back one plan step at a time.
 
     Args:
         env: the planner's env (its observation is what the controller reads).
@@ -78,6 +82,8 @@ class ScriptedStartWrapper(gym.Wrapper):
         self._rng = np.random.default_rng(seed)
         self.keep_steps = bool(keep_steps)
         self._kept: list[tuple] = []
+        self.plan_starts: np.ndarray | None = None
+        self._start_info: dict[str, int] = {}
 
     def set_keep_steps(self, keep: bool) -> None:
         """Keep (or stop keeping) the scripted transitions of each reset."""
@@ -96,23 +102,62 @@ class ScriptedStartWrapper(gym.Wrapper):
             raise ValueError(f"prob is a probability in [0, 1], got {prob}")
         self.prob = float(prob)
 
+    def set_plan_starts(self, weights: Sequence[float] | None) -> None:
+        """Start every reset where the scripted run leaves ``r`` plan steps, ``r`` drawn with
+        probability ``weights[r - 1]`` (normalised). The run stops at the first step whose plan has at
+        most ``r`` steps left, or after ``max_steps``; an ``r`` at or past the usual start's plan
+        length is the usual start. Each step's ``info["start_steps_left"]`` is the episode's ``r``.
+        None goes back to the step counts (``prob``, ``min_steps``, ``max_steps``)."""
+        if weights is None:
+            self.plan_starts = None
+            return
+        weights = np.asarray(weights, dtype=float)
+        if weights.ndim != 1 or not len(weights) or (weights < 0).any() or not weights.sum() > 0:
+            raise ValueError(
+                f"plan-step start weights are a list of non-negative numbers, one per plan steps left (1, 2, ...), "
+                f"with a positive sum; got {weights.tolist()}"
+            )
+        self.plan_starts = weights / weights.sum()
+
     def reset(self, *, seed: int | None = None, options: dict | None = None) -> tuple[dict, dict[str, Any]]:
         if seed is not None:
             self._rng = np.random.default_rng(seed)
         obs, info = self.env.reset(seed=seed, options=options)
-        steps, kept = 0, []
-        if self.prob and self._rng.uniform() < self.prob:
-            for _ in range(int(self._rng.integers(self.min_steps, self.max_steps + 1))):
-                action = self.controller(obs)
-                next_obs, reward, terminated, truncated, step_info = self.env.step(action)
-                steps += 1
-                if terminated or truncated:
-                    obs, info = self.env.reset(options=options)
-                    steps, kept = 0, []
-                    break
-                if self.keep_steps:
-                    copies = [{key: np.array(value) for key, value in o.items()} for o in (obs, next_obs)]
-                    kept.append((copies[0], np.array(action, dtype=np.float32), float(reward), copies[1]))
-                obs, info = next_obs, step_info
+        steps, kept, left = 0, [], None
+        if self.plan_starts is not None:
+            if "plan_length" not in info:
+                raise ValueError(
+                    "plan-step starts read info['plan_length'], which this env does not give: put the "
+                    "ScriptedStartWrapper over a PlannerSubgoalWrapper"
+                )
+            left = 1 + int(self._rng.choice(len(self.plan_starts), p=self.plan_starts))
+            budget = 0 if info["plan_length"] <= left else self.max_steps
+        elif self.prob and self._rng.uniform() < self.prob:
+            budget = int(self._rng.integers(self.min_steps, self.max_steps + 1))
+        else:
+            budget = 0
+        for _ in range(budget):
+            action = self.controller(obs)
+            next_obs, reward, terminated, truncated, step_info = self.env.step(action)
+            steps += 1
+            if terminated or truncated:
+                obs, info = self.env.reset(options=options)
+                steps, kept = 0, []
+                break
+            if self.keep_steps:
+                copies = [{key: np.array(value) for key, value in o.items()} for o in (obs, next_obs)]
+                kept.append((copies[0], np.array(action, dtype=np.float32), float(reward), copies[1]))
+            obs, info = next_obs, step_info
+            if left is not None and info["plan_length"] <= left:
+                break
         self._kept += kept
-        return obs, {**info, "scripted_steps": steps}
+        self._start_info = (
+            {"scripted_steps": steps} if left is None else {"scripted_steps": steps, "start_steps_left": left}
+        )
+        return obs, {**info, **self._start_info}
+
+    def step(self, action: np.ndarray) -> tuple[dict, float, bool, bool, dict[str, Any]]:
+        obs, reward, terminated, truncated, info = self.env.step(action)
+        if self.plan_starts is not None:
+            info = {**info, **self._start_info}
+        return obs, reward, terminated, truncated, info
