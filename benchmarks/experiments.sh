@@ -980,14 +980,15 @@ for k in 20 40 60; do for s in 0 1 2; do (cd benchmarks && Q=$O/FetchToolUse_pul
 T=runs/grid/sb3_plan_FetchToolUse-v0
 TAGP=relational+l2+subgoal_her+gamma98+shared_goals+between_fingers+latch+hold10+detour+legs15+pull_stage
 reverse_stage() {  # its tag's last part, the trial it forks from, the save, its last step, min_steps, the start
-  # prob, max_steps (75 unless given); $CB, when set, is the starts' callback instead of ScriptedStartsInTraining
+  # prob, max_steps (75 unless given); $CB, when set, is the starts' callback instead of ScriptedStartsInTraining;
+  # $GRIP, when set, the gripper slot's threshold (m) instead of the domain's 0.02
   local cb=${CB:-"{sb3_plan.callbacks.ScriptedStartsInTraining: {prob: $6}}"}
   $G --num-cpus 3 --tasks sb3_plan/FetchToolUse-v0 --variants entities --seeds 0 1 2 --steps $4 --checkpoint-freq 20000 \
     --eval-freq 10000 --eval-episodes 20 --fork-from "$2/kappa0/seed{seed}" --fork-at $3 \
     --hyperparams "policy_kwargs=dict(net_arch=[256, 256], target_q_bounds=(-50, 0), action_l2=1.0, $XG)" gamma=0.98 \
       "train_freq=[10, step]" gradient_steps=7 \
       "replay_buffer_class=__import__('sb3_plan.replay', fromlist=['x']).SubgoalHerReplayBuffer" \
-      "env_wrapper=[sb3_plan.wrappers.GripperLatchWrapper, {sb3_plan.wrappers.ObservationNoiseWrapper: {kappa: 0.0}}, {sb3_plan.wrappers.PlannerSubgoalWrapper: {domain_kwargs: {grasp: true, thresholds: {fingers: 0.01}, detour: 0.2, pull_step: 0.15}}}, {sb3_plan.wrappers.ScriptedStartWrapper: {controller: fetch_rake, min_steps: $5, max_steps: ${7:-75}}}]" \
+      "env_wrapper=[sb3_plan.wrappers.GripperLatchWrapper, {sb3_plan.wrappers.ObservationNoiseWrapper: {kappa: 0.0}}, {sb3_plan.wrappers.PlannerSubgoalWrapper: {domain_kwargs: {grasp: true, thresholds: {fingers: 0.01${GRIP:+, gripper: $GRIP}}, detour: 0.2, pull_step: 0.15}}}, {sb3_plan.wrappers.ScriptedStartWrapper: {controller: fetch_rake, min_steps: $5, max_steps: ${7:-75}}}]" \
       "callback=[sb3_plan.goal_normalization.SharedGoalStatistics, $cb]" \
     --tag "$TAGP+$1"
 }
@@ -1022,3 +1023,20 @@ for k in 200 220; do for s in 0 1 2; do (cd benchmarks && OMP_NUM_THREADS=1 ../$
 # (120k, to 180k: stage 2's budget)
 CB="{sb3_plan.callbacks.PlanStepCurriculum: {threshold: 0.5, window: 30}}" \
   reverse_stage plan_steps $T/ddpg-entities+$TAGP 60000 180000 1 0
+# stopped at 100k: the frontier stayed at 2 plan steps left from 64k on every seed. There the pull's legs lose
+# the grasp point along z (rake_probe.py --losses from those starts), and the same 80k agents with a 4 cm gripper
+# threshold at evaluation solve 65 %, 65 %, 80 % of them against 25 %, 15 %, 80 % (trace_episode.py below).
+R2="{sb3_plan.wrappers.ScriptedStartWrapper: {controller: fetch_rake, max_steps: 75, plan_starts: [0, 1]}}"
+for s in 0 1 2; do (cd benchmarks && C="--trial ../$T/ddpg-entities+$TAGP+plan_steps/kappa0/seed$s --checkpoint 80000" \
+  && Q=$O/FetchToolUse_plan_steps_seed${s}_80k_from_2_left
+  OMP_NUM_THREADS=1 ../$PY rake_probe.py $C --episodes 20 --losses --add-wrapper "$R2" > ${Q}_losses.txt
+  for g in 0.02 0.04; do OMP_NUM_THREADS=1 ../$PY trace_episode.py $C --episodes 20 --summary --add-wrapper "$R2" \
+    --wrapper-kwargs "domain_kwargs={grasp: true, thresholds: {fingers: 0.01, gripper: $g}, detour: 0.2, pull_step: 0.15}" \
+    > ${Q}_gripper_${g}.txt; done); done
+# the scripted controller through both domains (50 episodes each)
+for g in 0.02 0.04; do OMP_NUM_THREADS=1 $PY benchmarks/oracle.py --env sb3_plan/FetchToolUse-v0 --episodes 50 \
+  --domain-kwargs grasp=true "thresholds={fingers: 0.01, gripper: $g}" detour=0.2 pull_step=0.15 \
+  > docs/results/grasp/FetchToolUse_oracle_gripper_${g}.json; done
+# So: the curriculum forked from its 100k saves with the gripper's threshold at 4 cm
+CB="{sb3_plan.callbacks.PlanStepCurriculum: {threshold: 0.5, window: 30}}" GRIP=0.04 \
+  reverse_stage plan_steps+grip4 $T/ddpg-entities+$TAGP+plan_steps 100000 180000 1 0

@@ -172,6 +172,8 @@ def test_plan_step_starts_run_the_script_until_that_many_plan_steps_are_left():
     assert {wrapped.reset()[1]["scripted_steps"] for _ in range(30)} == {3, 4}
     wrapped.set_plan_starts(None)
     assert "start_steps_left" not in wrapped.reset()[1]
+    built = ScriptedStartWrapper(CountdownPlan(PointGoalEnv()), toward_goal, max_steps=20, plan_starts=[0, 1])
+    assert built.reset(seed=0)[1]["scripted_steps"] == 3
 
 
 def test_plan_step_starts_need_the_planners_info_and_sensible_weights():

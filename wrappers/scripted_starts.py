@@ -50,6 +50,8 @@ class ScriptedStartWrapper(gym.Wrapper):
             (``ScriptedStartsInTraining(replay=True)`` puts them in the replay buffer).
         min_steps: the fewest scripted steps (1: starts anywhere along the run; more: only its later
             part, a stage that practises the plan's last steps).
+        plan_starts: start weights per plan steps left, as :meth:`set_plan_starts` takes them (for
+            an env that always starts there, such as a probe's).
     """
 
     def __init__(
@@ -61,6 +63,7 @@ class ScriptedStartWrapper(gym.Wrapper):
         seed: int | None = None,
         keep_steps: bool = False,
         min_steps: int = 1,
+        plan_starts: Sequence[float] | None = None,
     ):
         super().__init__(env)
         if isinstance(controller, str):
@@ -84,6 +87,7 @@ class ScriptedStartWrapper(gym.Wrapper):
         self._kept: list[tuple] = []
         self.plan_starts: np.ndarray | None = None
         self._start_info: dict[str, int] = {}
+        self.set_plan_starts(plan_starts)
 
     def set_keep_steps(self, keep: bool) -> None:
         """Keep (or stop keeping) the scripted transitions of each reset."""
