@@ -1040,3 +1040,19 @@ for g in 0.02 0.04; do OMP_NUM_THREADS=1 $PY benchmarks/oracle.py --env sb3_plan
 # So: the curriculum forked from its 100k saves with the gripper's threshold at 4 cm
 CB="{sb3_plan.callbacks.PlanStepCurriculum: {threshold: 0.5, window: 30}}" GRIP=0.04 \
   reverse_stage plan_steps+grip4 $T/ddpg-entities+$TAGP+plan_steps 100000 180000 1 0
+# its 180k saves: 20 episodes from the usual start (with why the plan fell back from a rake step), and from starts
+# 2 and 4 plan steps from the end
+for s in 0 1 2; do (cd benchmarks && C="--trial ../$T/ddpg-entities+$TAGP+plan_steps+grip4/kappa0/seed$s --checkpoint 180000" \
+  && Q=$O/FetchToolUse_plan_steps_grip4_seed${s}_180k
+  OMP_NUM_THREADS=1 ../$PY trace_episode.py $C --episodes 20 --summary > ${Q}_20_episodes.txt
+  OMP_NUM_THREADS=1 ../$PY rake_probe.py $C --episodes 20 --losses > ${Q}_losses.txt
+  for r in 2 4; do OMP_NUM_THREADS=1 ../$PY trace_episode.py $C --episodes 20 --summary --add-wrapper \
+    "{sb3_plan.wrappers.ScriptedStartWrapper: {controller: fetch_rake, max_steps: 75, plan_starts: [$(printf '0, %.0s' $(seq 2 $r))1]}}" \
+    > ${Q}_from_${r}_left.txt; done); done
+# the plan's length at the usual start under arm 2's domain (100 resets): 41 of 6 steps, 59 of 7
+OMP_NUM_THREADS=1 $PY -c "
+import gymnasium as gym, numpy as np, sb3_plan, sb3_plan.domains as d
+from sb3_plan.wrappers import PlannerSubgoalWrapper
+kw = dict(grasp=True, thresholds={'fingers': 0.01, 'gripper': 0.04}, detour=0.2, pull_step=0.15)
+env = PlannerSubgoalWrapper(gym.make('sb3_plan/FetchToolUse-v0'), d.for_env('sb3_plan/FetchToolUse-v0', **kw))
+print(np.bincount([env.reset(seed=i)[1]['plan_length'] for i in range(100)]))"
