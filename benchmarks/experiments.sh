@@ -1056,3 +1056,6 @@ from sb3_plan.wrappers import PlannerSubgoalWrapper
 kw = dict(grasp=True, thresholds={'fingers': 0.01, 'gripper': 0.04}, detour=0.2, pull_step=0.15)
 env = PlannerSubgoalWrapper(gym.make('sb3_plan/FetchToolUse-v0'), d.for_env('sb3_plan/FetchToolUse-v0', **kw))
 print(np.bincount([env.reset(seed=i)[1]['plan_length'] for i in range(100)]))"
+# the 180k saves from the usual start, 100 episodes each
+for s in 0 1 2; do (cd benchmarks && OMP_NUM_THREADS=1 ../$PY trace_episode.py --checkpoint 180000 --episodes 100 --summary \
+  --trial ../$T/ddpg-entities+$TAGP+plan_steps+grip4/kappa0/seed$s > $O/FetchToolUse_plan_steps_grip4_seed${s}_180k_100_episodes.txt); done
