@@ -1059,3 +1059,10 @@ print(np.bincount([env.reset(seed=i)[1]['plan_length'] for i in range(100)]))"
 # the 180k saves from the usual start, 100 episodes each
 for s in 0 1 2; do (cd benchmarks && OMP_NUM_THREADS=1 ../$PY trace_episode.py --checkpoint 180000 --episodes 100 --summary \
   --trial ../$T/ddpg-entities+$TAGP+plan_steps+grip4/kappa0/seed$s > $O/FetchToolUse_plan_steps_grip4_seed${s}_180k_100_episodes.txt); done
+# the curriculum's last stage from the 180k saves: the frontier set at 7 steps left, the usual start for every
+# episode (plans of 6-7 steps), half the episodes there and half over the later steps; 30k, to 210k
+CB="{sb3_plan.callbacks.PlanStepCurriculum: {threshold: 0.5, window: 30, steps_left: 7}}" GRIP=0.04 \
+  reverse_stage plan_steps+grip4+last $T/ddpg-entities+$TAGP+plan_steps+grip4 180000 210000 1 0
+# its 210k saves from the usual start, 100 episodes each
+for s in 0 1 2; do (cd benchmarks && OMP_NUM_THREADS=1 ../$PY trace_episode.py --checkpoint 210000 --episodes 100 --summary \
+  --trial ../$T/ddpg-entities+$TAGP+plan_steps+grip4+last/kappa0/seed$s > $O/FetchToolUse_plan_steps_last_seed${s}_210k_100_episodes.txt); done

@@ -222,5 +222,6 @@
   kappas: [0]
   variants: [ddpg-entities+relational+l2+subgoal_her+gamma98+shared_goals+between_fingers+latch+hold10+detour+legs15+pull_stage+starts20+starts1,
              ddpg-entities+relational+l2+subgoal_her+gamma98+shared_goals+between_fingers+latch+hold10+detour+legs15+pull_stage+plan_steps,
-             ddpg-entities+relational+l2+subgoal_her+gamma98+shared_goals+between_fingers+latch+hold10+detour+legs15+pull_stage+plan_steps+grip4]
+             ddpg-entities+relational+l2+subgoal_her+gamma98+shared_goals+between_fingers+latch+hold10+detour+legs15+pull_stage+plan_steps+grip4,
+             ddpg-entities+relational+l2+subgoal_her+gamma98+shared_goals+between_fingers+latch+hold10+detour+legs15+pull_stage+plan_steps+grip4+last]
   plan_steps: 6
