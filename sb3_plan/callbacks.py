@@ -182,15 +182,9 @@ class ScriptedStartsInTraining(BaseCallback):
         """How many scripted steps went into the replay buffer."""
 
     def _on_training_start(self) -> None:
-        try:
-            self.training_env.env_method("set_start_prob", self.prob)
-            self.training_env.env_method("set_keep_steps", self.replay)
-        except AttributeError as error:
-            raise ValueError(
-                "ScriptedStartsInTraining needs a ScriptedStartWrapper in the training env (rl-zoo3: add "
-                "{sb3_plan.wrappers.ScriptedStartWrapper: {controller: ..., max_steps: ...}} after the planner "
-                "in env_wrapper)"
-            ) from error
+        needs = "ScriptedStartsInTraining needs a ScriptedStartWrapper in"
+        _set_scripted_starts(self.training_env, "set_start_prob", self.prob, needs)
+        _set_scripted_starts(self.training_env, "set_keep_steps", self.replay, needs)
         if self.replay and (self.training_env.num_envs != 1 or getattr(self.model, "replay_buffer", None) is None):
             raise ValueError(
                 "ScriptedStartsInTraining(replay=True) needs an off-policy learner with a replay buffer and one "
@@ -245,6 +239,7 @@ class PlanStepCurriculum(BaseCallback):
         self._recent: deque[tuple[float, bool]] = deque(maxlen=int(window))
         self.moves: list[tuple[int, int]] = []
         """(timestep, steps_left) at each move of the frontier."""
+        self._success: float | None = None  # over the last full window of frontier episodes
 
     def weights(self) -> list[float]:
         """The start weights for plan steps left 1, 2, ..., ``steps_left``."""
@@ -254,35 +249,49 @@ class PlanStepCurriculum(BaseCallback):
         return [rest] * (self.steps_left - 1) + [self.frontier_share]
 
     def _on_training_start(self) -> None:
-        try:
-            self.training_env.env_method("set_plan_starts", self.weights())
-        except AttributeError as error:
-            raise ValueError(
-                "PlanStepCurriculum needs a ScriptedStartWrapper over the planner in the training env (rl-zoo3: add "
-                "{sb3_plan.wrappers.ScriptedStartWrapper: {controller: ..., max_steps: ...}} after the planner in "
-                "env_wrapper)"
-            ) from error
+        needs = "PlanStepCurriculum needs a ScriptedStartWrapper over the planner in"
+        _set_scripted_starts(self.training_env, "set_plan_starts", self.weights(), needs)
         self.moves.append((self.num_timesteps, self.steps_left))
 
     def _on_step(self) -> bool:
         for info, done in zip(self.locals["infos"], self.locals["dones"]):
             if done and info.get("start_steps_left") == self.steps_left:
                 self._recent.append((float(info.get("is_success", 0.0)), info.get("scripted_steps", 0) > 0))
-        if len(self._recent) == self._recent.maxlen:
-            success = float(np.mean([s for s, _ in self._recent]))
-            self.logger.record("curriculum/frontier_success", success)
-            if success >= self.threshold and any(scripted for _, scripted in self._recent):
-                self.steps_left += 1
-                self._recent.clear()
-                self.training_env.env_method("set_plan_starts", self.weights())
-                self.moves.append((self.num_timesteps, self.steps_left))
-                if self.verbose:
-                    print(
-                        f"PlanStepCurriculum: at step {self.num_timesteps} the starts move to {self.steps_left} plan "
-                        f"steps from the end ({success:.0%} of the last {self._recent.maxlen} there succeeded)"
-                    )
-        self.logger.record("curriculum/steps_left", self.steps_left)
+                self._frontier_finished()
         return True
+
+    def _frontier_finished(self) -> None:
+        """After an episode from the frontier: move the frontier if the full window succeeded."""
+        if len(self._recent) < self._recent.maxlen:
+            return
+        success = self._success = float(np.mean([s for s, _ in self._recent]))
+        if success >= self.threshold and any(scripted for _, scripted in self._recent):
+            self.steps_left += 1
+            self._recent.clear()
+            self._success = None  # the new frontier has no full window yet
+            self.training_env.env_method("set_plan_starts", self.weights())
+            self.moves.append((self.num_timesteps, self.steps_left))
+            if self.verbose:
+                print(
+                    f"PlanStepCurriculum: at step {self.num_timesteps} the starts move to {self.steps_left} plan "
+                    f"steps from the end ({success:.0%} of the last {self._recent.maxlen} there succeeded)"
+                )
+
+    def _on_rollout_end(self) -> None:
+        self.logger.record("curriculum/steps_left", self.steps_left)
+        if self._success is not None:
+            self.logger.record("curriculum/frontier_success", self._success)
+
+
+def _set_scripted_starts(training_env, method: str, value: Any, needs: str) -> None:
+    """Call ``method(value)`` on the training env's ScriptedStartWrapper; without one, say what ``needs`` it."""
+    try:
+        training_env.env_method(method, value)
+    except AttributeError as error:
+        raise ValueError(
+            f"{needs} the training env (rl-zoo3: add {{sb3_plan.wrappers.ScriptedStartWrapper: {{controller: ..., "
+            "max_steps: ...}} after the planner in env_wrapper)"
+        ) from error
 
 
 def _one_env(obs: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
