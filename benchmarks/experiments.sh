@@ -1026,7 +1026,11 @@ CB="{sb3_plan.callbacks.PlanStepCurriculum: {threshold: 0.5, window: 30}}" \
 # stopped at 100k: the frontier stayed at 2 plan steps left from 64k on every seed. There the pull's legs lose
 # the grasp point along z (rake_probe.py --losses from those starts), and the same 80k agents with a 4 cm gripper
 # threshold at evaluation solve 65 %, 65 %, 80 % of them against 25 %, 15 %, 80 % (trace_episode.py below).
-R2="{sb3_plan.wrappers.ScriptedStartWrapper: {controller: fetch_rake, max_steps: 75, plan_starts: [0, 1]}}"
+plan_starts() {  # the wrapper that starts every episode where the scripted run leaves $1 plan steps
+  local zeros=""; for ((i = 1; i < $1; i++)); do zeros+="0, "; done
+  echo "{sb3_plan.wrappers.ScriptedStartWrapper: {controller: fetch_rake, max_steps: 75, plan_starts: [${zeros}1]}}"
+}
+R2=$(plan_starts 2)
 for s in 0 1 2; do (cd benchmarks && C="--trial ../$T/ddpg-entities+$TAGP+plan_steps/kappa0/seed$s --checkpoint 80000" \
   && Q=$O/FetchToolUse_plan_steps_seed${s}_80k_from_2_left
   OMP_NUM_THREADS=1 ../$PY rake_probe.py $C --episodes 20 --losses --add-wrapper "$R2" > ${Q}_losses.txt
@@ -1046,8 +1050,7 @@ for s in 0 1 2; do (cd benchmarks && C="--trial ../$T/ddpg-entities+$TAGP+plan_s
   && Q=$O/FetchToolUse_plan_steps_grip4_seed${s}_180k
   OMP_NUM_THREADS=1 ../$PY trace_episode.py $C --episodes 20 --summary > ${Q}_20_episodes.txt
   OMP_NUM_THREADS=1 ../$PY rake_probe.py $C --episodes 20 --losses > ${Q}_losses.txt
-  for r in 2 4; do OMP_NUM_THREADS=1 ../$PY trace_episode.py $C --episodes 20 --summary --add-wrapper \
-    "{sb3_plan.wrappers.ScriptedStartWrapper: {controller: fetch_rake, max_steps: 75, plan_starts: [$(printf '0, %.0s' $(seq 2 $r))1]}}" \
+  for r in 2 4; do OMP_NUM_THREADS=1 ../$PY trace_episode.py $C --episodes 20 --summary --add-wrapper "$(plan_starts $r)" \
     > ${Q}_from_${r}_left.txt; done); done
 # the plan's length at the usual start under arm 2's domain (100 resets): 41 of 6 steps, 59 of 7
 OMP_NUM_THREADS=1 $PY -c "
@@ -1056,13 +1059,15 @@ from sb3_plan.wrappers import PlannerSubgoalWrapper
 kw = dict(grasp=True, thresholds={'fingers': 0.01, 'gripper': 0.04}, detour=0.2, pull_step=0.15)
 env = PlannerSubgoalWrapper(gym.make('sb3_plan/FetchToolUse-v0'), d.for_env('sb3_plan/FetchToolUse-v0', **kw))
 print(np.bincount([env.reset(seed=i)[1]['plan_length'] for i in range(100)]))"
+hundred_episodes() {  # the trial's tag part, the save (thousands), the output files' name: 100 usual-start episodes
+  for s in 0 1 2; do (cd benchmarks && OMP_NUM_THREADS=1 ../$PY trace_episode.py --checkpoint ${2}000 --episodes 100 \
+    --summary --trial ../$T/ddpg-entities+$TAGP+$1/kappa0/seed$s > $O/FetchToolUse_${3}_seed${s}_${2}k_100_episodes.txt); done
+}
 # the 180k saves from the usual start, 100 episodes each
-for s in 0 1 2; do (cd benchmarks && OMP_NUM_THREADS=1 ../$PY trace_episode.py --checkpoint 180000 --episodes 100 --summary \
-  --trial ../$T/ddpg-entities+$TAGP+plan_steps+grip4/kappa0/seed$s > $O/FetchToolUse_plan_steps_grip4_seed${s}_180k_100_episodes.txt); done
+hundred_episodes plan_steps+grip4 180 plan_steps_grip4
 # the curriculum's last stage from the 180k saves: the frontier set at 7 steps left, the usual start for every
 # episode (plans of 6-7 steps), half the episodes there and half over the later steps; 30k, to 210k
 CB="{sb3_plan.callbacks.PlanStepCurriculum: {threshold: 0.5, window: 30, steps_left: 7}}" GRIP=0.04 \
   reverse_stage plan_steps+grip4+last $T/ddpg-entities+$TAGP+plan_steps+grip4 180000 210000 1 0
 # its 210k saves from the usual start, 100 episodes each
-for s in 0 1 2; do (cd benchmarks && OMP_NUM_THREADS=1 ../$PY trace_episode.py --checkpoint 210000 --episodes 100 --summary \
-  --trial ../$T/ddpg-entities+$TAGP+plan_steps+grip4+last/kappa0/seed$s > $O/FetchToolUse_plan_steps_last_seed${s}_210k_100_episodes.txt); done
+hundred_episodes plan_steps+grip4+last 210 plan_steps_last
