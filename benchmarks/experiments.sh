@@ -981,14 +981,15 @@ T=runs/grid/sb3_plan_FetchToolUse-v0
 TAGP=relational+l2+subgoal_her+gamma98+shared_goals+between_fingers+latch+hold10+detour+legs15+pull_stage
 reverse_stage() {  # its tag's last part, the trial it forks from, the save, its last step, min_steps, the start
   # prob, max_steps (75 unless given); $CB, when set, is the starts' callback instead of ScriptedStartsInTraining;
-  # $GRIP, when set, the gripper slot's threshold (m) instead of the domain's 0.02
+  # $GRIP, when set, the gripper slot's threshold (m) instead of the domain's 0.02; $HOLD, when set, the domain's
+  # hold_radius (m)
   local cb=${CB:-"{sb3_plan.callbacks.ScriptedStartsInTraining: {prob: $6}}"}
   $G --num-cpus 3 --tasks sb3_plan/FetchToolUse-v0 --variants entities --seeds 0 1 2 --steps $4 --checkpoint-freq 20000 \
     --eval-freq 10000 --eval-episodes 20 --fork-from "$2/kappa0/seed{seed}" --fork-at $3 \
     --hyperparams "policy_kwargs=dict(net_arch=[256, 256], target_q_bounds=(-50, 0), action_l2=1.0, $XG)" gamma=0.98 \
       "train_freq=[10, step]" gradient_steps=7 \
       "replay_buffer_class=__import__('sb3_plan.replay', fromlist=['x']).SubgoalHerReplayBuffer" \
-      "env_wrapper=[sb3_plan.wrappers.GripperLatchWrapper, {sb3_plan.wrappers.ObservationNoiseWrapper: {kappa: 0.0}}, {sb3_plan.wrappers.PlannerSubgoalWrapper: {domain_kwargs: {grasp: true, thresholds: {fingers: 0.01${GRIP:+, gripper: $GRIP}}, detour: 0.2, pull_step: 0.15}}}, {sb3_plan.wrappers.ScriptedStartWrapper: {controller: fetch_rake, min_steps: $5, max_steps: ${7:-75}}}]" \
+      "env_wrapper=[sb3_plan.wrappers.GripperLatchWrapper, {sb3_plan.wrappers.ObservationNoiseWrapper: {kappa: 0.0}}, {sb3_plan.wrappers.PlannerSubgoalWrapper: {domain_kwargs: {grasp: true, thresholds: {fingers: 0.01${GRIP:+, gripper: $GRIP}}, detour: 0.2, pull_step: 0.15${HOLD:+, hold_radius: $HOLD}}}}, {sb3_plan.wrappers.ScriptedStartWrapper: {controller: fetch_rake, min_steps: $5, max_steps: ${7:-75}}}]" \
       "callback=[sb3_plan.goal_normalization.SharedGoalStatistics, $cb]" \
     --tag "$TAGP+$1"
 }
@@ -1071,3 +1072,24 @@ CB="{sb3_plan.callbacks.PlanStepCurriculum: {threshold: 0.5, window: 30, steps_l
   reverse_stage plan_steps+grip4+last $T/ddpg-entities+$TAGP+plan_steps+grip4 180000 210000 1 0
 # its 210k saves from the usual start, 100 episodes each
 hundred_episodes plan_steps+grip4+last 210 plan_steps_last
+
+# --- session 33: the last stage's final goal. Its agents end most episodes with the plan done under the run's 4 cm
+# gripper threshold, the gripper 2-4 cm from the grasp point, where the env's success asks for 2 cm (100 episodes
+# per seed at 210k, trace_episode.py --final-gap) ---
+final_gap() {  # the trial's tag part, the save (thousands), the output files' name: 100 usual-start episodes
+  for s in 0 1 2; do (cd benchmarks && OMP_NUM_THREADS=1 ../$PY trace_episode.py --checkpoint ${2}000 --episodes 100 \
+    --summary --final-gap --trial ../$T/ddpg-entities+$TAGP+$1/kappa0/seed$s > $O/FetchToolUse_${3}_seed${s}_${2}k_final_gap.txt); done
+}
+final_gap plan_steps+grip4+last 210 plan_steps_last
+final_gap plan_steps+grip4 180 plan_steps_grip4
+# the scripted controller through the hold's domain (50 episodes)
+OMP_NUM_THREADS=1 $PY benchmarks/oracle.py --env sb3_plan/FetchToolUse-v0 --episodes 50 \
+  --domain-kwargs grasp=true "thresholds={fingers: 0.01}" detour=0.2 pull_step=0.15 hold_radius=0.04 \
+  > docs/results/grasp/FetchToolUse_oracle_hold_0.04.json
+# the last stage run on from its 210k saves (the control), and beside it, forked from the same saves, the gripper
+# slot back at the env's 2 cm and the hold at 4 cm (tool_use.domain(hold_radius=0.04)): both to 330k, six at a time
+CB="{sb3_plan.callbacks.PlanStepCurriculum: {threshold: 0.5, window: 30, steps_left: 7}}" GRIP=0.04 \
+  reverse_stage plan_steps+grip4+last $T/ddpg-entities+$TAGP+plan_steps+grip4 180000 330000 1 0 &
+CB="{sb3_plan.callbacks.PlanStepCurriculum: {threshold: 0.5, window: 30, steps_left: 7}}" HOLD=0.04 \
+  reverse_stage plan_steps+grip4+last+hold4 $T/ddpg-entities+$TAGP+plan_steps+grip4+last 210000 330000 1 0
+wait

@@ -25,7 +25,11 @@ actor, a polyak average of the live actor over the last few dozen gradient steps
 saved actor (in a run with ``AveragedActorCallback`` the saved actor is the long average, and the
 target actor the nearest the save keeps to the live one). ``--zero-actions`` sends zero actions instead
 of the agent's (the arm still; behind a ``GripperLatchWrapper`` the fingers keep their switch): the
-floor for starts that end in success without the agent.
+floor for starts that end in success without the agent. ``--final-gap`` also counts the episodes that
+end with the plan done (every atom of the planner's goal true) and those of them the env judges a
+success, with each slot's median distance to the final goal at the end of the others: where the
+domain's thresholds are looser than the env's success, the planner's goal is reached and the
+env's is not.
 """
 
 from __future__ import annotations
@@ -167,6 +171,9 @@ def main() -> None:
         "--target-actor", action="store_true", help="act with the target actor (DDPG, TD3) instead of the saved actor"
     )
     parser.add_argument("--zero-actions", action="store_true", help="send zero actions instead of the agent's")
+    parser.add_argument(
+        "--final-gap", action="store_true", help="also count the episodes that end with the plan done but no success"
+    )
     args = parser.parse_args()
     if args.task and args.task_from:
         parser.error("--task and --task-from name the same thing; give one")
@@ -201,7 +208,8 @@ def main() -> None:
         except ValueError as error:
             parser.error(str(error))
 
-    successes, progress, progress_without, started_at = [], [], [], []
+    successes, progress, progress_without, started_at, gaps = [], [], [], [], []
+    plan_done = []  # per episode: whether its last step left no plan step (the planner's goal reached)
     for episode in range(args.episodes):
         venv.seed(episode)
         obs, steps, actions, done = venv.reset(), [], [], [False]
@@ -215,6 +223,7 @@ def main() -> None:
             if args.zero_actions:
                 action = np.zeros_like(action)
             actions.append(action[0])
+            final_goal = active_planner(venv).final_goal.copy()  # gone with the reset after the last step
             if args.progress_skipping:  # the state the agent acts in (the reset's, then each step's)
                 lengths.append(plan_length_without(active_planner(venv), args.progress_skipping))
             obs, reward, done, infos = venv.step(action)
@@ -235,6 +244,11 @@ def main() -> None:
                 )
         successes.append(info["is_success"])
         progress.append(info["plan_progress"])
+        plan_done.append(info["plan_length"] == 0)
+        if args.final_gap and plan_done[-1] and not info["is_success"]:
+            layout = active_planner(venv).layout
+            end = venv.unnormalize_obs(info["terminal_observation"])["achieved_goal"][: layout.dim]
+            gaps.append(layout.slot_distances(end, final_goal))
         if lengths:  # the last step's state is gone with the reset: at the goal, no step is left
             found = [n for n in lengths if n >= 0] + ([0] if info["is_success"] else [])
             progress_without.append(max(found[0] - min(found), 0) if found else 0)
@@ -263,6 +277,14 @@ def main() -> None:
             f"{len(started_at)} episodes started along a scripted run; by the plan progress they started at "
             f"0, 1, ...: {np.bincount(begun).tolist()}; {advanced} of them went further; "
             f"successes by the progress they started at: {solved.tolist()}"
+        )
+    if args.final_gap:
+        done_count, solved = sum(plan_done), sum(s for s, d in zip(successes, plan_done) if d)
+        names = active_planner(venv).layout.names
+        medians = ", ".join(f"{n} {d:.3f}" for n, d in zip(names, np.median(gaps, axis=0))) if gaps else "none"
+        print(
+            f"{done_count} episodes ended with the plan done, {solved:.0f} of them the env's success; where it was "
+            f"missed ({len(gaps)}), each slot's median distance to the final goal at the end (m): {medians}"
         )
     if progress_without:
         by_progress = np.bincount(np.array(progress_without, dtype=int)).tolist()

@@ -327,10 +327,11 @@ def test_env_kwargs_reach_the_env_and_eval_env_kwargs_the_evaluations(tmp_path):
     assert re.search(r"2 episodes started along a scripted run; by the plan progress they started at 0, 1, \.\.\.: "
                      r"\[.*\]; \d of them went further; successes by the progress they started at: \[[\d, ]*\]",
                      traced.stdout), traced.stdout  # fmt: skip
-    still = subprocess.run([*trace, "--zero-actions"], cwd=ROOT / "benchmarks", capture_output=True, text=True,
-                           timeout=300)  # fmt: skip
+    still = subprocess.run([*trace, "--zero-actions", "--final-gap"], cwd=ROOT / "benchmarks", capture_output=True,
+                           text=True, timeout=300)  # fmt: skip
     assert still.returncode == 0, still.stderr[-2000:]
     assert "success 0% over 2 episodes" in still.stdout and "plan progress 0, 1, ...: [2]" in still.stdout, still.stdout
+    assert "0 episodes ended with the plan done, 0 of them the env's success; where it was missed (0)" in still.stdout
 
 
 def test_trace_episode_acts_with_the_target_actor_and_refuses_a_learner_without_one():

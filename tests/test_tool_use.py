@@ -109,6 +109,24 @@ def test_holding_needs_the_gripper_at_the_grasp_point_as_well_as_the_fingers_at_
     assert "(holding rake)" not in GRASP.abstraction.state(away, env.final_goal)
 
 
+def test_a_hold_radius_keeps_the_hold_while_the_reward_asks_for_the_gripper_slots_threshold():
+    domain = tool_use.domain(grasp=True, hold_radius=0.04)
+    env = PlannerSubgoalWrapper(gym.make(ENV_ID), domain)
+    obs, _ = env.reset(seed=0)
+    held = obs["achieved_goal"].copy()
+    held[:3], held[9:] = held[3:6] + GRASP_OFFSET, OPENING_HOLD
+    risen = held.copy()
+    risen[2] += 0.03  # the fingers 3 cm up the handle: past the slot's 2 cm, within the hold's 4 cm
+    assert {"(gripper_at rake)", "(holding rake)"} <= domain.abstraction.state(risen, env.final_goal)
+    assert "(holding rake)" not in GRASP.abstraction.state(risen, env.final_goal)
+    assert env.compute_reward(held, held, None) == 0.0 and env.compute_reward(risen, held, None) == -1.0
+
+
+def test_a_hold_radius_below_the_gripper_slots_threshold_is_refused():
+    with pytest.raises(ValueError, match="hold_radius must be at least the gripper slot's threshold"):
+        tool_use.domain(grasp=True, hold_radius=0.01)
+
+
 GRASP_ACTIONS = ["move_gripper_to_rake", "grasp_rake", "move_rake_at_obj", "move_obj_to_target_by_rake"]
 DETOUR = tool_use.domain(grasp=True, thresholds={"fingers": 0.01}, detour=0.2)
 DETOUR_ACTIONS = [*GRASP_ACTIONS[:2], "move_rake_past_obj", *GRASP_ACTIONS[2:]]

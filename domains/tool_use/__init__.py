@@ -27,6 +27,12 @@ With ``pull_step`` the pull goes in legs: ``move_obj_within_<cm>_by_rake`` bring
 for the radii ``pull_step``, ``2 * pull_step``, ... below the longest pull (:data:`PULL_MAX`), and
 ``move_obj_to_target_by_rake`` goes the last ``pull_step``. Each leg ends ``pull_step`` nearer the
 target; the plan skips the radii a block starts within.
+
+With ``hold_radius`` the gripper may leave the grasp point by that much while ``(gripper_at rake)``
+and ``(holding rake)`` stay true, and the gripper slot's reward keeps its threshold (the env's
+2 cm): a rake the fingers hold while they ride up the handle's 3.6 cm height is not let go by the
+plan, and each subgoal, the final goal among them, is still reached only within the env's
+tolerance.
 """
 
 from __future__ import annotations
@@ -142,6 +148,7 @@ def domain(
     grasp: bool = False,
     detour: float | None = None,
     pull_step: float | None = None,
+    hold_radius: float | None = None,
 ) -> PlanningDomain:
     """The tool-use domain bound to FetchToolUse's goal vector (gripper, rake tip, block).
 
@@ -158,6 +165,9 @@ def domain(
         pull_step: None for one pull to the target; else the most (m) the block moves in one leg of
             the pull (see the module docstring; more than the block's threshold, less than
             :data:`PULL_MAX`).
+        hold_radius: None for the gripper slot's threshold; else how far (m) the gripper may be from
+            the grasp point while ``(gripper_at rake)`` (and the hold) are true, at least the gripper
+            slot's threshold (see the module docstring).
     """
     defaults = {**THRESHOLDS, "fingers": FINGERS_THRESHOLD} if grasp else THRESHOLDS
     thresholds = {**defaults, **(thresholds or {})}
@@ -175,6 +185,12 @@ def domain(
             f"pull_step must be more than the block's threshold ({thresholds['block']:g} m) and less than the "
             f"longest pull ({PULL_MAX:g} m), or None; got {pull_step!r}"
         )
+    if hold_radius is not None and not thresholds["gripper"] <= hold_radius < FAR:
+        raise ValueError(
+            f"hold_radius must be at least the gripper slot's threshold ({thresholds['gripper']:g} m), which "
+            f"reaches the grasp point, and less than {FAR:g} m, or None; got {hold_radius!r}"
+        )
+    hold_radius = thresholds["gripper"] if hold_radius is None else float(hold_radius)
     radii = pull_radii(pull_step) if pull_step is not None else []
     grasp_offset = np.asarray(grasp_offset, dtype=np.float64)
     if grasp_offset.shape != (3,):
@@ -184,7 +200,7 @@ def domain(
         for i, name in enumerate(("gripper", "rake", "block"))
     ]
     predicates = [
-        Predicate("(gripper_at rake)", "gripper", lambda s, g: s["rake"] + grasp_offset),
+        Predicate("(gripper_at rake)", "gripper", lambda s, g: s["rake"] + grasp_offset, threshold=hold_radius),
         Predicate("(at rake obj)", "rake", lambda s, g: behind(s["block"], s["rake"])),
         Predicate("(at_target obj)", "block", lambda s, g: g["block"]),
     ]
@@ -200,7 +216,7 @@ def domain(
         slots.append(Slot("fingers", ("observation", OPENING_OBSERVED), None, thresholds["fingers"], dim=1))
 
         def hold(s, g):
-            at_grasp = np.linalg.norm(s["gripper"] - (s["rake"] + grasp_offset), axis=-1) < thresholds["gripper"]
+            at_grasp = np.linalg.norm(s["gripper"] - (s["rake"] + grasp_offset), axis=-1) < hold_radius
             return np.where(at_grasp, OPENING_HOLD, FAR)[..., None]
 
         predicates += [
