@@ -1087,9 +1087,12 @@ OMP_NUM_THREADS=1 $PY benchmarks/oracle.py --env sb3_plan/FetchToolUse-v0 --epis
   --domain-kwargs grasp=true "thresholds={fingers: 0.01}" detour=0.2 pull_step=0.15 hold_radius=0.04 \
   > docs/results/grasp/FetchToolUse_oracle_hold_0.04.json
 # the last stage run on from its 210k saves (the control), and beside it, forked from the same saves, the gripper
-# slot back at the env's 2 cm and the hold at 4 cm (tool_use.domain(hold_radius=0.04)): both to 330k, six at a time
+# slot back at the env's 2 cm and the hold at 4 cm (tool_use.domain(hold_radius=0.04)): both to 330k, six at a time;
+# the control stopped at 230k (its saves resume), the hold arm 30-40 points ahead of it at 220k on every seed
 CB="{sb3_plan.callbacks.PlanStepCurriculum: {threshold: 0.5, window: 30, steps_left: 7}}" GRIP=0.04 \
   reverse_stage plan_steps+grip4+last $T/ddpg-entities+$TAGP+plan_steps+grip4 180000 330000 1 0 &
 CB="{sb3_plan.callbacks.PlanStepCurriculum: {threshold: 0.5, window: 30, steps_left: 7}}" HOLD=0.04 \
   reverse_stage plan_steps+grip4+last+hold4 $T/ddpg-entities+$TAGP+plan_steps+grip4+last 210000 330000 1 0
 wait
+# the control's 230k saves, 100 usual-start episodes each
+final_gap plan_steps+grip4+last 230 plan_steps_last
