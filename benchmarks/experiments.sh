@@ -1096,3 +1096,5 @@ CB="{sb3_plan.callbacks.PlanStepCurriculum: {threshold: 0.5, window: 30, steps_l
 wait
 # the control's 230k saves, 100 usual-start episodes each
 final_gap plan_steps+grip4+last 230 plan_steps_last
+# the hold arm's 250k saves, 100 usual-start episodes each
+final_gap plan_steps+grip4+last+hold4 250 hold_radius
