@@ -56,7 +56,7 @@ def scenes(draw):
     return (n, gripper_in_goal, lift, hover), achieved, final
 
 
-@settings(max_examples=150, deadline=None, derandomize=True)  # the same scenes on every run (LATER_STATE_SCENE)
+@settings(max_examples=150, deadline=None, derandomize=True)  # the same scenes every run (see LATER_STATE_SCENE)
 @given(scenes())
 def test_grounded_subgoal_makes_every_atom_of_the_plan_state_true(scene):
     assert_every_plan_state_grounds(scene)
