@@ -1098,5 +1098,5 @@ wait
 final_gap plan_steps+grip4+last 230 plan_steps_last
 # the hold arm's 250k saves, 100 usual-start episodes each
 final_gap plan_steps+grip4+last+hold4 250 hold_radius
-# and its 310k saves (stopped at 315-318k for the session's end; they resume)
+# and its 310k saves (it stopped at 315-318k and was resumed from them to its 330k budget by the command above)
 final_gap plan_steps+grip4+last+hold4 310 hold_radius
