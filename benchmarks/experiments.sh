@@ -1060,9 +1060,12 @@ from sb3_plan.wrappers import PlannerSubgoalWrapper
 kw = dict(grasp=True, thresholds={'fingers': 0.01, 'gripper': 0.04}, detour=0.2, pull_step=0.15)
 env = PlannerSubgoalWrapper(gym.make('sb3_plan/FetchToolUse-v0'), d.for_env('sb3_plan/FetchToolUse-v0', **kw))
 print(np.bincount([env.reset(seed=i)[1]['plan_length'] for i in range(100)]))"
-hundred_episodes() {  # the trial's tag part, the save (thousands), the output files' name: 100 usual-start episodes
+hundred_episodes() {  # the trial's tag part, the save (thousands), the output files' name: 100 usual-start episodes;
+  # a fourth argument, --final-gap, passes it to trace_episode.py and names the files *_final_gap.txt
+  local suffix=100_episodes
+  if [ "${4:-}" = --final-gap ]; then suffix=final_gap; fi
   for s in 0 1 2; do (cd benchmarks && OMP_NUM_THREADS=1 ../$PY trace_episode.py --checkpoint ${2}000 --episodes 100 \
-    --summary --trial ../$T/ddpg-entities+$TAGP+$1/kappa0/seed$s > $O/FetchToolUse_${3}_seed${s}_${2}k_100_episodes.txt); done
+    --summary ${4:-} --trial ../$T/ddpg-entities+$TAGP+$1/kappa0/seed$s > $O/FetchToolUse_${3}_seed${s}_${2}k_${suffix}.txt); done
 }
 # the 180k saves from the usual start, 100 episodes each
 hundred_episodes plan_steps+grip4 180 plan_steps_grip4
@@ -1076,10 +1079,7 @@ hundred_episodes plan_steps+grip4+last 210 plan_steps_last
 # --- session 33: the last stage's final goal. Its agents end most episodes with the plan done under the run's 4 cm
 # gripper threshold, the gripper 2-4 cm from the grasp point, where the env's success asks for 2 cm (100 episodes
 # per seed at 210k, trace_episode.py --final-gap) ---
-final_gap() {  # the trial's tag part, the save (thousands), the output files' name: 100 usual-start episodes
-  for s in 0 1 2; do (cd benchmarks && OMP_NUM_THREADS=1 ../$PY trace_episode.py --checkpoint ${2}000 --episodes 100 \
-    --summary --final-gap --trial ../$T/ddpg-entities+$TAGP+$1/kappa0/seed$s > $O/FetchToolUse_${3}_seed${s}_${2}k_final_gap.txt); done
-}
+final_gap() { hundred_episodes "$1" "$2" "$3" --final-gap; }  # the same, with trace_episode.py --final-gap
 final_gap plan_steps+grip4+last 210 plan_steps_last
 final_gap plan_steps+grip4 180 plan_steps_grip4
 # the scripted controller through the hold's domain (50 episodes)

@@ -223,7 +223,8 @@ def main() -> None:
             if args.zero_actions:
                 action = np.zeros_like(action)
             actions.append(action[0])
-            final_goal = active_planner(venv).final_goal.copy()  # gone with the reset after the last step
+            if args.final_gap:  # the final goal is gone with the reset after the last step
+                final_goal = active_planner(venv).final_goal.copy()
             if args.progress_skipping:  # the state the agent acts in (the reset's, then each step's)
                 lengths.append(plan_length_without(active_planner(venv), args.progress_skipping))
             obs, reward, done, infos = venv.step(action)
