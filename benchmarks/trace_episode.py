@@ -29,7 +29,9 @@ floor for starts that end in success without the agent. ``--final-gap`` also cou
 end with the plan done (every atom of the planner's goal true) and those of them the env judges a
 success, with each slot's median distance to the final goal at the end of the others: where the
 domain's thresholds are looser than the env's success, the planner's goal is reached and the
-env's is not.
+env's is not. ``--split SLOT AXIS VALUE`` counts success and plan progress apart for the episodes whose
+slot starts below VALUE on that axis of the slot and for the others (``--split rake 1 0.75``: the rakes
+on the far side in y).
 """
 
 from __future__ import annotations
@@ -174,6 +176,11 @@ def main() -> None:
     parser.add_argument(
         "--final-gap", action="store_true", help="also count the episodes that end with the plan done but no success"
     )
+    parser.add_argument(
+        "--split", nargs=3, metavar=("SLOT", "AXIS", "VALUE"),
+        help="also count success and plan progress apart for the episodes whose SLOT starts below VALUE on AXIS "
+        "(0, 1, ... of the slot) and for the rest: where in the workspace the agent fails",
+    )  # fmt: skip
     args = parser.parse_args()
     if args.task and args.task_from:
         parser.error("--task and --task-from name the same thing; give one")
@@ -208,12 +215,22 @@ def main() -> None:
         except ValueError as error:
             parser.error(str(error))
 
+    if args.split:
+        split_slot, split_value = args.split[0], float(args.split[2])
+        try:
+            split_at = np.arange(active_planner(venv).layout.dim)[active_planner(venv).layout.index(split_slot)]
+            split_at = split_at[int(args.split[1])]
+        except (KeyError, ValueError, IndexError) as error:
+            parser.error(f"--split {' '.join(args.split)}: {error}")
     successes, progress, progress_without, started_at, gaps = [], [], [], [], []
+    below = []  # per episode with --split: whether its SLOT started below VALUE on AXIS
     plan_done = []  # per episode: whether its last step left no plan step (the planner's goal reached)
     for episode in range(args.episodes):
         venv.seed(episode)
         obs, steps, actions, done = venv.reset(), [], [], [False]
         reset_info = venv.venv.reset_infos[0]  # the DummyVecEnv's (VecNormalize keeps none)
+        if args.split:
+            below.append(venv.get_original_obs()["achieved_goal"][0][split_at] < split_value)
         if reset_info.get("scripted_steps"):  # a ScriptedStartWrapper's start: where the script left it
             started_at.append((episode, reset_info["plan_progress"]))
         lengths = []  # plan lengths without the skipped actions, from each state the episode was in
@@ -287,6 +304,14 @@ def main() -> None:
             f"{done_count} episodes ended with the plan done, {solved:.0f} of them the env's success; where it was "
             f"missed ({len(gaps)}), each slot's median distance to the final goal at the end (m): {medians}"
         )
+    if args.split:
+        for name, side in (("below", True), ("at or above", False)):
+            chosen = [i for i, b in enumerate(below) if b == side]
+            line = f"{split_slot} starting {name} {split_value:g} on axis {args.split[1]}: {len(chosen)} episodes"
+            if chosen:
+                counts = np.bincount(np.array([progress[i] for i in chosen], dtype=int)).tolist()
+                line += f", success {np.mean([successes[i] for i in chosen]):.0%}; by plan progress 0, 1, ...: {counts}"
+            print(line)
     if progress_without:
         by_progress = np.bincount(np.array(progress_without, dtype=int)).tolist()
         print(

@@ -332,6 +332,14 @@ def test_env_kwargs_reach_the_env_and_eval_env_kwargs_the_evaluations(tmp_path):
     assert still.returncode == 0, still.stderr[-2000:]
     assert "success 0% over 2 episodes" in still.stdout and "plan progress 0, 1, ...: [2]" in still.stdout, still.stdout
     assert "0 episodes ended with the plan done, 0 of them the env's success; where it was missed (0)" in still.stdout
+    split = subprocess.run([*trace, "--zero-actions", "--split", "torso", "0", "100"], cwd=ROOT / "benchmarks",
+                           capture_output=True, text=True, timeout=300)  # fmt: skip
+    assert split.returncode == 0, split.stderr[-2000:]
+    assert "torso starting below 100 on axis 0: 2 episodes, success 0%; by plan progress 0, 1, ...: [2]" in split.stdout
+    assert "torso starting at or above 100 on axis 0: 0 episodes" in split.stdout, split.stdout
+    unknown = subprocess.run([*trace, "--split", "rake", "0", "1"], cwd=ROOT / "benchmarks", capture_output=True,
+                             text=True, timeout=300)  # fmt: skip
+    assert unknown.returncode == 2 and "--split rake 0 1" in unknown.stderr and "torso" in unknown.stderr
 
 
 def test_trace_episode_acts_with_the_target_actor_and_refuses_a_learner_without_one():
