@@ -1100,3 +1100,22 @@ final_gap plan_steps+grip4+last 230 plan_steps_last
 final_gap plan_steps+grip4+last+hold4 250 hold_radius
 # and its 310k saves (it stopped at 315-318k and was resumed from them to its 330k budget by the command above)
 final_gap plan_steps+grip4+last+hold4 310 hold_radius
+
+# --- session 34: the hold arm past its 330k budget, and beside it the same arm acting with a 10k-step average of its
+# actor's weights (AveragedActorCallback), forked from the hold arm's 330k saves; both to 380k, three at a time, the
+# averaged arm first (the extension prunes the 330k saves' replay buffers when it ends) ---
+CB="{sb3_plan.callbacks.PlanStepCurriculum: {threshold: 0.5, window: 30, steps_left: 7}}, {sb3_plan.callbacks.AveragedActorCallback: {horizon: 10000}}" \
+  HOLD=0.04 reverse_stage plan_steps+grip4+last+hold4+averaged10k $T/ddpg-entities+$TAGP+plan_steps+grip4+last+hold4 330000 380000 1 0
+CB="{sb3_plan.callbacks.PlanStepCurriculum: {threshold: 0.5, window: 30, steps_left: 7}}" HOLD=0.04 \
+  reverse_stage plan_steps+grip4+last+hold4 $T/ddpg-entities+$TAGP+plan_steps+grip4+last 210000 380000 1 0
+# both arms' 380k saves, 100 usual-start episodes each
+final_gap plan_steps+grip4+last+hold4+averaged10k 380 hold_averaged
+final_gap plan_steps+grip4+last+hold4 380 hold_radius
+# the averaged arm's seed 0 at 350k and 370k (100 episodes), and at 370k and 380k its success by the rake's start in y
+# (below 0.75 and the rest: trace_episode.py --split)
+for k in 350 370; do (cd benchmarks && OMP_NUM_THREADS=1 ../$PY trace_episode.py --checkpoint ${k}000 --episodes 100 --summary \
+  --final-gap --trial ../$T/ddpg-entities+$TAGP+plan_steps+grip4+last+hold4+averaged10k/kappa0/seed0 \
+  > $O/FetchToolUse_hold_averaged_seed0_${k}k_final_gap.txt); done
+for k in 370 380; do (cd benchmarks && OMP_NUM_THREADS=1 ../$PY trace_episode.py --checkpoint ${k}000 --episodes 100 --summary \
+  --split rake 1 0.75 --trial ../$T/ddpg-entities+$TAGP+plan_steps+grip4+last+hold4+averaged10k/kappa0/seed0 \
+  > $O/FetchToolUse_hold_averaged_seed0_${k}k_split_rake_y.txt); done
