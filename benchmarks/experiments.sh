@@ -1119,3 +1119,10 @@ for k in 350 370; do (cd benchmarks && OMP_NUM_THREADS=1 ../$PY trace_episode.py
 for k in 370 380; do (cd benchmarks && OMP_NUM_THREADS=1 ../$PY trace_episode.py --checkpoint ${k}000 --episodes 100 --summary \
   --split rake 1 0.75 --trial ../$T/ddpg-entities+$TAGP+plan_steps+grip4+last+hold4+averaged10k/kappa0/seed0 \
   > $O/FetchToolUse_hold_averaged_seed0_${k}k_split_rake_y.txt); done
+# the averaged arm run on past its budget, 380k to 400k (its command above with --steps 400000; it continues from its
+# 380k final save), and seed 0's 400k save by the rake's start in y
+CB="{sb3_plan.callbacks.PlanStepCurriculum: {threshold: 0.5, window: 30, steps_left: 7}}, {sb3_plan.callbacks.AveragedActorCallback: {horizon: 10000}}" \
+  HOLD=0.04 reverse_stage plan_steps+grip4+last+hold4+averaged10k $T/ddpg-entities+$TAGP+plan_steps+grip4+last+hold4 330000 400000 1 0
+(cd benchmarks && OMP_NUM_THREADS=1 ../$PY trace_episode.py --checkpoint 400000 --episodes 100 --summary --split rake 1 0.75 \
+  --trial ../$T/ddpg-entities+$TAGP+plan_steps+grip4+last+hold4+averaged10k/kappa0/seed0 \
+  > $O/FetchToolUse_hold_averaged_seed0_400k_split_rake_y.txt)
