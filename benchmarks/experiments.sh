@@ -1060,12 +1060,14 @@ from sb3_plan.wrappers import PlannerSubgoalWrapper
 kw = dict(grasp=True, thresholds={'fingers': 0.01, 'gripper': 0.04}, detour=0.2, pull_step=0.15)
 env = PlannerSubgoalWrapper(gym.make('sb3_plan/FetchToolUse-v0'), d.for_env('sb3_plan/FetchToolUse-v0', **kw))
 print(np.bincount([env.reset(seed=i)[1]['plan_length'] for i in range(100)]))"
-hundred_episodes() {  # the trial's tag part, the save (thousands), the output files' name: 100 usual-start episodes;
-  # a fourth argument, --final-gap, passes it to trace_episode.py and names the files *_final_gap.txt
-  local suffix=100_episodes
-  if [ "${4:-}" = --final-gap ]; then suffix=final_gap; fi
-  for s in 0 1 2; do (cd benchmarks && OMP_NUM_THREADS=1 ../$PY trace_episode.py --checkpoint ${2}000 --episodes 100 \
-    --summary ${4:-} --trial ../$T/ddpg-entities+$TAGP+$1/kappa0/seed$s > $O/FetchToolUse_${3}_seed${s}_${2}k_${suffix}.txt); done
+hundred_episodes() {  # the trial's tag part, the save (thousands), the output files' name: 100 usual-start episodes
+  # per seed ($SEEDS, else 0 1 2); a fourth argument names the files' suffix (else 100_episodes) and the rest go to
+  # trace_episode.py
+  local tag=$1 k=$2 name=$3 suffix=${4:-100_episodes}
+  shift $(($# < 4 ? $# : 4))
+  for s in ${SEEDS:-0 1 2}; do (cd benchmarks && OMP_NUM_THREADS=1 ../$PY trace_episode.py --checkpoint ${k}000 \
+    --episodes 100 --summary "$@" --trial ../$T/ddpg-entities+$TAGP+$tag/kappa0/seed$s \
+    > $O/FetchToolUse_${name}_seed${s}_${k}k_${suffix}.txt); done
 }
 # the 180k saves from the usual start, 100 episodes each
 hundred_episodes plan_steps+grip4 180 plan_steps_grip4
@@ -1079,7 +1081,7 @@ hundred_episodes plan_steps+grip4+last 210 plan_steps_last
 # --- session 33: the last stage's final goal. Its agents end most episodes with the plan done under the run's 4 cm
 # gripper threshold, the gripper 2-4 cm from the grasp point, where the env's success asks for 2 cm (100 episodes
 # per seed at 210k, trace_episode.py --final-gap) ---
-final_gap() { hundred_episodes "$1" "$2" "$3" --final-gap; }  # the same, with trace_episode.py --final-gap
+final_gap() { hundred_episodes "$1" "$2" "$3" final_gap --final-gap; }  # the same, with trace_episode.py --final-gap
 final_gap plan_steps+grip4+last 210 plan_steps_last
 final_gap plan_steps+grip4 180 plan_steps_grip4
 # the scripted controller through the hold's domain (50 episodes)
@@ -1104,25 +1106,21 @@ final_gap plan_steps+grip4+last+hold4 310 hold_radius
 # --- session 34: the hold arm past its 330k budget, and beside it the same arm acting with a 10k-step average of its
 # actor's weights (AveragedActorCallback), forked from the hold arm's 330k saves; both to 380k, three at a time, the
 # averaged arm first (the extension prunes the 330k saves' replay buffers when it ends) ---
-CB="{sb3_plan.callbacks.PlanStepCurriculum: {threshold: 0.5, window: 30, steps_left: 7}}, {sb3_plan.callbacks.AveragedActorCallback: {horizon: 10000}}" \
-  HOLD=0.04 reverse_stage plan_steps+grip4+last+hold4+averaged10k $T/ddpg-entities+$TAGP+plan_steps+grip4+last+hold4 330000 380000 1 0
-CB="{sb3_plan.callbacks.PlanStepCurriculum: {threshold: 0.5, window: 30, steps_left: 7}}" HOLD=0.04 \
-  reverse_stage plan_steps+grip4+last+hold4 $T/ddpg-entities+$TAGP+plan_steps+grip4+last 210000 380000 1 0
+PSC="{sb3_plan.callbacks.PlanStepCurriculum: {threshold: 0.5, window: 30, steps_left: 7}}"
+AVG="$PSC, {sb3_plan.callbacks.AveragedActorCallback: {horizon: 10000}}"
+CB=$AVG HOLD=0.04 reverse_stage plan_steps+grip4+last+hold4+averaged10k $T/ddpg-entities+$TAGP+plan_steps+grip4+last+hold4 \
+  330000 380000 1 0
+CB=$PSC HOLD=0.04 reverse_stage plan_steps+grip4+last+hold4 $T/ddpg-entities+$TAGP+plan_steps+grip4+last 210000 380000 1 0
 # both arms' 380k saves, 100 usual-start episodes each
 final_gap plan_steps+grip4+last+hold4+averaged10k 380 hold_averaged
 final_gap plan_steps+grip4+last+hold4 380 hold_radius
-# the averaged arm's seed 0 at 350k and 370k (100 episodes), and at 370k and 380k its success by the rake's start in y
-# (below 0.75 and the rest: trace_episode.py --split)
-for k in 350 370; do (cd benchmarks && OMP_NUM_THREADS=1 ../$PY trace_episode.py --checkpoint ${k}000 --episodes 100 --summary \
-  --final-gap --trial ../$T/ddpg-entities+$TAGP+plan_steps+grip4+last+hold4+averaged10k/kappa0/seed0 \
-  > $O/FetchToolUse_hold_averaged_seed0_${k}k_final_gap.txt); done
-for k in 370 380; do (cd benchmarks && OMP_NUM_THREADS=1 ../$PY trace_episode.py --checkpoint ${k}000 --episodes 100 --summary \
-  --split rake 1 0.75 --trial ../$T/ddpg-entities+$TAGP+plan_steps+grip4+last+hold4+averaged10k/kappa0/seed0 \
-  > $O/FetchToolUse_hold_averaged_seed0_${k}k_split_rake_y.txt); done
+# the averaged arm's seed 0 at 350k and 370k, and at 370k and 380k its success by the rake's start in y (below 0.75
+# and the rest: trace_episode.py --split)
+for k in 350 370; do SEEDS=0 final_gap plan_steps+grip4+last+hold4+averaged10k $k hold_averaged; done
+for k in 370 380; do
+  SEEDS=0 hundred_episodes plan_steps+grip4+last+hold4+averaged10k $k hold_averaged split_rake_y --split rake 1 0.75; done
 # the averaged arm run on past its budget, 380k to 400k (its command above with --steps 400000; it continues from its
 # 380k final save), and seed 0's 400k save by the rake's start in y
-CB="{sb3_plan.callbacks.PlanStepCurriculum: {threshold: 0.5, window: 30, steps_left: 7}}, {sb3_plan.callbacks.AveragedActorCallback: {horizon: 10000}}" \
-  HOLD=0.04 reverse_stage plan_steps+grip4+last+hold4+averaged10k $T/ddpg-entities+$TAGP+plan_steps+grip4+last+hold4 330000 400000 1 0
-(cd benchmarks && OMP_NUM_THREADS=1 ../$PY trace_episode.py --checkpoint 400000 --episodes 100 --summary --split rake 1 0.75 \
-  --trial ../$T/ddpg-entities+$TAGP+plan_steps+grip4+last+hold4+averaged10k/kappa0/seed0 \
-  > $O/FetchToolUse_hold_averaged_seed0_400k_split_rake_y.txt)
+CB=$AVG HOLD=0.04 reverse_stage plan_steps+grip4+last+hold4+averaged10k $T/ddpg-entities+$TAGP+plan_steps+grip4+last+hold4 \
+  330000 400000 1 0
+SEEDS=0 hundred_episodes plan_steps+grip4+last+hold4+averaged10k 400 hold_averaged split_rake_y --split rake 1 0.75

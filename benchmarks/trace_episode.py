@@ -217,9 +217,9 @@ def main() -> None:
 
     if args.split:
         split_slot, split_value = args.split[0], float(args.split[2])
+        layout = active_planner(venv).layout
         try:
-            split_at = np.arange(active_planner(venv).layout.dim)[active_planner(venv).layout.index(split_slot)]
-            split_at = split_at[int(args.split[1])]
+            split_at = np.arange(layout.dim)[layout.index(split_slot)][int(args.split[1])]
         except (KeyError, ValueError, IndexError) as error:
             parser.error(f"--split {' '.join(args.split)}: {error}")
     successes, progress, progress_without, started_at, gaps = [], [], [], [], []
