@@ -982,16 +982,18 @@ TAGP=relational+l2+subgoal_her+gamma98+shared_goals+between_fingers+latch+hold10
 reverse_stage() {  # its tag's last part, the trial it forks from, the save, its last step, min_steps, the start
   # prob, max_steps (75 unless given); $CB, when set, is the starts' callback instead of ScriptedStartsInTraining;
   # $GRIP, when set, the gripper slot's threshold (m) instead of the domain's 0.02; $HOLD, when set, the domain's
-  # hold_radius (m)
+  # hold_radius (m); $NET, $VARIANT and $BASE, when set, the policy's kwargs, run_grid's variant and the tag's first
+  # part instead of the relational agent's ($XG's), entities and $TAGP
   local cb=${CB:-"{sb3_plan.callbacks.ScriptedStartsInTraining: {prob: $6}}"}
-  $G --num-cpus 3 --tasks sb3_plan/FetchToolUse-v0 --variants entities --seeds 0 1 2 --steps $4 --checkpoint-freq 20000 \
-    --eval-freq 10000 --eval-episodes 20 --fork-from "$2/kappa0/seed{seed}" --fork-at $3 \
-    --hyperparams "policy_kwargs=dict(net_arch=[256, 256], target_q_bounds=(-50, 0), action_l2=1.0, $XG)" gamma=0.98 \
+  local net=${NET:-"net_arch=[256, 256], target_q_bounds=(-50, 0), action_l2=1.0, $XG"}
+  $G --num-cpus 3 --tasks sb3_plan/FetchToolUse-v0 --variants ${VARIANT:-entities} --seeds 0 1 2 --steps $4 \
+    --checkpoint-freq 20000 --eval-freq 10000 --eval-episodes 20 --fork-from "$2/kappa0/seed{seed}" --fork-at $3 \
+    --hyperparams "policy_kwargs=dict($net)" gamma=0.98 \
       "train_freq=[10, step]" gradient_steps=7 \
       "replay_buffer_class=__import__('sb3_plan.replay', fromlist=['x']).SubgoalHerReplayBuffer" \
       "env_wrapper=[sb3_plan.wrappers.GripperLatchWrapper, {sb3_plan.wrappers.ObservationNoiseWrapper: {kappa: 0.0}}, {sb3_plan.wrappers.PlannerSubgoalWrapper: {domain_kwargs: {grasp: true, thresholds: {fingers: 0.01${GRIP:+, gripper: $GRIP}}, detour: 0.2, pull_step: 0.15${HOLD:+, hold_radius: $HOLD}}}}, {sb3_plan.wrappers.ScriptedStartWrapper: {controller: fetch_rake, min_steps: $5, max_steps: ${7:-75}}}]" \
       "callback=[sb3_plan.goal_normalization.SharedGoalStatistics, $cb]" \
-    --tag "$TAGP+$1"
+    --tag "${BASE:-$TAGP}+$1"
 }
 # every training episode started after 20-75 scripted steps (the pull and the grasped rake's carry), 60k to 100k
 reverse_stage starts20 $T/ddpg-entities+$TAGP 60000 100000 20 1.0
@@ -1124,3 +1126,24 @@ for k in 370 380; do
 CB=$AVG HOLD=0.04 reverse_stage plan_steps+grip4+last+hold4+averaged10k $T/ddpg-entities+$TAGP+plan_steps+grip4+last+hold4 \
   330000 400000 1 0
 SEEDS=0 hundred_episodes plan_steps+grip4+last+hold4+averaged10k 400 hold_averaged split_rake_y --split rake 1 0.75
+
+# --- session 35: the zoo's MLP (348x3 for the tool use, the relational arm's clamp and action_l2) through the same
+# chain of stages, each at the relational arm's budget: the pull stage from scratch to 60k, the plan-step curriculum at
+# 2 cm to 100k, at 4 cm to 180k, its last stage to 210k, the hold arm to 330k and the averaged arm to 380k ---
+MLP="net_arch=[348, 348, 348], target_q_bounds=(-50, 0), action_l2=1.0"
+TAGM=mlp+l2+subgoal_her+gamma98+shared_goals+between_fingers+latch+hold10+detour+legs15+pull_stage
+$G --num-cpus 3 --tasks sb3_plan/FetchToolUse-v0 --variants planned --seeds 0 1 2 --steps 60000 --checkpoint-freq 20000 \
+  --eval-freq 10000 --eval-episodes 20 \
+  --hyperparams "policy_kwargs=dict($MLP)" gamma=0.98 \
+    "replay_buffer_class=__import__('sb3_plan.replay', fromlist=['x']).SubgoalHerReplayBuffer" \
+    "env_wrapper=[sb3_plan.wrappers.GripperLatchWrapper, {sb3_plan.wrappers.ObservationNoiseWrapper: {kappa: 0.0}}, {sb3_plan.wrappers.PlannerSubgoalWrapper: {domain_kwargs: {grasp: true, thresholds: {fingers: 0.01}, detour: 0.2, pull_step: 0.15}}}, {sb3_plan.wrappers.ScriptedStartWrapper: {controller: fetch_rake, min_steps: 40, max_steps: 75, prob: 1.0}}]" \
+    "callback=[sb3_plan.goal_normalization.SharedGoalStatistics]" \
+  --tag $TAGM
+M=$T/ddpg-planned+$TAGM
+mlp_stage() { NET=$MLP VARIANT=planned BASE=$TAGM reverse_stage "$@"; }  # reverse_stage's arguments
+CB="{sb3_plan.callbacks.PlanStepCurriculum: {threshold: 0.5, window: 30}}" mlp_stage plan_steps $M 60000 100000 1 0
+CB="{sb3_plan.callbacks.PlanStepCurriculum: {threshold: 0.5, window: 30}}" GRIP=0.04 \
+  mlp_stage plan_steps+grip4 $M+plan_steps 100000 180000 1 0
+CB=$PSC GRIP=0.04 mlp_stage plan_steps+grip4+last $M+plan_steps+grip4 180000 210000 1 0
+CB=$PSC HOLD=0.04 mlp_stage plan_steps+grip4+last+hold4 $M+plan_steps+grip4+last 210000 330000 1 0
+CB=$AVG HOLD=0.04 mlp_stage plan_steps+grip4+last+hold4+averaged10k $M+plan_steps+grip4+last+hold4 330000 380000 1 0
