@@ -1144,6 +1144,7 @@ mlp_stage() { NET=$MLP VARIANT=planned BASE=$TAGM reverse_stage "$@"; }  # rever
 CB="{sb3_plan.callbacks.PlanStepCurriculum: {threshold: 0.5, window: 30}}" mlp_stage plan_steps $M 60000 100000 1 0
 CB="{sb3_plan.callbacks.PlanStepCurriculum: {threshold: 0.5, window: 30}}" GRIP=0.04 \
   mlp_stage plan_steps+grip4 $M+plan_steps 100000 180000 1 0
+# (stopped at 140k at the session's end; this line resumes it from its 140k saves, and the stages below follow)
 CB=$PSC GRIP=0.04 mlp_stage plan_steps+grip4+last $M+plan_steps+grip4 180000 210000 1 0
 CB=$PSC HOLD=0.04 mlp_stage plan_steps+grip4+last+hold4 $M+plan_steps+grip4+last 210000 330000 1 0
 CB=$AVG HOLD=0.04 mlp_stage plan_steps+grip4+last+hold4+averaged10k $M+plan_steps+grip4+last+hold4 330000 380000 1 0
