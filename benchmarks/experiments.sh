@@ -953,13 +953,17 @@ OMP_NUM_THREADS=1 $PY benchmarks/scripted_start_progress.py --trial $A/seed0 --s
 # The pull stage: the legs arm (session 28) with every episode, training and evaluation, started after 40-75 steps of
 # the scripted controller (the rake behind the block, or one or two legs on), no ScriptedStartsInTraining; 3 seeds,
 # stopped at 60k (grasp_run's command but for the starts' wrapper and the callbacks; XG as set above it)
-$G --num-cpus 3 --tasks sb3_plan/FetchToolUse-v0 --variants entities --seeds 0 1 2 --steps 300000 --checkpoint-freq 20000 \
-  --eval-freq 10000 --eval-episodes 20 \
-  --hyperparams "policy_kwargs=dict(net_arch=[256, 256], target_q_bounds=(-50, 0), action_l2=1.0, $XG)" gamma=0.98 \
-    "replay_buffer_class=__import__('sb3_plan.replay', fromlist=['x']).SubgoalHerReplayBuffer" \
-    "env_wrapper=[sb3_plan.wrappers.GripperLatchWrapper, {sb3_plan.wrappers.ObservationNoiseWrapper: {kappa: 0.0}}, {sb3_plan.wrappers.PlannerSubgoalWrapper: {domain_kwargs: {grasp: true, thresholds: {fingers: 0.01}, detour: 0.2, pull_step: 0.15}}}, {sb3_plan.wrappers.ScriptedStartWrapper: {controller: fetch_rake, min_steps: 40, max_steps: 75, prob: 1.0}}]" \
-    "callback=[sb3_plan.goal_normalization.SharedGoalStatistics]" \
-  --tag "relational+l2+subgoal_her+gamma98+shared_goals+between_fingers+latch+hold10+detour+legs15+pull_stage"
+pull_stage() {  # run_grid's variant, the policy's kwargs, --steps, the tag
+  $G --num-cpus 3 --tasks sb3_plan/FetchToolUse-v0 --variants $1 --seeds 0 1 2 --steps $3 --checkpoint-freq 20000 \
+    --eval-freq 10000 --eval-episodes 20 \
+    --hyperparams "policy_kwargs=dict($2)" gamma=0.98 \
+      "replay_buffer_class=__import__('sb3_plan.replay', fromlist=['x']).SubgoalHerReplayBuffer" \
+      "env_wrapper=[sb3_plan.wrappers.GripperLatchWrapper, {sb3_plan.wrappers.ObservationNoiseWrapper: {kappa: 0.0}}, {sb3_plan.wrappers.PlannerSubgoalWrapper: {domain_kwargs: {grasp: true, thresholds: {fingers: 0.01}, detour: 0.2, pull_step: 0.15}}}, {sb3_plan.wrappers.ScriptedStartWrapper: {controller: fetch_rake, min_steps: 40, max_steps: 75, prob: 1.0}}]" \
+      "callback=[sb3_plan.goal_normalization.SharedGoalStatistics]" \
+    --tag "$4"
+}
+pull_stage entities "net_arch=[256, 256], target_q_bounds=(-50, 0), action_l2=1.0, $XG" 300000 \
+  relational+l2+subgoal_her+gamma98+shared_goals+between_fingers+latch+hold10+detour+legs15+pull_stage
 # The pull stage's starts without the agent (zero actions; the floor), and the legs arm's saves from them (20 episodes)
 PS="{sb3_plan.wrappers.ScriptedStartWrapper: {controller: fetch_rake, min_steps: 40, max_steps: 75, prob: 1.0}}"
 (cd benchmarks && OMP_NUM_THREADS=1 ../$PY trace_episode.py --trial ../$L/seed0 --checkpoint 80000 --episodes 60 --summary \
@@ -1132,13 +1136,7 @@ SEEDS=0 hundred_episodes plan_steps+grip4+last+hold4+averaged10k 400 hold_averag
 # 2 cm to 100k, at 4 cm to 180k, its last stage to 210k, the hold arm to 330k and the averaged arm to 380k ---
 MLP="net_arch=[348, 348, 348], target_q_bounds=(-50, 0), action_l2=1.0"
 TAGM=mlp+l2+subgoal_her+gamma98+shared_goals+between_fingers+latch+hold10+detour+legs15+pull_stage
-$G --num-cpus 3 --tasks sb3_plan/FetchToolUse-v0 --variants planned --seeds 0 1 2 --steps 60000 --checkpoint-freq 20000 \
-  --eval-freq 10000 --eval-episodes 20 \
-  --hyperparams "policy_kwargs=dict($MLP)" gamma=0.98 \
-    "replay_buffer_class=__import__('sb3_plan.replay', fromlist=['x']).SubgoalHerReplayBuffer" \
-    "env_wrapper=[sb3_plan.wrappers.GripperLatchWrapper, {sb3_plan.wrappers.ObservationNoiseWrapper: {kappa: 0.0}}, {sb3_plan.wrappers.PlannerSubgoalWrapper: {domain_kwargs: {grasp: true, thresholds: {fingers: 0.01}, detour: 0.2, pull_step: 0.15}}}, {sb3_plan.wrappers.ScriptedStartWrapper: {controller: fetch_rake, min_steps: 40, max_steps: 75, prob: 1.0}}]" \
-    "callback=[sb3_plan.goal_normalization.SharedGoalStatistics]" \
-  --tag $TAGM
+pull_stage planned "$MLP" 60000 $TAGM
 M=$T/ddpg-planned+$TAGM
 mlp_stage() { NET=$MLP VARIANT=planned BASE=$TAGM reverse_stage "$@"; }  # reverse_stage's arguments
 CB="{sb3_plan.callbacks.PlanStepCurriculum: {threshold: 0.5, window: 30}}" mlp_stage plan_steps $M 60000 100000 1 0
