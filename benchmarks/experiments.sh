@@ -953,19 +953,19 @@ OMP_NUM_THREADS=1 $PY benchmarks/scripted_start_progress.py --trial $A/seed0 --s
 # The pull stage: the legs arm (session 28) with every episode, training and evaluation, started after 40-75 steps of
 # the scripted controller (the rake behind the block, or one or two legs on), no ScriptedStartsInTraining; 3 seeds,
 # stopped at 60k (grasp_run's command but for the starts' wrapper and the callbacks; XG as set above it)
+PS="{sb3_plan.wrappers.ScriptedStartWrapper: {controller: fetch_rake, min_steps: 40, max_steps: 75, prob: 1.0}}"  # its starts
 pull_stage() {  # run_grid's variant, the policy's kwargs, --steps, the tag
   $G --num-cpus 3 --tasks sb3_plan/FetchToolUse-v0 --variants $1 --seeds 0 1 2 --steps $3 --checkpoint-freq 20000 \
     --eval-freq 10000 --eval-episodes 20 \
     --hyperparams "policy_kwargs=dict($2)" gamma=0.98 \
       "replay_buffer_class=__import__('sb3_plan.replay', fromlist=['x']).SubgoalHerReplayBuffer" \
-      "env_wrapper=[sb3_plan.wrappers.GripperLatchWrapper, {sb3_plan.wrappers.ObservationNoiseWrapper: {kappa: 0.0}}, {sb3_plan.wrappers.PlannerSubgoalWrapper: {domain_kwargs: {grasp: true, thresholds: {fingers: 0.01}, detour: 0.2, pull_step: 0.15}}}, {sb3_plan.wrappers.ScriptedStartWrapper: {controller: fetch_rake, min_steps: 40, max_steps: 75, prob: 1.0}}]" \
+      "env_wrapper=[sb3_plan.wrappers.GripperLatchWrapper, {sb3_plan.wrappers.ObservationNoiseWrapper: {kappa: 0.0}}, {sb3_plan.wrappers.PlannerSubgoalWrapper: {domain_kwargs: {grasp: true, thresholds: {fingers: 0.01}, detour: 0.2, pull_step: 0.15}}}, $PS]" \
       "callback=[sb3_plan.goal_normalization.SharedGoalStatistics]" \
     --tag "$4"
 }
 pull_stage entities "net_arch=[256, 256], target_q_bounds=(-50, 0), action_l2=1.0, $XG" 300000 \
   relational+l2+subgoal_her+gamma98+shared_goals+between_fingers+latch+hold10+detour+legs15+pull_stage
 # The pull stage's starts without the agent (zero actions; the floor), and the legs arm's saves from them (20 episodes)
-PS="{sb3_plan.wrappers.ScriptedStartWrapper: {controller: fetch_rake, min_steps: 40, max_steps: 75, prob: 1.0}}"
 (cd benchmarks && OMP_NUM_THREADS=1 ../$PY trace_episode.py --trial ../$L/seed0 --checkpoint 80000 --episodes 60 --summary \
   --zero-actions --add-wrapper "$PS" > $O/FetchToolUse_pull_starts_zero_actions_60_episodes.txt)
 for k in 80 180; do for s in 0 1 2; do (cd benchmarks && OMP_NUM_THREADS=1 ../$PY trace_episode.py --trial ../$L/seed$s \
@@ -1139,10 +1139,15 @@ TAGM=mlp+l2+subgoal_her+gamma98+shared_goals+between_fingers+latch+hold10+detour
 pull_stage planned "$MLP" 60000 $TAGM
 M=$T/ddpg-planned+$TAGM
 mlp_stage() { NET=$MLP VARIANT=planned BASE=$TAGM reverse_stage "$@"; }  # reverse_stage's arguments
-CB="{sb3_plan.callbacks.PlanStepCurriculum: {threshold: 0.5, window: 30}}" mlp_stage plan_steps $M 60000 100000 1 0
-CB="{sb3_plan.callbacks.PlanStepCurriculum: {threshold: 0.5, window: 30}}" GRIP=0.04 \
-  mlp_stage plan_steps+grip4 $M+plan_steps 100000 180000 1 0
+PS1="{sb3_plan.callbacks.PlanStepCurriculum: {threshold: 0.5, window: 30}}"  # from 1 step left, as session 32's
+CB=$PS1 mlp_stage plan_steps $M 60000 100000 1 0
+CB=$PS1 GRIP=0.04 mlp_stage plan_steps+grip4 $M+plan_steps 100000 180000 1 0
 # (stopped at 140k at the session's end; this line resumes it from its 140k saves, and the stages below follow)
 CB=$PSC GRIP=0.04 mlp_stage plan_steps+grip4+last $M+plan_steps+grip4 180000 210000 1 0
 CB=$PSC HOLD=0.04 mlp_stage plan_steps+grip4+last+hold4 $M+plan_steps+grip4+last 210000 330000 1 0
 CB=$AVG HOLD=0.04 mlp_stage plan_steps+grip4+last+hold4+averaged10k $M+plan_steps+grip4+last+hold4 330000 380000 1 0
+# the curriculum's frontier in both agents' 2 cm and 4 cm stages (train.log's curriculum/steps_left; the committed
+# files were written with the MLP's 4 cm stage stopped at 140k)
+for a in planned+mlp entities+relational; do OMP_NUM_THREADS=1 $PY benchmarks/curriculum_frontier.py \
+  $T/ddpg-$a+l2+subgoal_her+gamma98+shared_goals+between_fingers+latch+hold10+detour+legs15+pull_stage+plan_steps{,+grip4}/kappa0/seed{0,1,2} \
+  > docs/results/grasp/FetchToolUse_frontier_${a#*+}.txt; done

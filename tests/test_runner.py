@@ -414,6 +414,25 @@ def test_closed_runs_are_the_lengths_of_consecutive_closed_steps():
     assert closed_runs(np.zeros(3, bool)).size == 0
 
 
+def test_curriculum_frontier_counts_each_segments_steps_from_its_start(tmp_path):
+    sys.path.insert(0, str(ROOT / "benchmarks"))
+    from curriculum_frontier import frontier_moves
+
+    def table(steps_left, timesteps):
+        rows = [
+            "| curriculum/ |  |",
+            f"|    steps_left | {steps_left} |",
+            "| time/ |  |",
+            f"|    total_timesteps | {timesteps} |",
+        ]
+        return "\n".join(rows) + "\n"
+
+    (tmp_path / "train.log").write_text(table(1, 500) + table(1, 1500) + table(2, 2500))
+    (tmp_path / "from10000").mkdir()
+    (tmp_path / "from10000" / "train.log").write_text(table(2, 400) + table(3, 1400))
+    assert frontier_moves(tmp_path) == [(1, 500), (2, 2500), (2, 10400), (3, 11400)]
+
+
 def test_spearman_ranks_give_ties_their_mean_rank():
     sys.path.insert(0, str(ROOT / "benchmarks"))
     from critic_probe import ranks
