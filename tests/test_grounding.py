@@ -56,43 +56,50 @@ def scenes(draw):
     return (n, gripper_in_goal, lift, hover), achieved, final
 
 
-@settings(max_examples=150, deadline=None, derandomize=True)  # the same scenes every run (see LATER_STATE_SCENE)
+@settings(max_examples=150, deadline=None, derandomize=True)
 @given(scenes())
-def test_grounded_subgoal_makes_every_atom_of_the_plan_state_true(scene):
+def test_each_plan_state_grounds_from_the_subgoal_before_it(scene):
+    """The wrapper grounds the plan's next state from the state it is in; an agent that reaches each
+    subgoal is in that subgoal's state when it grounds the next one."""
     assert_every_plan_state_grounds(scene)
 
 
-LATER_STATE_SCENE = (
-    (3, False, 0.1, 0.12),
-    np.array([1.39042213, 0.77564512, 0.60512036, 1.13551821, 0.57076664, 0.42469975,
-              1.13551821, 0.57076664, 0.47469975, 1.44150281, 0.61886085, 0.42469975]),
-    np.array([1.39042213, 0.77564512, 0.60512036, 1.12053039, 0.58391089, 0.47469975,
-              1.12053039, 0.58391089, 0.52469975, 1.12053039, 0.58391089, 0.42469975]),
-)  # fmt: skip
-
-
-KNOWN = "a later plan state grounded from the start keeps o2 on o3's target: (rests o1) holds, (above o1 o3) yields"
-
-
-@pytest.mark.xfail(strict=True, reason=KNOWN)
-def test_a_later_plan_state_grounded_from_the_start_keeps_a_block_where_the_plan_puts_another():
-    """Found by the property test above (session 33): o2 on o1, o1 at its target, the tower o3, o1, o2.
-    The wrapper grounds only the next plan state from the current one, where this does not arise."""
-    assert_every_plan_state_grounds(LATER_STATE_SCENE)
+def test_a_later_plan_state_grounds_once_the_blocks_before_it_have_moved():
+    """Found by the property test above (session 33), which then grounded every plan state from the
+    start: o2 on o1, o1 at its target, the tower o3, o1, o2. Grounded from the start, the state with
+    o1 over o3 keeps o2 where it began, on o3's target, and (above o1 o3) does not hold; grounded
+    from the subgoals before it, o2 has moved off first."""
+    key, achieved, final = (3, False, 0.1, 0.12), np.array(
+        [1.39042213, 0.77564512, 0.60512036, 1.13551821, 0.57076664, 0.42469975,
+         1.13551821, 0.57076664, 0.47469975, 1.44150281, 0.61886085, 0.42469975]
+    ), np.array(
+        [1.39042213, 0.77564512, 0.60512036, 1.12053039, 0.58391089, 0.47469975,
+         1.12053039, 0.58391089, 0.52469975, 1.12053039, 0.58391089, 0.42469975]
+    )  # fmt: skip
+    assert_every_plan_state_grounds((key, achieved, final))
+    domain, planner = DOMAINS[key], PLANNERS[key]
+    plan = planner.plan(domain.abstraction.state(achieved, final), domain.abstraction.goal(final))
+    over = next(s for s in plan.states if "(above o1 o3)" in s)
+    from_start = domain.abstraction.state(ground_subgoal(domain.layout, domain.by_atom, over, achieved, final), final)
+    assert "(above o1 o3)" not in from_start
 
 
 def assert_every_plan_state_grounds(scene) -> None:
+    """Ground each state of the plan from the subgoal before it (the first from the scene) and check
+    that every atom it binds holds there."""
     key, achieved, final = scene
     domain, planner = DOMAINS[key], PLANNERS[key]
     state = domain.abstraction.state(achieved, final)
     goal = domain.abstraction.goal(final)
     plan = planner.plan(state, goal)
     assert plan is not None
+    current = achieved
     for sub_state in plan.states[1:]:
-        subgoal = ground_subgoal(domain.layout, domain.by_atom, sub_state, achieved, final)
+        subgoal = ground_subgoal(domain.layout, domain.by_atom, sub_state, current, final)
         holds = domain.abstraction.state(subgoal, final)
         bound = {a for a in sub_state if a in domain.by_atom}
         assert bound <= holds, f"atoms {sorted(bound - holds)} of {sorted(sub_state)} do not hold in their subgoal"
+        current = subgoal
 
 
 @settings(max_examples=50, deadline=None)
