@@ -118,8 +118,10 @@ def trial_config(
     planned, features = VARIANTS[variant]
     entry = zoo.hyperparams(algo, planned)[task]
     for wrapper in entry.get("env_wrapper", []):
-        if isinstance(wrapper, dict) and "sb3_plan.wrappers.ObservationNoiseWrapper" in wrapper:
-            wrapper["sb3_plan.wrappers.ObservationNoiseWrapper"]["kappa"] = float(kappa)
+        if isinstance(wrapper, dict) and zoo.NOISE in wrapper:
+            wrapper[zoo.NOISE]["kappa"] = float(kappa)
+    if task in zoo.MIXTURES and kappa:  # a mixture plans inside its env: the noise goes in before its planners
+        entry.setdefault("env_kwargs", {})["kappa"] = float(kappa)
     override_planner_kwargs(entry, wrapper_kwargs or {}, f"the {variant} variant of {task}")
     callbacks = [
         {zoo.METRICS: {"log_path": str(segment / "subgoals.csv")}} if callback == zoo.METRICS else callback
@@ -146,6 +148,19 @@ def trial_config(
         entry["policy_kwargs"] = zoo.object_centric(entry["policy_kwargs"], task=task)
     entry.update(hyperparams)
     return {task: entry}
+
+
+def with_mixture_noise(entry: dict, env_kwargs: dict, eval_env_kwargs: dict) -> tuple[dict, dict]:
+    """A trial's ``--env-kwargs`` and ``--eval-env-kwargs`` with the ``kappa`` that :func:`trial_config`
+    gave a mixture's entry, so that its training and its evaluation envs both get the noise."""
+    env_kwargs, eval_env_kwargs = dict(env_kwargs), dict(eval_env_kwargs)
+    if "kappa" in entry.get("env_kwargs", {}):
+        noise = {"kappa": entry["env_kwargs"]["kappa"]}
+        if env_kwargs:  # they replace the entry's
+            env_kwargs.update(noise)
+        if eval_env_kwargs or not env_kwargs:  # without them rl-zoo3 evaluates on --env-kwargs
+            eval_env_kwargs.update(noise)
+    return env_kwargs, eval_env_kwargs
 
 
 def resume_input(checkpoint: Checkpoint, segment: Path, task: str, replay_buffer: bool = True) -> Path:
@@ -265,8 +280,9 @@ def run_trial(trial: Trial, out: str, schedule: Schedule) -> dict:
         trial.hyperparams,
         schedule.keep_replay_buffers,
     )
-    if trial.env_kwargs:  # rl-zoo3 trains on --env-kwargs over the entry's: the segment's config.yml says so too
-        entry[task]["env_kwargs"] = trial.env_kwargs
+    env_kwargs, eval_env_kwargs = with_mixture_noise(entry[task], trial.env_kwargs, trial.eval_env_kwargs)
+    if env_kwargs:  # rl-zoo3 trains on --env-kwargs over the entry's: the segment's config.yml says so too
+        entry[task]["env_kwargs"] = env_kwargs
     if source and entities:  # the same object-centric weights on another object count: rl-zoo3's -i cannot load it
         carry = {**_saved_files(source), "entities": entities}
         entry[task].setdefault("callback", []).append({"sb3_plan.curriculum.CarryAgentCallback": carry})
@@ -284,7 +300,7 @@ def run_trial(trial: Trial, out: str, schedule: Schedule) -> dict:
         *("--n-eval-envs", "1"),
         *("-f", str(segment / "logs"), "--log-interval", "10", "--save-replay-buffer"),
     ]
-    for option, kwargs in (("--env-kwargs", trial.env_kwargs), ("--eval-env-kwargs", trial.eval_env_kwargs)):
+    for option, kwargs in (("--env-kwargs", env_kwargs), ("--eval-env-kwargs", eval_env_kwargs)):
         if kwargs:  # rl-zoo3 evaluates each value as Python; without --eval-env-kwargs it evaluates on env_kwargs
             command += [option, *(f"{key}:{value!r}" for key, value in kwargs.items())]
     if checkpoint:

@@ -130,9 +130,13 @@ def trial_record(folder: Path) -> dict:
 
 
 def trial_env_kwargs(folder: Path) -> dict:
-    """The env arguments a run_grid.py trial (or one of its segments) was evaluated with."""
+    """The env arguments a run_grid.py trial (or one of its segments) was evaluated with (a mixture's
+    noise among them: it plans inside its env, where run_grid.py gives it ``kappa``)."""
     trial = trial_record(folder)
-    return trial.get("eval_env_kwargs") or trial.get("env_kwargs", {})
+    kwargs = dict(trial.get("eval_env_kwargs") or trial.get("env_kwargs", {}))
+    if trial.get("kappa") and trial.get("task") in zoo.MIXTURES:
+        kwargs["kappa"] = trial["kappa"]
+    return kwargs
 
 
 def main() -> None:

@@ -376,6 +376,27 @@ def test_a_mixture_gives_each_count_its_own_env_arguments_and_names_a_stray_coun
         gym.make("sb3_plan/FetchStackMix2-v0", count_env_kwargs={3: {}})
 
 
+def test_a_noisy_mixture_puts_the_noise_before_each_planner_and_keeps_success_noise_free():
+    import gymnasium as gym
+
+    from sb3_plan.wrappers import ObservationNoiseWrapper
+
+    clean, noisy = gym.make("sb3_plan/FetchStackMix2-v0"), gym.make("sb3_plan/FetchStackMix2-v0", kappa=0.5)
+    for planner in noisy.unwrapped.envs:
+        assert isinstance(planner.env, ObservationNoiseWrapper) and planner.env.kappa == 0.5
+        planner.env.refresh = 1  # the noise starts at the first refresh
+    assert not any(isinstance(planner.env, ObservationNoiseWrapper) for planner in clean.unwrapped.envs)
+    for env in (clean, noisy):
+        env.reset(seed=3)
+    action = np.zeros(4)
+    for _ in range(3):
+        (a, *_, info_a), (b, *_, info_b) = clean.step(action), noisy.step(action)
+    assert not np.allclose(a["achieved_goal"], b["achieved_goal"])
+    assert info_a["is_success"] == info_b["is_success"]
+    with pytest.raises(ValueError, match="kappa must be >= 0"):
+        gym.make("sb3_plan/FetchStackMix2-v0", kappa=-0.1)
+
+
 def test_a_mixture_gives_every_count_the_domain_arguments_and_the_planner_its_own():
     import gymnasium as gym
 

@@ -175,7 +175,7 @@ def test_killed_trial_resumes_from_its_checkpoint_and_a_finished_one_extends(tmp
 
 def test_trial_config_overrides_wrapper_kwargs_and_hyperparams_and_refuses_them_without_a_planner(tmp_path):
     sys.path.insert(0, str(ROOT / "benchmarks"))
-    from run_grid import parse_key_values, trial_config, variant_label
+    from run_grid import parse_key_values, trial_config, variant_label, with_mixture_noise
 
     parsed = parse_key_values(["learning_rate=1e-4", "gamma=0.98", "lr=lin_0.001", "policy_kwargs=dict(a=1)"])
     assert parsed == {"learning_rate": 1e-4, "gamma": 0.98, "lr": "lin_0.001", "policy_kwargs": "dict(a=1)"}
@@ -194,6 +194,14 @@ def test_trial_config_overrides_wrapper_kwargs_and_hyperparams_and_refuses_them_
     ]["callback"]
     names = [next(iter(c)) if isinstance(c, dict) else c for c in callbacks]
     assert names == ["sb3_plan.callbacks.SubgoalMetricsCallback", "sb3_plan.callbacks.PrunedCheckpointCallback", shared]
+    mix = "sb3_plan/FetchStackMix2-v0"
+    noisy = trial_config(mix, "ddpg", "entities", 0.04, tmp_path, 0)[mix]
+    assert noisy["env_kwargs"]["kappa"] == 0.04  # a mixture plans inside its env: the noise is its argument
+    assert "kappa" not in trial_config(mix, "ddpg", "entities", 0.0, tmp_path, 0)[mix]["env_kwargs"]
+    assert with_mixture_noise(noisy, {}, {}) == ({}, {"kappa": 0.04})  # the entry's env_kwargs train
+    assert with_mixture_noise(noisy, {"counts": [2]}, {}) == ({"counts": [2], "kappa": 0.04}, {})  # evaluated on them
+    assert with_mixture_noise(noisy, {}, {"counts": [2]}) == ({}, {"counts": [2], "kappa": 0.04})
+    assert with_mixture_noise(noisy, {"a": 1}, {"b": 2}) == ({"a": 1, "kappa": 0.04}, {"b": 2, "kappa": 0.04})
     sac = trial_config("sb3_plan/PointFourRooms-v0", "sac", "planned", 0.0, tmp_path, 0)["sb3_plan/PointFourRooms-v0"]
     assert sac["callback"] == [  # the entry's own callbacks kept, its metrics logged to the trial's file
         {"sb3_plan.callbacks.SubgoalMetricsCallback": {"log_path": str(tmp_path / "subgoals.csv")}},

@@ -115,20 +115,26 @@ def fetch_stack_mixture(
     weights: Sequence[float] | None = None,
     count_env_kwargs: Mapping[int, Mapping[str, Any]] | None = None,
     domain_kwargs: Mapping[str, Any] | None = None,
+    kappa: float = 0.0,
     **wrapper_kwargs,
 ):
     """sb3_plan/FetchStackMix-v0 (and -Mix2-v0, one and two blocks): FetchStack with each count of
     ``counts`` through its planner; ``count_env_kwargs`` gives a count's env its constructor
     arguments (``{1: {"air_target_prob": 0.5}}``: one-block episodes with lifted targets), and
-    ``domain_kwargs`` every count's blocks domain more arguments (``{"lift": 0.1}``)."""
-    from sb3_plan.wrappers import PlannerSubgoalWrapper
+    ``domain_kwargs`` every count's blocks domain more arguments (``{"lift": 0.1}``). ``kappa`` > 0
+    puts an :class:`ObservationNoiseWrapper` between each count's env and its planner, so the noise
+    reaches the policy and the abstraction (the zoo's other tasks have it as their first wrapper)."""
+    from sb3_plan.wrappers import ObservationNoiseWrapper, PlannerSubgoalWrapper
+
+    def perceived(env: gym.Env) -> gym.Env:
+        return ObservationNoiseWrapper(env, kappa) if kappa != 0 else env  # a negative kappa raises there
 
     count_env_kwargs = dict(count_env_kwargs or {})
     if unknown := sorted(set(count_env_kwargs) - set(counts)):
         raise ValueError(f"count_env_kwargs names counts {unknown} that are not among counts {tuple(counts)}")
     envs = [
         PlannerSubgoalWrapper(
-            gym.make(f"sb3_plan/FetchStack{n}-v0", **count_env_kwargs.get(n, {})), "blocks",
+            perceived(gym.make(f"sb3_plan/FetchStack{n}-v0", **count_env_kwargs.get(n, {}))), "blocks",
             domain_kwargs={**(domain_kwargs or {}), "n_blocks": n, "gripper_in_goal": True}, **wrapper_kwargs,
         )
         for n in counts
