@@ -1142,7 +1142,8 @@ mlp_stage() { NET=$MLP VARIANT=planned BASE=$TAGM reverse_stage "$@"; }  # rever
 PS1="{sb3_plan.callbacks.PlanStepCurriculum: {threshold: 0.5, window: 30}}"  # from 1 step left, as session 32's
 CB=$PS1 mlp_stage plan_steps $M 60000 100000 1 0
 CB=$PS1 GRIP=0.04 mlp_stage plan_steps+grip4 $M+plan_steps 100000 180000 1 0
-# (stopped at 140k at the session's end; this line resumes it from its 140k saves, and the stages below follow)
+# (stopped at 140k at the session's end; its saves, in runs/ and not kept, did not reach session 36's checkout, so
+# the chain runs again from the pull stage)
 CB=$PSC GRIP=0.04 mlp_stage plan_steps+grip4+last $M+plan_steps+grip4 180000 210000 1 0
 CB=$PSC HOLD=0.04 mlp_stage plan_steps+grip4+last+hold4 $M+plan_steps+grip4+last 210000 330000 1 0
 CB=$AVG HOLD=0.04 mlp_stage plan_steps+grip4+last+hold4+averaged10k $M+plan_steps+grip4+last+hold4 330000 380000 1 0
@@ -1151,3 +1152,35 @@ CB=$AVG HOLD=0.04 mlp_stage plan_steps+grip4+last+hold4+averaged10k $M+plan_step
 for a in planned+mlp entities+relational; do OMP_NUM_THREADS=1 $PY benchmarks/curriculum_frontier.py \
   $T/ddpg-$a+l2+subgoal_her+gamma98+shared_goals+between_fingers+latch+hold10+detour+legs15+pull_stage+plan_steps{,+grip4}/kappa0/seed{0,1,2} \
   > docs/results/grasp/FetchToolUse_frontier_${a#*+}.txt; done
+
+# --- session 36: perceptual noise (the seed paper's: per dimension Gaussian, std kappa x the interquartile range) ---
+# The kept 1M two-block agents (hover arm, trained noise-free) on FetchStack2 at noise 0-8 %, with and without the
+# planner's replan_patience=5, 50 episodes per seed and cell
+K=docs/results/agents/FetchStackMix2-v0_relational_lift_column_hover_1M
+noise_cell() {  # SEED KAPPA PATIENCE COUNT [more trace_episode.py arguments]
+  local s=$1 k=$2 p=$3 n=$4; shift 4
+  (cd benchmarks && OMP_NUM_THREADS=1 ../$PY trace_episode.py --trial ../$K/seed$s --checkpoint final --episodes 50 \
+    --summary --progress-skipping "lift_from_|move_o\d+_over_" --env-kwargs "counts=[$n]" settle_steps=2 \
+    settle_actions=move_o "domain_kwargs={lift: 0.1, hover: 0.12}" kappa=$k replan_patience=$p "$@" \
+    > ../docs/results/noise/FetchStack${n}_hover_1M_seed${s}_kappa${k}_patience${p}.txt)
+}
+for k in 0 0.01 0.02 0.04; do for p in 0 5; do for s in 0 1 2; do noise_cell $s $k $p 2; done; done; done
+for k in 0.06 0.08; do for s in 0 1 2; do noise_cell $s $k 5 2; done; done
+# seed 2's agent at 4 % without the patience, 4 episodes traced (the planner's S at each change)
+(cd benchmarks && OMP_NUM_THREADS=1 ../$PY trace_episode.py --trial ../$K/seed2 --checkpoint final --episodes 4 --atoms \
+  --env-kwargs "counts=[2]" settle_steps=2 settle_actions=move_o "domain_kwargs={lift: 0.1, hover: 0.12}" kappa=0.04 \
+  replan_patience=0 > ../docs/results/noise/FetchStack2_hover_1M_seed2_kappa0.04_patience0_trace.txt)
+# the same agents zero-shot on three blocks (never trained on three), noise-free and at 4 %
+for k in 0 0.04; do for s in 0 1 2; do noise_cell $s $k 5 3 --task sb3_plan/FetchStackMix-v0 --carry fetch_blocks; done; done
+# the kept FetchStack1 agents (the relational agent, placements settling, 300k)
+K1=docs/results/agents/FetchStack1-v0_relational_settle_placements
+for k in 0 0.04; do for p in 0 5; do for s in 0 1 2; do
+  (cd benchmarks && OMP_NUM_THREADS=1 ../$PY trace_episode.py --trial ../$K1/seed$s --checkpoint final --episodes 50 \
+    --summary --kappa $k --wrapper-kwargs replan_patience=$p \
+    > ../docs/results/noise/FetchStack1_relational_seed${s}_kappa${k}_patience${p}.txt); done; done; done
+# Trained and evaluated at 4 %: the main job (FetchPickAndPlace, DDPG through the planner) with replan_patience=5
+$G --num-cpus 3 --tasks FetchPickAndPlace-v4 --variants planned --kappas 0.04 --seeds 0 1 2 --steps 200000 \
+  --checkpoint-freq 25000 --wrapper-kwargs replan_patience=5
+# and the point's rooms (SAC acting with the average, the zoo's sac entry)
+$G --num-cpus 3 --algo sac --tasks sb3_plan/PointFourRooms-v0 --variants planned --kappas 0.04 --seeds 0 1 2 \
+  --steps 100000 --eval-freq 10000 --checkpoint-freq 25000 --wrapper-kwargs replan_patience=5 --tag averaged10k

@@ -25,13 +25,14 @@ actor, a polyak average of the live actor over the last few dozen gradient steps
 saved actor (in a run with ``AveragedActorCallback`` the saved actor is the long average, and the
 target actor the nearest the save keeps to the live one). ``--zero-actions`` sends zero actions instead
 of the agent's (the arm still; behind a ``GripperLatchWrapper`` the fingers keep their switch): the
-floor for starts that end in success without the agent. ``--final-gap`` also counts the episodes that
-end with the plan done (every atom of the planner's goal true) and those of them the env judges a
-success, with each slot's median distance to the final goal at the end of the others: where the
-domain's thresholds are looser than the env's success, the planner's goal is reached and the
-env's is not. ``--split SLOT AXIS VALUE`` counts success and plan progress apart for the episodes whose
-slot starts below VALUE on that axis of the slot and for the others (``--split rake 1 0.75``: the rakes
-on the far side in y).
+floor for starts that end in success without the agent. ``--kappa K`` runs at observation noise K
+(:class:`sb3_plan.wrappers.ObservationNoiseWrapper`'s; a mixture's ``kappa``) instead of the trial's.
+``--final-gap`` also counts the episodes that end with the plan done (every atom of the planner's
+goal true) and those of them the env judges a success, with each slot's median distance to the final
+goal at the end of the others: where the domain's thresholds are looser than the env's success, the
+planner's goal is reached and the env's is not. ``--split SLOT AXIS VALUE`` counts success and plan
+progress apart for the episodes whose slot starts below VALUE on that axis of the slot and for the
+others (``--split rake 1 0.75``: the rakes on the far side in y).
 """
 
 from __future__ import annotations
@@ -178,6 +179,9 @@ def main() -> None:
     )
     parser.add_argument("--zero-actions", action="store_true", help="send zero actions instead of the agent's")
     parser.add_argument(
+        "--kappa", type=float, default=None, help="run at this observation noise instead of the trial's (0.04: 4 %%)"
+    )
+    parser.add_argument(
         "--final-gap", action="store_true", help="also count the episodes that end with the plan done but no success"
     )
     parser.add_argument(
@@ -202,6 +206,17 @@ def main() -> None:
     entry["env_wrapper"] = [*entry.get("env_wrapper", []), *added]
     env_kwargs = {} if args.task else trial_env_kwargs(args.task_from or args.trial)
     env_kwargs.update(parse_key_values(args.env_kwargs, "--env-kwargs"))
+    if args.kappa is not None:
+        noise = [
+            wrapper[zoo.NOISE] for wrapper in entry["env_wrapper"] if isinstance(wrapper, dict) and zoo.NOISE in wrapper
+        ]
+        if task in zoo.MIXTURES:
+            env_kwargs["kappa"] = args.kappa
+        elif noise:
+            for wrapper in noise:
+                wrapper["kappa"] = args.kappa
+        else:
+            parser.error(f"--kappa: {task}'s config has no {zoo.NOISE} to give it to")
     wrap = get_wrapper_class(entry)
     gym.register_envs(__import__("gymnasium_robotics"))
     model_path, stats_path = checkpoint_files(args.trial, args.checkpoint)
