@@ -715,6 +715,19 @@ def test_trace_refuses_wrapper_kwargs_that_no_planner_wrapper_would_take(tmp_pat
     assert refused.returncode == 2 and "give them as --env-kwargs" in refused.stderr
 
 
+def test_trace_refuses_a_noise_level_that_no_noise_wrapper_would_take(tmp_path):
+    import yaml
+
+    from sb3_plan import zoo
+
+    entry = zoo.hyperparams("ddpg")["FetchPickAndPlace-v4"]
+    entry["env_wrapper"] = [w for w in entry["env_wrapper"] if not (isinstance(w, dict) and zoo.NOISE in w)]
+    (tmp_path / "config.yml").write_text(yaml.safe_dump({"FetchPickAndPlace-v4": entry}))
+    command = [sys.executable, "trace_episode.py", "--trial", str(tmp_path), "--kappa", "0.04"]
+    refused = subprocess.run(command, cwd=ROOT / "benchmarks", capture_output=True, text=True, timeout=300)
+    assert refused.returncode == 2 and "has no sb3_plan.wrappers.ObservationNoiseWrapper" in refused.stderr
+
+
 def test_carry_probe_tells_a_carry_that_meets_the_base_from_the_side_from_one_over_it():
     sys.path.insert(0, str(ROOT / "benchmarks"))
     from carry_probe import carry_record
