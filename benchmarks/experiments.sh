@@ -1181,6 +1181,8 @@ for k in 0 0.04; do for p in 0 5; do for s in 0 1 2; do
 # Trained and evaluated at 4 %: the main job (FetchPickAndPlace, DDPG through the planner) with replan_patience=5
 $G --num-cpus 3 --tasks FetchPickAndPlace-v4 --variants planned --kappas 0.04 --seeds 0 1 2 --steps 200000 \
   --checkpoint-freq 25000 --wrapper-kwargs replan_patience=5
-# and the point's rooms (SAC acting with the average, the zoo's sac entry)
-$G --num-cpus 3 --algo sac --tasks sb3_plan/PointFourRooms-v0 --variants planned --kappas 0.04 --seeds 0 1 2 \
-  --steps 100000 --eval-freq 10000 --checkpoint-freq 25000 --wrapper-kwargs replan_patience=5 --tag averaged10k
+# the same with the noise on the env's observation only: the achieved goal (the abstraction, the grounding, HER's
+# rewards and the positions the policy reads there) noise-free
+$G --num-cpus 3 --tasks FetchPickAndPlace-v4 --variants planned --kappas 0.04 --seeds 0 1 2 --steps 150000 \
+  --checkpoint-freq 25000 --tag replan_patience5+observation_noise_only \
+  --hyperparams "env_wrapper=[{sb3_plan.wrappers.ObservationNoiseWrapper: {kappa: 0.04, keys: [observation]}}, {sb3_plan.wrappers.PlannerSubgoalWrapper: {replan_patience: 5}}]"

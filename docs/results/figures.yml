@@ -247,3 +247,7 @@
              ddpg-planned+mlp+l2+subgoal_her+gamma98+shared_goals+between_fingers+latch+hold10+detour+legs15+pull_stage+plan_steps,
              ddpg-planned+mlp+l2+subgoal_her+gamma98+shared_goals+between_fingers+latch+hold10+detour+legs15+pull_stage+plan_steps+grip4]
   plan_steps: 6
+- suffix: noise  # session 36: the main job trained and evaluated at 4 % noise, beside its noise-free runs
+  tasks: [FetchPickAndPlace-v4]
+  variants: [ddpg-planned+reach_requires_atoms=True+clipq, ddpg-planned+replan_patience=5,
+             ddpg-planned+replan_patience5+observation_noise_only]
