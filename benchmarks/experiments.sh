@@ -1181,6 +1181,13 @@ for k in 0 0.04; do for p in 0 5; do for s in 0 1 2; do
 # Trained and evaluated at 4 %: the main job (FetchPickAndPlace, DDPG through the planner) with replan_patience=5
 $G --num-cpus 3 --tasks FetchPickAndPlace-v4 --variants planned --kappas 0.04 --seeds 0 1 2 --steps 200000 \
   --checkpoint-freq 25000 --wrapper-kwargs replan_patience=5
+# its 200k agents kept, and each on 50 episodes with the noise and without (its patience kept)
+KP=docs/results/agents/FetchPickAndPlace-v4_kappa0.04_patience5
+$PY benchmarks/keep_agents.py --seeds 0 1 2 --trial "runs/grid/FetchPickAndPlace-v4/ddpg-planned+replan_patience=5/kappa0.04/seed{seed}" \
+  --out "$KP/seed{seed}"
+for s in 0 1 2; do for k in 0 0.04; do (cd benchmarks && OMP_NUM_THREADS=1 ../$PY trace_episode.py --trial ../$KP/seed$s \
+  --checkpoint final --episodes 50 --summary --kappa $k \
+  > ../docs/results/noise/FetchPickAndPlace_trained_kappa0.04_patience5_seed${s}_kappa${k}.txt); done; done
 # the same with the noise on the env's observation only: the achieved goal (the abstraction, the grounding, HER's
 # rewards and the positions the policy reads there) noise-free
 $G --num-cpus 3 --tasks FetchPickAndPlace-v4 --variants planned --kappas 0.04 --seeds 0 1 2 --steps 150000 \
