@@ -1165,7 +1165,7 @@ noise_cell() {  # SEED KAPPA PATIENCE COUNT [more trace_episode.py arguments]
     > ../docs/results/noise/FetchStack${n}_hover_1M_seed${s}_kappa${k}_patience${p}.txt)
 }
 for k in 0 0.01 0.02 0.04; do for p in 0 5; do for s in 0 1 2; do noise_cell $s $k $p 2; done; done; done
-for k in 0.06 0.08; do for s in 0 1 2; do noise_cell $s $k 5 2; done; done
+for k in 0.06 0.08; do for p in 5 10; do for s in 0 1 2; do noise_cell $s $k $p 2; done; done; done
 # seed 2's agent at 4 % without the patience, 4 episodes traced (the planner's S at each change)
 (cd benchmarks && OMP_NUM_THREADS=1 ../$PY trace_episode.py --trial ../$K/seed2 --checkpoint final --episodes 4 --atoms \
   --env-kwargs "counts=[2]" settle_steps=2 settle_actions=move_o "domain_kwargs={lift: 0.1, hover: 0.12}" kappa=0.04 \
