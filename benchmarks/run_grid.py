@@ -102,6 +102,16 @@ def override_planner_kwargs(entry: dict, kwargs: dict, where: str) -> None:
         )
 
 
+def set_noise_kappa(entry: dict, kappa: float) -> bool:
+    """Give every ObservationNoiseWrapper of an rl-zoo3 entry this kappa; whether it has one."""
+    found = False
+    for wrapper in entry.get("env_wrapper", []):
+        if isinstance(wrapper, dict) and zoo.NOISE in wrapper:
+            wrapper[zoo.NOISE]["kappa"] = float(kappa)
+            found = True
+    return found
+
+
 def trial_config(
     task: str,
     algo: str,
@@ -117,9 +127,7 @@ def trial_config(
     hyper-parameters, metrics file, replay buffer and checkpoints."""
     planned, features = VARIANTS[variant]
     entry = zoo.hyperparams(algo, planned)[task]
-    for wrapper in entry.get("env_wrapper", []):
-        if isinstance(wrapper, dict) and zoo.NOISE in wrapper:
-            wrapper[zoo.NOISE]["kappa"] = float(kappa)
+    set_noise_kappa(entry, kappa)
     if task in zoo.MIXTURES and kappa:  # a mixture plans inside its env: the noise goes in before its planners
         entry.setdefault("env_kwargs", {})["kappa"] = float(kappa)
     override_planner_kwargs(entry, wrapper_kwargs or {}, f"the {variant} variant of {task}")

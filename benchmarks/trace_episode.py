@@ -47,7 +47,7 @@ import numpy as np
 import yaml
 from rl_zoo3 import ALGOS
 from rl_zoo3.utils import get_wrapper_class
-from run_grid import override_planner_kwargs, parse_key_values
+from run_grid import override_planner_kwargs, parse_key_values, set_noise_kappa
 from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
 from trial_logs import saves
 
@@ -207,15 +207,9 @@ def main() -> None:
     env_kwargs = {} if args.task else trial_env_kwargs(args.task_from or args.trial)
     env_kwargs.update(parse_key_values(args.env_kwargs, "--env-kwargs"))
     if args.kappa is not None:
-        noise = [
-            wrapper[zoo.NOISE] for wrapper in entry["env_wrapper"] if isinstance(wrapper, dict) and zoo.NOISE in wrapper
-        ]
         if task in zoo.MIXTURES:
             env_kwargs["kappa"] = args.kappa
-        elif noise:
-            for wrapper in noise:
-                wrapper["kappa"] = args.kappa
-        else:
+        elif not set_noise_kappa(entry, args.kappa):
             parser.error(f"--kappa: {task}'s config has no {zoo.NOISE} to give it to")
     wrap = get_wrapper_class(entry)
     gym.register_envs(__import__("gymnasium_robotics"))
